@@ -1,0 +1,44 @@
+#include "cli.hpp"
+
+#include <iostream>
+#include <vector>
+
+namespace rigforge::cli {
+
+void printError(const Error& error) { std::cerr << "rigforge: " << error.toString() << "\n"; }
+
+int run(int argc, char** argv) {
+  CLI::App app{"RigForge: load, convert, rig, solve IK and retarget humanoid characters and motion.", "rigforge"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rigforge 0.1.0");
+
+  struct Verb {
+    CLI::App* command;
+    VerbAction action;
+  };
+  std::vector<Verb> verbs;
+  const auto add = [&](const char* name, const char* description, VerbAction (*registerVerb)(CLI::App&)) {
+    CLI::App* command = app.add_subcommand(name, description);
+    verbs.push_back({command, registerVerb(*command)});
+  };
+  add("info", "Describe a character or motion file: meshes, skins, joints, clips, size, units.", addInfoVerb);
+  add("convert", "Convert any supported file to glTF/GLB or BVH.", addConvertVerb);
+  add("demo", "Run the main job on built-in defaults (CMU 01_01.bvh to an animated, skinned glTF).", addDemoVerb);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitSuccess : kExitBadUsage;
+  }
+  for (const Verb& verb : verbs) {
+    if (!verb.command->parsed()) continue;
+    const Status status = verb.action();
+    if (status.ok()) return kExitSuccess;
+    printError(status.error());
+    return status.error().code == ErrorCode::kUsage ? kExitBadUsage : kExitBadInput;
+  }
+  return kExitBadUsage;
+}
+
+}  // namespace rigforge::cli

@@ -1,0 +1,13 @@
+# Google Benchmark programs (not part of the test run): bench_<layer>_<name> from bench/<layer>/*_bench.cpp.
+find_package(benchmark REQUIRED)
+file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(stem ${source} NAME_WE)
+  get_filename_component(layer_dir ${source} DIRECTORY)
+  get_filename_component(layer ${layer_dir} NAME)
+  string(REGEX REPLACE "_bench$" "" stem ${stem})
+  set(target bench_${layer}_${stem})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE rigforge::io rigforge::kinematics benchmark::benchmark rigforge_options)
+  target_compile_definitions(${target} PRIVATE RIGFORGE_MODELS_DIR="${RIGFORGE_MODELS_DIR}")
+endforeach()

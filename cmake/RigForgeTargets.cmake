@@ -1,0 +1,24 @@
+# Helpers that give every RigForge target the same warnings, sanitizers and layout.
+
+# Warning and sanitizer flags shared by every target of the project.
+add_library(rigforge_options INTERFACE)
+target_compile_options(rigforge_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(RIGFORGE_WERROR)
+  target_compile_options(rigforge_options INTERFACE -Werror)
+endif()
+if(RIGFORGE_SANITIZE)
+  target_compile_options(rigforge_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(rigforge_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# rigforge_add_layer(NAME DEPENDS <targets...>) builds src/NAME/*.cpp into the library rigforge_NAME (alias
+# rigforge::NAME). Public headers are included as "rigforge/NAME/file.hpp" from src/.
+function(rigforge_add_layer name)
+  cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_library(rigforge_${name} STATIC ${sources})
+  add_library(rigforge::${name} ALIAS rigforge_${name})
+  target_include_directories(rigforge_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(rigforge_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE rigforge_options ${ARG_PRIVATE_DEPS})
+endfunction()

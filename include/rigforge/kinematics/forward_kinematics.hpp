@@ -1,0 +1,33 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "rigforge/core/math.hpp"
+#include "rigforge/core/result.hpp"
+#include "rigforge/core/skeleton.hpp"
+
+namespace rigforge {
+
+// Computes model-space matrices from local transforms for a skeleton in parent-before-child order: the job
+// form of forward kinematics. It owns no memory: inputs and outputs are caller-owned spans of equal length,
+// so a caller can run it every frame without allocating. Call `validate()` once when the inputs change
+// shape, then `run()` as often as needed.
+struct ForwardKinematicsJob {
+  std::span<const int> parents;      // per joint, kNoParent or a smaller index
+  std::span<const Transform> local;  // per joint, in the parent's space
+  std::span<Mat4> model;             // output per joint: joint space → model space
+  const Mat4* root = nullptr;        // optional transform placed above every root, nullptr for identity
+
+  Status validate() const;
+  // Fills `model`. Assumes `validate()` passed.
+  void run() const;
+};
+
+// Model-space matrices of every joint of `skeleton` posed by `pose` (a convenience that allocates).
+std::vector<Mat4> computeModelMatrices(const Skeleton& skeleton, const Pose& pose);
+
+// Model-space positions of every joint (the translation column of each model matrix).
+std::vector<Vec3> computeJointPositions(const Skeleton& skeleton, const Pose& pose);
+
+}  // namespace rigforge

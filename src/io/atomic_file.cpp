@@ -1,0 +1,81 @@
+#include "rigforge/io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace rigforge {
+
+namespace {
+
+Error ioError(const std::string& path, const std::string& what) {
+  return makeError(ErrorCode::kIo, what + ": " + std::strerror(errno), path);
+}
+
+std::string temporarySibling(const std::string& path) {
+  std::random_device device;
+  const std::filesystem::path target(path);
+  const std::string suffix = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(device());
+  return (target.parent_path() / ("." + target.filename().string() + suffix)).string();
+}
+
+}  // namespace
+
+Status writeFileAtomically(const std::string& path, std::string_view bytes) {
+  const std::filesystem::path target(path);
+  if (target.filename().empty()) return makeError(ErrorCode::kUsage, "expected a file name, found a folder", path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(target, ec)) {
+    return makeError(ErrorCode::kUsage, "expected a file name, found a folder", path);
+  }
+  const std::string temporary = temporarySibling(path);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return ioError(path, "cannot create a temporary file beside the output");
+  size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const Error error = ioError(path, "cannot write");
+      ::close(fd);
+      ::unlink(temporary.c_str());
+      return error;
+    }
+    written += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const Error error = ioError(path, "cannot flush");
+    ::unlink(temporary.c_str());
+    return error;
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const Error error = ioError(path, "cannot rename the temporary file over the output");
+    ::unlink(temporary.c_str());
+    return error;
+  }
+  return {};
+}
+
+Result<std::vector<std::uint8_t>> readFileBytes(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::kIo, "expected a file, found a folder", path);
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) return ioError(path, "cannot open");
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  if (stream.bad()) return ioError(path, "cannot read");
+  return bytes;
+}
+
+Result<std::string> readFileText(const std::string& path) {
+  Result<std::vector<std::uint8_t>> bytes = readFileBytes(path);
+  if (!bytes) return bytes.error();
+  return std::string(bytes->begin(), bytes->end());
+}
+
+}  // namespace rigforge

@@ -1,0 +1,51 @@
+#include "rigforge/kinematics/forward_kinematics.hpp"
+
+namespace rigforge {
+
+Status ForwardKinematicsJob::validate() const {
+  if (local.size() != parents.size() || model.size() != parents.size()) {
+    return makeError(ErrorCode::kUsage, "forward kinematics: expected " + std::to_string(parents.size()) +
+                                            " local and model transforms, found " + std::to_string(local.size()) +
+                                            " and " + std::to_string(model.size()));
+  }
+  for (size_t joint = 0; joint < parents.size(); ++joint) {
+    const int parent = parents[joint];
+    if (parent != kNoParent && (parent < 0 || static_cast<size_t>(parent) >= joint)) {
+      return makeError(ErrorCode::kUsage, "forward kinematics: joint " + std::to_string(joint) +
+                                              " expected a parent index below it, found " + std::to_string(parent));
+    }
+  }
+  return {};
+}
+
+void ForwardKinematicsJob::run() const {
+  const size_t count = parents.size();
+  for (size_t joint = 0; joint < count; ++joint) {
+    const Mat4 localMatrix = local[joint].matrix();
+    const int parent = parents[joint];
+    if (parent != kNoParent) {
+      model[joint].noalias() = model[parent] * localMatrix;
+    } else if (root != nullptr) {
+      model[joint].noalias() = *root * localMatrix;
+    } else {
+      model[joint] = localMatrix;
+    }
+  }
+}
+
+std::vector<Mat4> computeModelMatrices(const Skeleton& skeleton, const Pose& pose) {
+  std::vector<Mat4> model(static_cast<size_t>(skeleton.jointCount()), Mat4::Identity());
+  const ForwardKinematicsJob job{skeleton.parents, pose.local, model};
+  if (job.validate().ok()) job.run();
+  return model;
+}
+
+std::vector<Vec3> computeJointPositions(const Skeleton& skeleton, const Pose& pose) {
+  const std::vector<Mat4> model = computeModelMatrices(skeleton, pose);
+  std::vector<Vec3> positions;
+  positions.reserve(model.size());
+  for (const Mat4& matrix : model) positions.emplace_back(matrix.topRightCorner<3, 1>());
+  return positions;
+}
+
+}  // namespace rigforge

@@ -1,0 +1,34 @@
+# Every tests/<layer>/<name>_test.cpp becomes its own GoogleTest executable (test_<layer>_<name>), linked to
+# the layer it tests and to the shared test support (paths to real data, the glTF-Validator check).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(RIGFORGE_VALIDATOR_DIR "${PROJECT_SOURCE_DIR}/build/tools/node_modules/gltf-validator" CACHE PATH
+    "gltf-validator npm package folder")
+
+add_library(rigforge_test_support STATIC support/test_paths.cpp support/gltf_validator.cpp)
+target_include_directories(rigforge_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rigforge_test_support PUBLIC rigforge::core GTest::gtest PRIVATE rigforge_options)
+target_compile_definitions(rigforge_test_support PRIVATE
+  RIGFORGE_MODELS_DIR="${RIGFORGE_MODELS_DIR}"
+  RIGFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RIGFORGE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  RIGFORGE_VALIDATOR_DIR="${RIGFORGE_VALIDATOR_DIR}")
+
+function(rigforge_add_tests layer)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  foreach(source IN LISTS test_sources)
+    get_filename_component(stem ${source} NAME_WE)
+    string(REGEX REPLACE "_test$" "" stem ${stem})
+    set(target test_${layer}_${stem})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE ${ARGN} rigforge_test_support GTest::gtest_main GTest::gmock
+                                            rigforge_options)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+  endforeach()
+endfunction()
+
+rigforge_add_tests(core rigforge::core)
+rigforge_add_tests(kinematics rigforge::kinematics)
+rigforge_add_tests(io rigforge::io)
+rigforge_add_tests(apps rigforge::io)
