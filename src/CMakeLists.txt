@@ -1,5 +1,5 @@
 # One static library per layer; dependencies point downwards only (see docs/ARCHITECTURE.md).
 rigforge_add_layer(core PUBLIC_DEPS Eigen3::Eigen)
 rigforge_add_layer(kinematics PUBLIC_DEPS rigforge::core)
-rigforge_add_layer(io PUBLIC_DEPS rigforge::core rigforge::kinematics
-                   PRIVATE_DEPS TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp)
+rigforge_add_layer(io PUBLIC_DEPS rigforge::core rigforge::kinematics nlohmann_json::nlohmann_json
+                   PRIVATE_DEPS TinyGLTF::TinyGLTF assimp::assimp)

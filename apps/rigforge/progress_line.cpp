@@ -1,0 +1,35 @@
+#include "progress_line.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace rigforge::cli {
+
+ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), start_(std::chrono::steady_clock::now()) {
+  if (::isatty(STDERR_FILENO) == 1) thread_ = std::thread([this] { show(); });
+}
+
+ProgressLine::~ProgressLine() {
+  {
+    std::lock_guard lock(mutex_);
+    done_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  if (printed_) std::fprintf(stderr, "\r\033[K");
+}
+
+void ProgressLine::show() {
+  std::unique_lock lock(mutex_);
+  if (wake_.wait_for(lock, std::chrono::seconds(1), [this] { return done_; })) return;
+  while (!done_) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::fprintf(stderr, "\rrigforge: %s … %.1f s", label_.c_str(), seconds);
+    std::fflush(stderr);
+    printed_ = true;
+    wake_.wait_for(lock, std::chrono::milliseconds(200), [this] { return done_; });
+  }
+}
+
+}  // namespace rigforge::cli

@@ -1,0 +1,91 @@
+#include "rigforge/io/json_document.hpp"
+
+#include <algorithm>
+
+#include "rigforge/io/atomic_file.hpp"
+
+namespace rigforge {
+
+std::string JsonDocument::dump() const {
+  nlohmann::json object = body.is_object() ? body : nlohmann::json::object();
+  object["rigforge"] = kind;
+  object["version"] = version;
+  return object.dump(2) + "\n";
+}
+
+namespace {
+
+// Line number (1-based) of byte `offset` in `text`.
+size_t lineOf(const std::string& text, size_t offset) {
+  offset = std::min(offset, text.size());
+  return 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+}  // namespace
+
+Result<JsonDocument> parseJsonDocument(const std::string& text, const std::string& nameForErrors,
+                                       const std::string& expectedKind, int newestVersion) {
+  nlohmann::json object;
+  try {
+    object = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    return makeError(ErrorCode::kParse, std::string("expected valid JSON: ") + e.what(), nameForErrors,
+                     std::to_string(lineOf(text, e.byte == 0 ? 0 : e.byte - 1)));
+  }
+  if (!object.is_object()) {
+    return makeError(ErrorCode::kParse, "expected a JSON object at the top level", nameForErrors, "/");
+  }
+  if (!object.contains("rigforge") || !object["rigforge"].is_string()) {
+    return makeError(ErrorCode::kInvalidData, "expected \"rigforge\": \"" + expectedKind + "\"", nameForErrors,
+                     "/rigforge");
+  }
+  const std::string kind = object["rigforge"].get<std::string>();
+  if (kind != expectedKind) {
+    return makeError(ErrorCode::kInvalidData,
+                     "expected a RigForge " + expectedKind + " document, found a " + kind + " document",
+                     nameForErrors, "/rigforge");
+  }
+  if (!object.contains("version") || !object["version"].is_number_integer()) {
+    return makeError(ErrorCode::kInvalidData, "expected an integer schema version", nameForErrors, "/version");
+  }
+  const int version = object["version"].get<int>();
+  if (version < 1 || version > newestVersion) {
+    return makeError(ErrorCode::kUnsupported,
+                     "expected schema version 1 to " + std::to_string(newestVersion) + ", found " +
+                         std::to_string(version) + " (written by a newer RigForge?)",
+                     nameForErrors, "/version");
+  }
+  return JsonDocument{kind, version, std::move(object)};
+}
+
+Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind, int newestVersion) {
+  Result<std::string> text = readFileText(path);
+  if (!text) return text.error();
+  return parseJsonDocument(*text, path, expectedKind, newestVersion);
+}
+
+Status writeJsonDocument(const std::string& path, const JsonDocument& document) {
+  return writeFileAtomically(path, document.dump());
+}
+
+JsonFieldReader::JsonFieldReader(const nlohmann::json& object, std::string path, std::string file)
+    : object_(object), path_(std::move(path)), file_(std::move(file)) {
+  if (!object_.is_object()) status_ = makeError(ErrorCode::kInvalidData, "expected a JSON object", file_, path_);
+}
+
+std::vector<std::string> JsonFieldReader::unknownKeys() const {
+  std::vector<std::string> unknown;
+  if (!object_.is_object()) return unknown;
+  for (const auto& item : object_.items()) {
+    if (std::find(readKeys_.begin(), readKeys_.end(), item.key()) == readKeys_.end()) {
+      unknown.push_back(pathOf(item.key()));
+    }
+  }
+  return unknown;
+}
+
+void JsonFieldReader::fail(const std::string& key, const std::string& message) {
+  if (status_.ok()) status_ = makeError(ErrorCode::kInvalidData, message, file_, pathOf(key));
+}
+
+}  // namespace rigforge
