@@ -1,19 +1,30 @@
 #include "rigforge/kinematics/forward_kinematics.hpp"
 
+#include <string>
+
+#include "affine.hpp"
+
 namespace rigforge {
 
 Status ForwardKinematicsJob::validate() const {
   if (local.size() != parents.size() || model.size() != parents.size()) {
     return makeError(ErrorCode::kUsage, "forward kinematics: expected " + std::to_string(parents.size()) +
-                                            " local and model transforms, found " + std::to_string(local.size()) +
-                                            " and " + std::to_string(model.size()));
+                                            " local and model transforms, found " +
+                                            std::to_string(local.size()) + " and " +
+                                            std::to_string(model.size()));
   }
   for (size_t joint = 0; joint < parents.size(); ++joint) {
     const int parent = parents[joint];
     if (parent != kNoParent && (parent < 0 || static_cast<size_t>(parent) >= joint)) {
       return makeError(ErrorCode::kUsage, "forward kinematics: joint " + std::to_string(joint) +
-                                              " expected a parent index below it, found " + std::to_string(parent));
+                                              " expected a parent index below it, found " +
+                                              std::to_string(parent));
     }
+  }
+  if (root != nullptr && (!root->allFinite() || root->row(3) != Eigen::RowVector4f(0, 0, 0, 1))) {
+    return makeError(
+        ErrorCode::kUsage,
+        "forward kinematics: expected a finite affine root matrix (last row 0 0 0 1), found another");
   }
   return {};
 }
@@ -21,14 +32,14 @@ Status ForwardKinematicsJob::validate() const {
 void ForwardKinematicsJob::run() const {
   const size_t count = parents.size();
   for (size_t joint = 0; joint < count; ++joint) {
-    const Mat4 localMatrix = local[joint].matrix();
+    const Mat4 localAffine = detail::affineFromTransform(local[joint]);
     const int parent = parents[joint];
     if (parent != kNoParent) {
-      model[joint].noalias() = model[parent] * localMatrix;
+      detail::multiplyAffine(model[parent], localAffine, model[joint]);
     } else if (root != nullptr) {
-      model[joint].noalias() = *root * localMatrix;
+      detail::multiplyAffine(*root, localAffine, model[joint]);
     } else {
-      model[joint] = localMatrix;
+      model[joint] = localAffine;
     }
   }
 }

@@ -12,8 +12,8 @@ namespace rigforge {
 Status restPoseFromInverseBindMatrices(Character& character, int skinIndex);
 
 // Listing 3.10: makes `pose` the new rest pose of skeleton `skeletonIndex`: every mesh it skins is baked into
-// that pose (positions and normals by linear blend skinning), its inverse bind matrices become the inverses of
-// the posed model matrices, and the skeleton's rest transforms become `pose`. Clips are left as they are.
+// that pose (positions and normals by linear blend skinning), its inverse bind matrices become the inverses
+// of the posed model matrices, and the skeleton's rest transforms become `pose`. Clips are left as they are.
 Status applyPoseAsRestPose(Character& character, int skeletonIndex, const Pose& pose);
 
 }  // namespace rigforge
