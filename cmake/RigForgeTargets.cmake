@@ -22,3 +22,10 @@ function(rigforge_add_layer name)
   target_include_directories(rigforge_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(rigforge_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE rigforge_options ${ARG_PRIVATE_DEPS})
 endfunction()
+
+# Fuzz builds instrument every library for coverage and AddressSanitizer; the fuzz executables add the
+# libFuzzer driver (fuzz/CMakeLists.txt).
+if(RIGFORGE_BUILD_FUZZ)
+  target_compile_options(rigforge_options INTERFACE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  target_link_options(rigforge_options INTERFACE -fsanitize=address)
+endif()

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Quick start (1): installs what is needed, builds RigForge and runs its demo on built-in defaults: CMU's
+# 01_01.bvh becomes a skinned, animated stick figure in build/demo/01_01.glb.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bash "$root/scripts/setup.sh"
+bash "$root/scripts/build.sh" build/release -DRIGFORGE_BUILD_BENCH=OFF
+"$root/build/release/apps/rigforge/rigforge" demo -o "$root/build/demo"
