@@ -20,11 +20,11 @@ struct SkinningJob {
   std::span<const float> weights;         // #V × influencesPerVertex weights summing to one per vertex
   std::span<const Mat4> skinMatrices;     // per skin joint: bind space → model space
   std::span<const Vec3> inPositions;      // #V bind-space positions, metres
-  std::span<const Vec3> inNormals;        // #V bind-space unit normals, or empty
+  std::span<const Vec3> inNormals = {};   // #V bind-space unit normals, or empty
   std::span<Vec3> outPositions;           // #V model-space positions
-  std::span<Vec3> outNormals;             // #V model-space unit normals (empty when inNormals is empty)
-  std::span<const Vec4> inTangents;  // #V bind-space unit tangents (xyz) with bitangent sign (w), or empty
-  std::span<Vec4> outTangents;       // #V model-space tangents (empty when inTangents is empty)
+  std::span<Vec3> outNormals = {};        // #V model-space unit normals (empty when inNormals is empty)
+  std::span<const Vec4> inTangents = {};  // #V bind-space unit tangents (xyz), bitangent sign (w), or empty
+  std::span<Vec4> outTangents = {};       // #V model-space tangents (empty when inTangents is empty)
 
   Status validate() const;
   // Skins vertices [begin, end) (so callers can split a large mesh over threads). Assumes validate() passed.
