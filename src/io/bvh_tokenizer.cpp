@@ -1,0 +1,132 @@
+#include "bvh_tokenizer.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace rigforge::bvh {
+
+bool Tokenizer::atComment() const {
+  const char c = text_[position_];
+  return c == '#' || (c == '/' && position_ + 1 < text_.size() && text_[position_ + 1] == '/');
+}
+
+void Tokenizer::skipBlanks() {
+  while (position_ < text_.size() && isBlank(text_[position_])) ++position_;
+}
+
+void Tokenizer::skipLine() {
+  while (position_ < text_.size() && text_[position_] != '\n') ++position_;
+  if (position_ < text_.size()) {
+    ++position_;
+    ++line_;
+  }
+}
+
+bool Tokenizer::lineIsEmpty() const {
+  std::size_t p = position_;
+  while (p < text_.size() && isBlank(text_[p])) ++p;
+  if (p >= text_.size() || text_[p] == '\n') return true;
+  return text_[p] == '#' || (text_[p] == '/' && p + 1 < text_.size() && text_[p + 1] == '/');
+}
+
+Token Tokenizer::next() {
+  for (;;) {
+    skipBlanks();
+    if (position_ >= text_.size()) return Token{{}, line_};
+    if (text_[position_] == '\n') {
+      ++position_;
+      ++line_;
+      continue;
+    }
+    if (atComment()) {
+      skipLine();
+      continue;
+    }
+    break;
+  }
+  const std::size_t start = position_;
+  const char first = text_[position_];
+  if (first == '{' || first == '}') {
+    ++position_;
+    return Token{text_.substr(start, 1), line_};
+  }
+  while (position_ < text_.size()) {
+    const char c = text_[position_];
+    if (isBlank(c) || c == '\n' || c == '{' || c == '}' || atComment()) break;
+    ++position_;
+  }
+  return Token{text_.substr(start, position_ - start), line_};
+}
+
+Token Tokenizer::restOfLine() {
+  skipBlanks();
+  const std::size_t start = position_;
+  while (position_ < text_.size() && text_[position_] != '\n' && text_[position_] != '{' && !atComment()) {
+    ++position_;
+  }
+  std::size_t end = position_;
+  while (end > start && isBlank(text_[end - 1])) --end;
+  return Token{text_.substr(start, end - start), line_};
+}
+
+bool parseFloat(std::string_view word, float* value, const char** problem) {
+  *problem = "a number";
+  const char* begin = word.data();
+  const char* end = begin + word.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin == end) return false;
+  double parsed = 0.0;
+  const auto [stop, error] = std::from_chars(begin, end, parsed);
+  if (stop != end) return false;
+  if (error == std::errc::result_out_of_range) {
+    // Overflow is an error; underflow (1e-400) is a tiny number, which strtod rounds as it should.
+    parsed = std::strtod(std::string(begin, end).c_str(), nullptr);
+  } else if (error != std::errc()) {
+    return false;
+  }
+  if (!std::isfinite(parsed) || std::abs(parsed) > std::numeric_limits<float>::max()) {
+    *problem = "a finite number";
+    return false;
+  }
+  *value = static_cast<float>(parsed);
+  return true;
+}
+
+bool parseCount(std::string_view word, long long limit, long long* value) {
+  const char* begin = word.data();
+  const char* end = begin + word.size();
+  if (begin != end && *begin == '+') ++begin;
+  if (begin == end) return false;
+  long long parsed = 0;
+  const auto [stop, error] = std::from_chars(begin, end, parsed);
+  if (error != std::errc() || stop != end || parsed < 0 || parsed > limit) return false;
+  *value = parsed;
+  return true;
+}
+
+std::string describe(std::string_view word) {
+  if (word.empty()) return "end of file";
+  std::string out = "'";
+  std::size_t shown = 0;
+  for (const char c : word) {
+    if (shown == 24) {
+      out += "...";
+      break;
+    }
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", byte);
+      out += hex;
+    }
+    ++shown;
+  }
+  return out + "'";
+}
+
+}  // namespace rigforge::bvh
