@@ -178,9 +178,12 @@ class Parser {
     if (joint.channelCount > 0) return error(line, "expected one CHANNELS line per joint, found a second");
     const Token countToken = tokens_.next();
     long long count = 0;
-    if (countToken.line != line || !bvh::parseCount(countToken.text, kMaxChannelsPerJoint, &count)) {
-      return error(countToken.line, "expected a channel count from 0 to 6 after CHANNELS, found " +
-                                        bvh::describe(countToken.line == line ? countToken.text : ""));
+    if (countToken.line != line) {
+      return error(line, "expected a channel count from 0 to 6 after CHANNELS, found the end of the line");
+    }
+    if (!bvh::parseCount(countToken.text, kMaxChannelsPerJoint, &count)) {
+      return error(line, "expected a channel count from 0 to 6 after CHANNELS, found " +
+                             bvh::describe(countToken.text));
     }
     int found = 0;
     std::string_view rest = tokens_.restOfLine().text;
