@@ -70,11 +70,26 @@ std::vector<JointLayout> layoutJoints(const Skeleton& skeleton, const AnimationC
   return layout;
 }
 
+// Mean key spacing of the clip's densest track, in seconds (0 without two keys). For the uniformly keyed
+// clips of mocap files this is exactly the frame time, where a median of float differences is not.
+double keySpacing(const AnimationClip* clip) {
+  if (clip == nullptr) return 0.0;
+  const std::vector<float>* densest = nullptr;
+  for (const JointTracks& tracks : clip->tracks) {
+    for (const std::vector<float>* times :
+         {&tracks.translation.times, &tracks.rotation.times, &tracks.scale.times}) {
+      if (densest == nullptr || times->size() > densest->size()) densest = times;
+    }
+  }
+  if (densest == nullptr || densest->size() < 2) return 0.0;
+  return (static_cast<double>(densest->back()) - densest->front()) / static_cast<double>(densest->size() - 1);
+}
+
 Result<SampledMotion> sampleMotion(const Skeleton& skeleton, const AnimationClip* clip,
                                    const BvhWriteOptions& options) {
   SampledMotion motion;
   const int joints = skeleton.jointCount();
-  double fps = options.fps > 0.0f ? options.fps : (clip != nullptr ? clip->estimatedFps() : 0.0f);
+  double fps = options.fps > 0.0f ? options.fps : 1.0 / keySpacing(clip);
   if (!(fps > 0.0) || !std::isfinite(fps)) fps = 30.0;
   motion.frameTime = 1.0 / fps;
   const double start = clip != nullptr ? clip->startTime() : 0.0;
