@@ -14,7 +14,8 @@ namespace rigforge {
 // renormalized weights) are listed in source.warnings.
 Result<Character> readGltf(const std::string& path, const ImportOptions& options = {});
 
-// Parses glTF or GLB bytes already in memory; `baseDir` resolves external URIs ("" allows only embedded data).
+// Parses glTF or GLB bytes already in memory; `baseDir` resolves external URIs ("" allows only embedded
+// data).
 Result<Character> readGltfFromMemory(const std::string& bytes, const std::string& nameForErrors,
                                      const std::string& baseDir, const ImportOptions& options = {});
 
@@ -25,5 +26,9 @@ struct GltfWriteOptions {
 // Writes a Character as glTF 2.0, atomically. Every exported file passes the Khronos glTF-Validator with no
 // errors. The format follows `options.binary`; writeCharacter picks it from the extension.
 Status writeGltf(const Character& character, const std::string& path, const GltfWriteOptions& options = {});
+
+// The bytes writeGltf would write (GLB or .gltf JSON with everything embedded), for callers that keep files
+// in memory (tests, fuzzing, network services).
+Result<std::string> writeGltfToMemory(const Character& character, const GltfWriteOptions& options = {});
 
 }  // namespace rigforge
