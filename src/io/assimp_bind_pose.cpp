@@ -59,56 +59,49 @@ int pinUnanimatedComponents(Character& character, int joint, const Transform& ol
   return added;
 }
 
-}  // namespace
+// True when the rest-pose skin matrices model(joint)·IBM of `skin` all agree; `common` receives the first.
+bool uniformSkin(const Skin& skin, const std::vector<Mat4>& model, Mat4& common) {
+  common = model[skin.joints[0]] * skin.inverseBindMatrices[0];
+  for (size_t i = 1; i < skin.joints.size(); ++i) {
+    if (!same(model[skin.joints[i]] * skin.inverseBindMatrices[i], common)) return false;
+  }
+  return true;
+}
 
-void alignRestPoseWithBindPose(ImportContext& context) {
+// Sets the rest transforms of the joints of non-uniform skins to their bind pose node·IBM⁻¹ (Assimp's offset
+// convention: mesh-node space to bone space) and pins what the clips do not animate. Returns the joints
+// moved.
+int restPoseFromBindPose(ImportContext& context, const std::vector<Mat4>& model) {
   Character& character = context.character;
-  if (character.skins.empty()) return;
   Skeleton& skeleton = character.skeletons[0];
-  const std::vector<Mat4> model = computeModelMatrices(skeleton, Pose::rest(skeleton));
-
-  int reexpressed = 0;
   std::map<int, Mat4> bindTargets;  // joint → model matrix it must have at rest
   int conflicts = 0;
   int singular = 0;
   for (const MeshInstance& instance : character.instances) {
     if (instance.skin < 0 || instance.node < 0) continue;
-    Skin& skin = character.skins[instance.skin];
-    if (skin.joints.empty()) continue;
-    const Mat4& node = model[instance.node];
-    const Mat4 first = model[skin.joints[0]] * skin.inverseBindMatrices[0];
-    bool uniform = true;
-    for (size_t i = 1; i < skin.joints.size() && uniform; ++i) {
-      uniform = same(model[skin.joints[i]] * skin.inverseBindMatrices[i], first);
-    }
-    if (uniform) {
-      if (same(first, node) || !invertible(node) || !invertible(first)) continue;
-      const Mat4 change = node.inverse() * first;
-      const Mat4 undo = change.inverse();
-      for (Primitive& primitive : character.meshes[instance.mesh].primitives)
-        transformPrimitive(primitive, change);
-      for (Mat4& inverseBind : skin.inverseBindMatrices) inverseBind = inverseBind * undo;
-      ++reexpressed;
-      continue;
-    }
-    bindTargets.emplace(instance.node, node);  // the skinned node itself stays put
+    const Skin& skin = character.skins[instance.skin];
+    Mat4 common;
+    if (skin.joints.empty() || uniformSkin(skin, model, common)) continue;
     for (size_t i = 0; i < skin.joints.size(); ++i) {
       if (!invertible(skin.inverseBindMatrices[i])) {
         ++singular;
         continue;
       }
-      const Mat4 target = node * skin.inverseBindMatrices[i].inverse();
+      const Mat4 target = model[instance.node] * skin.inverseBindMatrices[i].inverse();
       const auto [entry, inserted] = bindTargets.emplace(skin.joints[i], target);
       if (!inserted && !same(entry->second, target)) ++conflicts;
     }
   }
-  if (reexpressed > 0) {
-    character.source.conversions.push_back(
-        "Re-expressed the vertices of " + std::to_string(reexpressed) +
-        " skinned meshes in their node's space (the file's bone offsets left the node transform out), so "
-        "skinning the rest pose reproduces the mesh as placed.");
+  if (conflicts > 0) {
+    context.warn(
+        std::to_string(conflicts) +
+        " joints have different bind poses in different skins; the rest pose follows the first skin");
   }
-  if (bindTargets.empty()) return;
+  if (singular > 0) {
+    context.warn(std::to_string(singular) +
+                 " inverse bind matrices are singular; those joints keep their rest pose");
+  }
+  if (bindTargets.empty()) return 0;
 
   std::vector<Mat4> rebuilt(skeleton.jointCount());
   int moved = 0;
@@ -135,14 +128,47 @@ void alignRestPoseWithBindPose(ImportContext& context) {
         " joints to the skins' bind pose (from the inverse bind matrices); " + std::to_string(pinned) +
         " constant tracks keep the file's motion where clips left a component unanimated.");
   }
-  if (conflicts > 0) {
-    context.warn(
-        std::to_string(conflicts) +
-        " joints have different bind poses in different skins; the rest pose follows the first skin");
+  return moved;
+}
+
+}  // namespace
+
+void alignRestPoseWithBindPose(ImportContext& context) {
+  Character& character = context.character;
+  if (character.skins.empty()) return;
+  Skeleton& skeleton = character.skeletons[0];
+  const std::vector<Mat4> fileModel = computeModelMatrices(skeleton, Pose::rest(skeleton));
+  const std::vector<Mat4> model = restPoseFromBindPose(context, fileModel) > 0
+                                      ? computeModelMatrices(skeleton, Pose::rest(skeleton))
+                                      : fileModel;
+  int reexpressed = 0;
+  int inconsistent = 0;
+  for (const MeshInstance& instance : character.instances) {
+    if (instance.skin < 0) continue;
+    Skin& skin = character.skins[instance.skin];
+    Mat4 common;
+    if (skin.joints.empty()) continue;
+    if (!uniformSkin(skin, model, common)) {
+      ++inconsistent;
+      continue;
+    }
+    if (same(common, Mat4::Identity()) || !invertible(common)) continue;
+    const Mat4 undo = common.inverse();
+    for (Primitive& primitive : character.meshes[instance.mesh].primitives)
+      transformPrimitive(primitive, common);
+    for (Mat4& inverseBind : skin.inverseBindMatrices) inverseBind = inverseBind * undo;
+    ++reexpressed;
   }
-  if (singular > 0) {
-    context.warn(std::to_string(singular) +
-                 " inverse bind matrices are singular; those joints keep their rest pose");
+  if (reexpressed > 0) {
+    character.source.conversions.push_back(
+        "Moved the vertices of " + std::to_string(reexpressed) +
+        " skinned meshes into model space at the bind pose (the file's bone offsets start from the mesh "
+        "node's space), so the rest-pose skin matrices are identities.");
+  }
+  if (inconsistent > 0) {
+    context.warn(
+        std::to_string(inconsistent) +
+        " skins keep a rest pose that differs from their bind pose (joints shared by skins that disagree)");
   }
 }
 

@@ -84,9 +84,8 @@ FileStatement readFileStatement(ImportContext& context) {
   return statement;
 }
 
-// Model-space rest positions to measure: skinned joints (when they span some distance), else mesh vertices as
-// placed by their nodes (skinned ones too: their rest pose reproduces that, see assimp_bind_pose.hpp), else
-// all joints. Sets `joints`.
+// Model-space rest positions to measure: skinned joints (when they span some distance), else mesh vertices
+// (rigid ones placed by their nodes), else all joints. Sets `joints`.
 std::vector<Vec3> measurementPoints(const Character& character, bool& joints) {
   const Skeleton& skeleton = character.skeletons[0];
   const std::vector<Mat4> model = computeModelMatrices(skeleton, Pose::rest(skeleton));
@@ -106,7 +105,9 @@ std::vector<Vec3> measurementPoints(const Character& character, bool& joints) {
   points.clear();
   joints = false;
   for (const MeshInstance& instance : character.instances) {
-    const Mat4 placement = instance.node >= 0 ? model[instance.node] : Mat4::Identity();
+    // Skinned vertices are already in model space at the rest pose (see assimp_bind_pose.hpp).
+    const Mat4 placement =
+        instance.skin < 0 && instance.node >= 0 ? model[instance.node] : Mat4(Mat4::Identity());
     for (const Primitive& primitive : character.meshes[instance.mesh].primitives) {
       for (const Vec3& p : primitive.positions) points.push_back((placement * p.homogeneous()).head<3>());
     }
