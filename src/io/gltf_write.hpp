@@ -19,6 +19,9 @@ struct WriteContext {
   std::set<std::string> extensionsUsed;  // every extension name found in kept extension objects
 };
 
+// Standard base64 (RFC 4648, with padding) for data URIs.
+std::string base64(const std::vector<std::uint8_t>& bytes);
+
 // Materials, textures, samplers and images (written back byte for byte).
 Status writeMaterials(WriteContext& context);
 

@@ -7,23 +7,6 @@ namespace rigforge::gltf {
 
 namespace {
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string text;
-  text.reserve((bytes.size() + 2) / 3 * 4);
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t a = bytes[i];
-    const std::uint32_t b = i + 1 < bytes.size() ? bytes[i + 1] : 0;
-    const std::uint32_t c = i + 2 < bytes.size() ? bytes[i + 2] : 0;
-    const std::uint32_t triple = (a << 16) | (b << 8) | c;
-    text += alphabet[(triple >> 18) & 63];
-    text += alphabet[(triple >> 12) & 63];
-    text += i + 1 < bytes.size() ? alphabet[(triple >> 6) & 63] : '=';
-    text += i + 2 < bytes.size() ? alphabet[triple & 63] : '=';
-  }
-  return text;
-}
-
 Status extensionsFrom(WriteContext& context, const std::string& json, const std::string& where,
                       tinygltf::ExtensionMap& extensions) {
   if (!jsonTextToExtensions(json, extensions)) {
@@ -79,6 +62,23 @@ bool dataUriReadable(const std::string& mimeType) {
 }
 
 }  // namespace
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string text;
+  text.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t a = bytes[i];
+    const std::uint32_t b = i + 1 < bytes.size() ? bytes[i + 1] : 0;
+    const std::uint32_t c = i + 2 < bytes.size() ? bytes[i + 2] : 0;
+    const std::uint32_t triple = (a << 16) | (b << 8) | c;
+    text += alphabet[(triple >> 18) & 63];
+    text += alphabet[(triple >> 12) & 63];
+    text += i + 1 < bytes.size() ? alphabet[(triple >> 6) & 63] : '=';
+    text += i + 2 < bytes.size() ? alphabet[triple & 63] : '=';
+  }
+  return text;
+}
 
 Status writeMaterials(WriteContext& context) {
   const Character& character = context.character;

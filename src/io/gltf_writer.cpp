@@ -1,6 +1,7 @@
 // writeGltf / writeGltfToMemory: build a tinygltf model (nodes from skeletons, meshes, skins, animations,
 // materials), serialize it to memory with tinygltf, then write the bytes atomically.
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "gltf_write.hpp"
@@ -223,6 +224,32 @@ void writeAnimations(WriteContext& context, const std::vector<int>& offsets) {
   }
 }
 
+void appendU32(std::string& out, std::uint32_t value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof(value));
+}
+
+// GLB 2.0 container: 12-byte header, JSON chunk padded with spaces, BIN chunk padded with zeros.
+std::string assembleGlb(std::string json, const std::vector<unsigned char>& binary) {
+  json.resize((json.size() + 3) & ~size_t{3}, ' ');
+  const size_t binaryLength = (binary.size() + 3) & ~size_t{3};
+  const size_t total = 12 + 8 + json.size() + (binary.empty() ? 0 : 8 + binaryLength);
+  std::string out;
+  out.reserve(total);
+  out += "glTF";
+  appendU32(out, 2);
+  appendU32(out, static_cast<std::uint32_t>(total));
+  appendU32(out, static_cast<std::uint32_t>(json.size()));
+  out += "JSON";
+  out += json;
+  if (!binary.empty()) {
+    appendU32(out, static_cast<std::uint32_t>(binaryLength));
+    out.append("BIN\0", 4);
+    out.append(reinterpret_cast<const char*>(binary.data()), binary.size());
+    out.append(binaryLength - binary.size(), '\0');
+  }
+  return out;
+}
+
 bool keepImageUri(const std::string*, const std::string*, const tinygltf::Image* image, bool,
                   std::string* outUri, void*) {
   *outUri = image->uri;
@@ -255,13 +282,28 @@ Result<std::string> writeGltfToMemory(const Character& character, const GltfWrit
     }
     model.extensionsUsed.assign(context.extensionsUsed.begin(), context.extensionsUsed.end());
 
+    // tinygltf serializes the JSON; the buffer and what tinygltf 2.7 leaves out (sampler names) are added
+    // here, and the GLB container is assembled from the result.
+    std::vector<unsigned char> binary;
+    if (!model.buffers.empty()) binary = std::move(model.buffers.front().data);
+    model.buffers.clear();
     tinygltf::TinyGLTF writer;
     writer.SetImageWriter(keepImageUri, nullptr);
     std::ostringstream stream;
-    if (!writer.WriteGltfSceneToStream(&model, stream, !options.binary, options.binary)) {
+    if (!writer.WriteGltfSceneToStream(&model, stream, false, false)) {
       return makeError(ErrorCode::kIo, "expected tinygltf to serialize the model, found a failure");
     }
-    return stream.str();
+    nlohmann::json document = nlohmann::json::parse(stream.str());
+    for (size_t s = 0; s < character.samplers.size(); ++s) {
+      if (!character.samplers[s].name.empty()) document["samplers"][s]["name"] = character.samplers[s].name;
+    }
+    if (!binary.empty()) {
+      nlohmann::json buffer = {{"byteLength", binary.size()}};
+      if (!options.binary) buffer["uri"] = "data:application/octet-stream;base64," + gltf::base64(binary);
+      document["buffers"] = nlohmann::json::array({buffer});
+    }
+    if (!options.binary) return document.dump(2);
+    return assembleGlb(document.dump(), binary);
   } catch (const std::exception& exception) {
     return makeError(ErrorCode::kIo,
                      std::string("expected tinygltf to serialize the model, found: ") + exception.what());
