@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -72,12 +73,55 @@ Token Tokenizer::restOfLine() {
   return Token{text_.substr(start, end - start), line_};
 }
 
+namespace {
+
+// The plain decimals that fill mocap files ("-12.345678", ".0083333", "42"), with at most 15 significant
+// digits: mantissa and power of ten are exact doubles, so one correctly rounded division gives the same
+// double as std::from_chars, several times faster. Returns false for anything else (exponents, nan, long
+// digit strings), which then takes the general path.
+bool parsePlainDecimal(const char* begin, const char* end, double* value) {
+  const char* p = begin;
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction = 0;
+  bool dot = false;
+  for (; p != end; ++p) {
+    const char c = *p;
+    if (c >= '0' && c <= '9') {
+      if (digits == 15) return false;
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+      if (mantissa != 0) ++digits;
+      if (dot) ++fraction;
+    } else if (c == '.' && !dot) {
+      dot = true;
+    } else {
+      return false;
+    }
+  }
+  const std::ptrdiff_t length = end - begin - (negative ? 1 : 0) - (dot ? 1 : 0);
+  if (length <= 0 || fraction > 22) return false;
+  static constexpr double kPowers[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                         1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const double magnitude = static_cast<double>(mantissa) / kPowers[fraction];
+  *value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+}  // namespace
+
 bool parseFloat(std::string_view word, float* value, const char** problem) {
   *problem = "a number";
   const char* begin = word.data();
   const char* end = begin + word.size();
   if (begin != end && *begin == '+') ++begin;
   if (begin == end) return false;
+  double plain = 0.0;
+  if (parsePlainDecimal(begin, end, &plain)) {
+    *value = static_cast<float>(plain);
+    return true;
+  }
   double parsed = 0.0;
   const auto [stop, error] = std::from_chars(begin, end, parsed);
   if (stop != end) return false;

@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "../../src/io/bvh_tokenizer.hpp"
 #include "bvh_test_util.hpp"
 #include "rigforge/io/bvh.hpp"
 #include "support/test_paths.hpp"
@@ -207,6 +210,29 @@ TEST(BvhReader, AcceptsCrlfTabsCommentsAndSeveralRoots) {
   EXPECT_NEAR(std::abs(last.dot(expected)), 1.0f, 1e-6f);
 }
 
+TEST(BvhReader, DetectsAndConvertsZUpCentimetres) {
+  const std::string text =
+      "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation "
+      "Xrotation\n"
+      "JOINT LeftUpLeg\n{\nOFFSET 10 0 -5\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "JOINT LeftLeg\n{\nOFFSET 0 0 -45\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "End Site\n{\nOFFSET 0 0 -45\n}\n}\n}\n"
+      "JOINT Spine\n{\nOFFSET 0 0 20\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "JOINT Head\n{\nOFFSET 0 0 45\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "End Site\n{\nOFFSET 0 0 15\n}\n}\n}\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.04\n0 0 95 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n";
+  const Result<Character> loaded = readBvhFromText(text, "zup.bvh");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
+  EXPECT_EQ(loaded->source.detectedUp, "+Z");
+  EXPECT_EQ(loaded->source.detectedUnit, "cm");
+  const Skeleton& skeleton = loaded->skeletons[0];
+  const std::vector<Vec3> p = computeJointPositions(skeleton, samplePose(skeleton, loaded->clips[0], 0.0f));
+  EXPECT_NEAR(p[skeleton.findJoint("Hips")].y(), 0.95f, 1e-4f);
+  EXPECT_NEAR(p[skeleton.findJoint("Head_End")].y(), 1.75f, 1e-4f);
+  EXPECT_NEAR(p[skeleton.findJoint("LeftLeg_End")].y(), 0.0f, 1e-4f);
+  EXPECT_NEAR(p[skeleton.findJoint("LeftLeg_End")].x(), 0.1f, 1e-4f);
+}
+
 TEST(BvhReader, EndSiteNamesAreMadeUnique) {
   const std::string text =
       "HIERARCHY\nROOT Head\n{\nOFFSET 0 0 0\nCHANNELS 0\nJOINT Head_End\n{\nOFFSET 0 1 0\n}\n"
@@ -325,6 +351,39 @@ TEST(BvhReader, SyntheticFilesMatchAReferenceEvaluation) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace rigforge
+
+namespace rigforge {
+namespace {
+
+TEST(BvhTokenizer, NumbersParseExactlyLikeFromChars) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const char* formats[] = {"%.6f", "%.3f", "%.17g", "%.9e", "%.0f", "%.12f"};
+  for (int i = 0; i < 20000; ++i) {
+    char text[64];
+    const double v = unit(rng) * std::pow(10.0, static_cast<int>(rng() % 12) - 4);
+    std::snprintf(text, sizeof text, formats[i % 6], v);
+    float parsed = 0.0f;
+    const char* problem = nullptr;
+    ASSERT_TRUE(bvh::parseFloat(text, &parsed, &problem)) << text;
+    double reference = 0.0;
+    std::from_chars(text, text + std::strlen(text), reference);
+    ASSERT_EQ(parsed, static_cast<float>(reference)) << text;
+  }
+  float value = 0.0f;
+  const char* problem = nullptr;
+  for (const char* bad : {"", "-", ".", "-.", "1..2", "1-", "0x10", "1e", "--1", "1,5"}) {
+    EXPECT_FALSE(bvh::parseFloat(bad, &value, &problem)) << bad;
+  }
+  EXPECT_TRUE(bvh::parseFloat("+.5", &value, &problem));
+  EXPECT_EQ(value, 0.5f);
+  EXPECT_TRUE(bvh::parseFloat("-0.0000000000000000000000001", &value, &problem));
+  EXPECT_TRUE(bvh::parseFloat("1234567890123456789", &value, &problem));
+  EXPECT_EQ(value, 1234567890123456789.0f);
 }
 
 }  // namespace

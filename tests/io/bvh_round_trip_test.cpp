@@ -1,5 +1,7 @@
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -252,6 +254,22 @@ TEST(BvhWriter, WritesAtomicallyAndLeavesTheOldFileOnFailure) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) files += entry.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 1);  // no temporary left behind
+}
+
+TEST(BvhWriter, AssimpReadsTheWrittenFile) {
+  const Result<Character> original = readBvh(testing::modelPath("BVH/01_01.bvh"));
+  ASSERT_TRUE(original.ok());
+  const std::string path = testing::outputDir("bvh_writer_assimp") + "/01_01.bvh";
+  BvhWriteOptions options;
+  options.unitsPerMetre = 100.0f;
+  ASSERT_TRUE(writeBvh(*original, path, options).ok());
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  ASSERT_EQ(scene->mNumAnimations, 1u);
+  EXPECT_EQ(scene->mAnimations[0]->mNumChannels, 31u);  // one per ROOT/JOINT, as for the original file
+  EXPECT_EQ(scene->mAnimations[0]->mChannels[0]->mNumRotationKeys, 2752u);
+  EXPECT_NE(scene->mRootNode->FindNode("LeftToeBase"), nullptr);
 }
 
 }  // namespace
