@@ -25,11 +25,11 @@ Result<Character> readBvhFromText(std::string_view text, const std::string& name
                                   const ImportOptions& options = {});
 
 struct BvhWriteOptions {
-  int skeleton = 0;                  // which skeleton of the character
-  int clip = 0;                      // which clip (-1 writes the rest pose as one frame)
-  std::string rotationOrder = "ZXY"; // Euler channel order written for every joint
-  float fps = 0.0f;                  // frame rate; 0 uses the clip's own key rate (30 without keys)
-  float unitsPerMetre = 1.0f;        // 100 writes centimetres
+  int skeleton = 0;                   // which skeleton of the character
+  int clip = 0;                       // which clip (-1 writes the rest pose as one frame)
+  std::string rotationOrder = "ZXY";  // Euler channel order written for every joint
+  float fps = 0.0f;                   // frame rate; 0 uses the clip's own key rate (30 without keys)
+  float unitsPerMetre = 1.0f;         // 100 writes centimetres
 };
 
 // Writes one skeleton and one clip as BVH, atomically. The root gets 6 channels; other joints 3 rotation
