@@ -30,8 +30,22 @@ struct JointLayout {
 struct SampledMotion {
   int frameCount = 1;
   double frameTime = 1.0 / 30.0;  // seconds
-  std::vector<Transform> local;   // frameCount × jointCount
+  std::vector<Transform> local;   // frameCount × jointCount, translations with ancestor scale baked in
+  std::vector<Vec3> restOffsets;  // per joint: rest translation with ancestor scale baked in, metres
 };
+
+// BVH has no scale: bakes each joint's ancestors' scale into its translation (exact for uniform scale, the
+// mean factor for non-uniform scale), so joint positions survive. `local` is one pose in skeleton order.
+void bakeAncestorScale(const Skeleton& skeleton, Transform* local) {
+  const int joints = skeleton.jointCount();
+  std::vector<float> factor(static_cast<std::size_t>(joints), 1.0f);
+  for (int j = 0; j < joints; ++j) {
+    const int parent = skeleton.parents[j];
+    if (parent == kNoParent) continue;
+    factor[j] = factor[parent] * local[parent].scale.mean();
+    local[j].translation *= factor[j];
+  }
+}
 
 bool hasKeys(const AnimationClip* clip, int joint) {
   if (clip == nullptr) return false;
@@ -103,15 +117,18 @@ Result<SampledMotion> sampleMotion(const Skeleton& skeleton, const AnimationClip
   motion.frameCount = static_cast<int>(frames);
   motion.local.resize(static_cast<std::size_t>(motion.frameCount) * static_cast<std::size_t>(joints));
   Pose pose = Pose::rest(skeleton);
+  bakeAncestorScale(skeleton, pose.local.data());
+  for (const Transform& rest : pose.local) motion.restOffsets.push_back(rest.translation);
   if (clip == nullptr) {
     std::copy(pose.local.begin(), pose.local.end(), motion.local.begin());
     return motion;
   }
   ClipSampler sampler(skeleton, *clip);
   for (int f = 0; f < motion.frameCount; ++f) {
+    Transform* frame = motion.local.data() + static_cast<std::ptrdiff_t>(f) * joints;
     sampler.sample(static_cast<float>(start + f * motion.frameTime), pose);
-    std::copy(pose.local.begin(), pose.local.end(),
-              motion.local.begin() + static_cast<std::ptrdiff_t>(f) * joints);
+    std::copy(pose.local.begin(), pose.local.end(), frame);
+    bakeAncestorScale(skeleton, frame);
   }
   return motion;
 }
@@ -120,16 +137,16 @@ void markTranslatedJoints(const Skeleton& skeleton, const SampledMotion& motion,
                           std::vector<JointLayout>& layout) {
   const int joints = skeleton.jointCount();
   for (int j = 0; j < joints; ++j) {
-    if (layout[j].endSite) continue;
     if (skeleton.parents[j] == kNoParent) {
       layout[j].positions = true;
       continue;
     }
     for (int f = 0; f < motion.frameCount && !layout[j].positions; ++f) {
       const Vec3& t = motion.local[static_cast<std::size_t>(f) * joints + j].translation;
-      layout[j].positions =
-          (t - skeleton.restPose[j].translation).cwiseAbs().maxCoeff() > kAnimatedTranslation;
+      layout[j].positions = (t - motion.restOffsets[j]).cwiseAbs().maxCoeff() > kAnimatedTranslation;
     }
+    // An End Site has a fixed OFFSET: one that moves (under an ancestor's animated scale) stays a joint.
+    if (layout[j].positions) layout[j].endSite = false;
   }
 }
 
@@ -151,8 +168,8 @@ void appendVector(std::string& out, const Vec3& v, float scale) {
 
 // Writes the hierarchy depth first; `order` receives the joints that have channels, in file order.
 void writeHierarchy(const Skeleton& skeleton, const std::vector<JointLayout>& layout,
-                    const bvh::AxisOrder& axes, float unitsPerMetre, std::string& out,
-                    std::vector<int>& order) {
+                    const std::vector<Vec3>& restOffsets, const bvh::AxisOrder& axes, float unitsPerMetre,
+                    std::string& out, std::vector<int>& order) {
   static constexpr const char* kAxis[3] = {"X", "Y", "Z"};
   std::string rotationChannels;
   for (const int axis : axes) rotationChannels += std::string(" ") + kAxis[axis] + "rotation";
@@ -185,7 +202,7 @@ void writeHierarchy(const Skeleton& skeleton, const std::vector<JointLayout>& la
     ++depth;
     out.append(depth, '\t');
     out += "OFFSET";
-    appendVector(out, skeleton.restPose[joint].translation, unitsPerMetre);
+    appendVector(out, restOffsets[joint], unitsPerMetre);
     out += '\n';
     if (!entry.endSite) {
       out.append(depth, '\t');
@@ -285,7 +302,7 @@ std::string writeBvhToText(const Character& character, const BvhWriteOptions& op
   std::string out;
   out.reserve(4096 + static_cast<std::size_t>(motion->frameCount) * skeleton.jointCount() * 40);
   std::vector<int> order;
-  writeHierarchy(skeleton, layout, axes, options.unitsPerMetre, out, order);
+  writeHierarchy(skeleton, layout, motion->restOffsets, axes, options.unitsPerMetre, out, order);
   writeMotion(skeleton, layout, order, axes, *motion, options.unitsPerMetre, out);
   return out;
 }

@@ -187,6 +187,32 @@ TEST(BvhRoundTrip, RandomSkeletonsWithRestRotationsKeepJointPositions) {
   }
 }
 
+TEST(BvhRoundTrip, UniformScaleIsBakedIntoTranslations) {
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 6; ++trial) {
+    Character character = randomCharacter(rng, 5);
+    Skeleton& skeleton = character.skeletons[0];
+    skeleton.restPose[0].scale = Vec3::Constant(0.01f);  // an armature in centimetres, as FBX files have
+    for (int j = 1; j < skeleton.jointCount(); ++j) skeleton.restPose[j].translation *= 100.0f;
+    for (JointTracks& tracks : character.clips[0].tracks) {
+      if (tracks.joint != 0) {
+        for (Vec3& t : tracks.translation.values) t *= 100.0f;
+      }
+    }
+    skeleton.restPose[1].scale = Vec3::Constant(2.0f);
+    JointTracks& scaled = character.clips[0].tracksFor(2);
+    scaled.scale.times = {0.0f, 0.25f};
+    scaled.scale.values = {Vec3::Constant(1.0f), Vec3::Constant(1.5f)};
+    ASSERT_TRUE(character.validate().ok());
+    Status status;
+    const std::string text = writeBvhToText(character, {}, &status);
+    ASSERT_TRUE(status.ok()) << status.error().toString();
+    const Result<Character> back = readBack(text, "scaled.bvh");
+    ASSERT_TRUE(back.ok()) << back.error().toString();
+    EXPECT_LT(maxPositionError(character, *back, 12, 1.0f / 24.0f), 1e-4f) << "trial " << trial;
+  }
+}
+
 TEST(BvhWriter, ResamplesToTheRequestedFps) {
   std::mt19937 rng(5);
   const Character character = randomCharacter(rng, 4);  // keys at 24 fps over 11/24 s

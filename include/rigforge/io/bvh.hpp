@@ -37,7 +37,8 @@ struct BvhWriteOptions {
 // 1e-6 m in some frame). BVH has no rest rotation, so OFFSET is the rest translation and each frame's full
 // local rotation goes into the channels, which keeps every joint's world position. Leaf joints named *_End
 // without tracks become End Sites. Frames are sampled from the clip at `fps` (by default at the mean key
-// spacing of its densest track). Scale is not representable and is dropped. Joint names have whitespace,
+// spacing of its densest track). BVH has no scale: each joint's ancestors' scale is baked into its
+// translation (exact for uniform scale, the mean factor otherwise). Joint names have whitespace,
 // braces, '#' and '/' replaced by '_' (made unique).
 Status writeBvh(const Character& character, const std::string& path, const BvhWriteOptions& options = {});
 std::string writeBvhToText(const Character& character, const BvhWriteOptions& options, Status* status);
