@@ -8,7 +8,7 @@
 namespace rigforge::detail {
 
 // The matrix T·R·S of `transform`, assuming a unit rotation quaternion.
-inline Mat4 affineFromTransform(const Transform& transform) {
+EIGEN_ALWAYS_INLINE Mat4 affineFromTransform(const Transform& transform) {
   const float x = transform.rotation.x(), y = transform.rotation.y(), z = transform.rotation.z();
   const float w = transform.rotation.w();
   const float x2 = x + x, y2 = y + y, z2 = z + z;
@@ -39,7 +39,7 @@ inline Mat4 affineFromTransform(const Transform& transform) {
 
 // out = a · b for affine a and b (out may not alias a or b). Works column by column on four-float columns so
 // the compiler keeps each column in one SIMD register.
-inline void multiplyAffine(const Mat4& a, const Mat4& b, Mat4& out) {
+EIGEN_ALWAYS_INLINE void multiplyAffine(const Mat4& a, const Mat4& b, Mat4& out) {
   const auto a0 = a.col(0), a1 = a.col(1), a2 = a.col(2);
   out.col(0).noalias() = a0 * b(0, 0) + a1 * b(1, 0) + a2 * b(2, 0);
   out.col(1).noalias() = a0 * b(0, 1) + a1 * b(1, 1) + a2 * b(2, 1);

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fast_slerp.hpp"
+
 namespace rigforge {
 
 namespace {
 
 // Index k of the key interval [times[k], times[k+1]) holding `time`, for a track of at least two keys and a
 // time strictly inside its range. Tries the cursor and its successor first (forward playback), then bisects.
-int findInterval(const std::vector<float>& times, float time, int& cursor) {
+EIGEN_ALWAYS_INLINE int findInterval(const std::vector<float>& times, float time, int& cursor) {
   const int last = static_cast<int>(times.size()) - 2;
   int k = std::clamp(cursor, 0, last);
   if (times[k] <= time) {
@@ -22,26 +24,30 @@ int findInterval(const std::vector<float>& times, float time, int& cursor) {
 }
 
 // A key value as it goes into a pose: vectors unchanged, quaternions normalized (identity for a zero key).
-Vec3 poseValue(const Vec3& value) { return value; }
+EIGEN_ALWAYS_INLINE Vec3 poseValue(const Vec3& value) { return value; }
 
-Quat poseValue(const Quat& value) {
+EIGEN_ALWAYS_INLINE Quat poseValue(const Quat& value) {
   const float norm = value.norm();
   return norm > 0.0f && std::isfinite(norm) ? Quat(value.coeffs() / norm) : Quat::Identity();
 }
 
-Vec3 interpolateLinear(const Vec3& a, const Vec3& b, float u) { return lerp(a, b, u); }
-Quat interpolateLinear(const Quat& a, const Quat& b, float u) { return slerpShortest(a, b, u); }
+EIGEN_ALWAYS_INLINE Vec3 interpolateLinear(const Vec3& a, const Vec3& b, float u) { return a + (b - a) * u; }
+EIGEN_ALWAYS_INLINE Quat interpolateLinear(const Quat& a, const Quat& b, float u) {
+  return detail::slerpShortestFast(a, b, u);
+}
 
 // glTF 2.0 Appendix C cubic Hermite spline: p = (2u³−3u²+1)·v0 + (u³−2u²+u)·Δ·b0 + (−2u³+3u²)·v1 +
 // (u³−u²)·Δ·a1, with b0 the out-tangent of key k, a1 the in-tangent of key k+1 and Δ the key interval in
 // seconds.
-Vec3 hermite(const Vec3& v0, const Vec3& b0, const Vec3& v1, const Vec3& a1, float u, float delta) {
+EIGEN_ALWAYS_INLINE Vec3 hermite(const Vec3& v0, const Vec3& b0, const Vec3& v1, const Vec3& a1, float u,
+                                 float delta) {
   const float u2 = u * u, u3 = u2 * u;
   return (2.0f * u3 - 3.0f * u2 + 1.0f) * v0 + ((u3 - 2.0f * u2 + u) * delta) * b0 +
          (-2.0f * u3 + 3.0f * u2) * v1 + ((u3 - u2) * delta) * a1;
 }
 
-Quat hermite(const Quat& v0, const Quat& b0, const Quat& v1, const Quat& a1, float u, float delta) {
+EIGEN_ALWAYS_INLINE Quat hermite(const Quat& v0, const Quat& b0, const Quat& v1, const Quat& a1, float u,
+                                 float delta) {
   const float u2 = u * u, u3 = u2 * u;
   const Vec4 coeffs = (2.0f * u3 - 3.0f * u2 + 1.0f) * v0.coeffs() +
                       ((u3 - 2.0f * u2 + u) * delta) * b0.coeffs() + (-2.0f * u3 + 3.0f * u2) * v1.coeffs() +
@@ -51,7 +57,7 @@ Quat hermite(const Quat& v0, const Quat& b0, const Quat& v1, const Quat& a1, flo
 
 // The value of `track` at `time`, clamped to the track's first and last key.
 template <typename Value>
-Value evaluate(const Track<Value>& track, float time, int& cursor) {
+EIGEN_ALWAYS_INLINE Value evaluate(const Track<Value>& track, float time, int& cursor) {
   const int keys = track.keyCount();
   if (keys == 1 || !(time > track.times.front())) return poseValue(track.keyValue(0));
   if (time >= track.times.back()) return poseValue(track.keyValue(keys - 1));

@@ -2,9 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "affine.hpp"
 
@@ -46,35 +51,66 @@ inline Vec3 unitOr(const Vec4& direction, const Vec3& fallback) {
   return Vec3(direction.x() * inverse, direction.y() * inverse, direction.z() * inverse);
 }
 
+// B's 3×3 part A applied to a normal by its inverse transpose, renormalized: n' ∝ cof(A)·n with the cofactor
+// matrix cof(A) = det(A)·A⁻ᵀ, whose columns are the cross products c1×c2, c2×c0, c0×c1 of A's columns, signed
+// by det(A) = c0·(c1×c2) so mirrored matrices keep normals outward. A degenerate blend returns `n` unchanged.
+EIGEN_ALWAYS_INLINE Vec3 transformNormal(const Blend& b, const Vec3& n) {
+#if defined(__SSE2__)
+  // SIMD cross products (lane 3 of every column is 0, so it stays 0): cross(a, b) = (a·b.yzx − a.yzx·b).yzx.
+  const auto cross = [](__m128 a, __m128 c) {
+    const __m128 aYzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 cYzx = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 product = _mm_sub_ps(_mm_mul_ps(a, cYzx), _mm_mul_ps(aYzx, c));
+    return _mm_shuffle_ps(product, product, _MM_SHUFFLE(3, 0, 2, 1));
+  };
+  const __m128 c0 = _mm_load_ps(b.c0.data()), c1 = _mm_load_ps(b.c1.data()), c2 = _mm_load_ps(b.c2.data());
+  const __m128 k0 = cross(c1, c2), k1 = cross(c2, c0), k2 = cross(c0, c1);
+  const __m128 normal =
+      _mm_add_ps(_mm_add_ps(_mm_mul_ps(k0, _mm_set1_ps(n.x())), _mm_mul_ps(k1, _mm_set1_ps(n.y()))),
+                 _mm_mul_ps(k2, _mm_set1_ps(n.z())));
+  alignas(16) float d[4], out[4];
+  _mm_store_ps(d, _mm_mul_ps(c0, k0));
+  _mm_store_ps(out, normal);
+  const float determinant = d[0] + d[1] + d[2];
+  const float x = out[0], y = out[1], z = out[2];
+#else
+  const Vec3 a0 = b.c0.head<3>(), a1 = b.c1.head<3>(), a2 = b.c2.head<3>();
+  const Vec3 k0 = a1.cross(a2);
+  const Vec3 normal = k0 * n.x() + a2.cross(a0) * n.y() + a0.cross(a1) * n.z();
+  const float determinant = a0.dot(k0);
+  const float x = normal.x(), y = normal.y(), z = normal.z();
+#endif
+  const float lengthSquared = x * x + y * y + z * z;
+  if (!(lengthSquared > 0.0f && lengthSquared < std::numeric_limits<float>::infinity())) return n;
+  const float scale = (determinant < 0.0f ? -1.0f : 1.0f) / std::sqrt(lengthSquared);
+  return Vec3(x * scale, y * scale, z * scale);
+}
+
 template <int Count>
 void skinRange(const SkinningJob& job, int begin, int end) {
+  // Local copies of the spans' pointers: the output stores cannot alias them, so they stay in registers.
   const int count = job.influencesPerVertex;
   const Mat4* matrices = job.skinMatrices.data();
-  const bool normals = !job.inNormals.empty();
-  const bool tangents = !job.inTangents.empty();
+  const std::uint16_t* joints = job.joints.data();
+  const float* weights = job.weights.data();
+  const Vec3* inPositions = job.inPositions.data();
+  const Vec3* inNormals = job.inNormals.empty() ? nullptr : job.inNormals.data();
+  const Vec4* inTangents = job.inTangents.empty() ? nullptr : job.inTangents.data();
+  Vec3* outPositions = job.outPositions.data();
+  Vec3* outNormals = job.outNormals.data();
+  Vec4* outTangents = job.outTangents.data();
   for (int v = begin; v < end; ++v) {
-    const size_t offset = static_cast<size_t>(v) * static_cast<size_t>(count);
-    const Blend b =
-        blendMatrices<Count>(matrices, job.joints.data() + offset, job.weights.data() + offset, count);
-    const Vec3& p = job.inPositions[v];
+    const size_t offset = static_cast<size_t>(v) * static_cast<size_t>(Count > 0 ? Count : count);
+    const Blend b = blendMatrices<Count>(matrices, joints + offset, weights + offset, count);
+    const Vec3& p = inPositions[v];
     const Vec4 position = b.c0 * p.x() + b.c1 * p.y() + b.c2 * p.z() + b.c3;
-    job.outPositions[v] = Vec3(position.x(), position.y(), position.z());
-    if (normals) {
-      // Cofactor matrix = det · inverse transpose; its columns are the cross products of B's columns.
-      const Vec4 k0 = b.c1.cross3(b.c2);
-      const Vec4 k1 = b.c2.cross3(b.c0);
-      const Vec4 k2 = b.c0.cross3(b.c1);
-      const float determinant = b.c0.x() * k0.x() + b.c0.y() * k0.y() + b.c0.z() * k0.z();
-      const Vec3& n = job.inNormals[v];
-      const float sign = determinant < 0.0f ? -1.0f : 1.0f;
-      const Vec4 normal = (k0 * n.x() + k1 * n.y() + k2 * n.z()) * sign;
-      job.outNormals[v] = unitOr(normal, n);
-    }
-    if (tangents) {
-      const Vec4& t = job.inTangents[v];
+    outPositions[v] = Vec3(position.x(), position.y(), position.z());
+    if (inNormals != nullptr) outNormals[v] = transformNormal(b, inNormals[v]);
+    if (inTangents != nullptr) {
+      const Vec4& t = inTangents[v];
       const Vec4 tangent = b.c0 * t.x() + b.c1 * t.y() + b.c2 * t.z();
       const Vec3 unit = unitOr(tangent, t.head<3>());
-      job.outTangents[v] = Vec4(unit.x(), unit.y(), unit.z(), t.w());
+      outTangents[v] = Vec4(unit.x(), unit.y(), unit.z(), t.w());
     }
   }
 }
