@@ -62,6 +62,25 @@ TEST(ClipSampler, RotationTakesTheShortestPathForNegatedKeys) {
             1e-4f);
 }
 
+TEST(ClipSampler, LinearRotationMatchesExactSlerpForNearAndFarKeys) {
+  // The sampler's series slerp must agree with the trigonometric one from core for every key distance.
+  const Skeleton skeleton = twoJoints();
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int trial = 0; trial < 400; ++trial) {
+    const float maxAngle = trial < 200 ? 0.3f : 3.1f;
+    const Quat a = testing::randomRotation(random, 3.1f);
+    const Quat b = a * testing::randomRotation(random, maxAngle);
+    AnimationClip clip;
+    clip.tracksFor(0).rotation.times = {0.0f, 1.0f};
+    clip.tracksFor(0).rotation.values = {a, unit(random) < 0.5f ? b : Quat(-b.coeffs())};
+    const float u = unit(random);
+    const Quat sampled = samplePose(skeleton, clip, u).local[0].rotation;
+    EXPECT_LT(angleBetween(sampled, slerpShortest(a, b, u)), 1e-5f) << "trial " << trial;
+    EXPECT_NEAR(sampled.norm(), 1.0f, 1e-6f);
+  }
+}
+
 TEST(ClipSampler, StepHoldsTheEarlierKey) {
   const Skeleton skeleton = twoJoints();
   AnimationClip clip;
