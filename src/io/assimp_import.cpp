@@ -14,6 +14,7 @@
 #include "assimp_context.hpp"
 #include "assimp_materials.hpp"
 #include "assimp_meshes.hpp"
+#include "assimp_precheck.hpp"
 #include "assimp_skeleton.hpp"
 #include "assimp_units.hpp"
 
@@ -87,6 +88,7 @@ Status withFile(Status status, const std::string& path) {
 
 Result<Character> readScene(const std::string& path, const ImportOptions& options) {
   if (Status status = checkReadable(path); !status) return status.error();
+  if (Status status = assimp_detail::precheckForAssimp(path); !status) return status.error();
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
   // One node per FBX model: pivot helper nodes ($AssimpFbx$) folded into their model.

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "rigforge/io/assimp_import.hpp"
+#include "support/test_paths.hpp"
+
+namespace rigforge {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string writeBytes(const std::string& dir, const std::string& name, const std::string& bytes) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+}
+
+void expectCleanError(const std::string& path) {
+  Result<Character> result = readWithAssimp(path);
+  ASSERT_FALSE(result.ok()) << path << " loaded";
+  EXPECT_EQ(result.error().file, path);
+  EXPECT_NE(result.error().message.find("expected"), std::string::npos) << result.error().toString();
+  EXPECT_NE(result.error().toString().find(path), std::string::npos);
+}
+
+TEST(AssimpErrors, MissingFileIsAnIoError) {
+  const std::string path = testing::outputDir("assimp_missing") + "/nothing.fbx";
+  Result<Character> result = readWithAssimp(path);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error().code, ErrorCode::kIo);
+  EXPECT_EQ(result.error().file, path);
+}
+
+TEST(AssimpErrors, EmptyFileIsAParseError) {
+  const std::string path = writeBytes(testing::outputDir("assimp_empty"), "scan.obj", "");
+  Result<Character> result = readWithAssimp(path);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error().code, ErrorCode::kParse);
+  expectCleanError(path);
+}
+
+TEST(AssimpErrors, FolderIsAnIoError) {
+  const std::string dir = testing::outputDir("assimp_folder");
+  Result<Character> result = readWithAssimp(dir);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error().code, ErrorCode::kIo);
+}
+
+TEST(AssimpErrors, TruncatedFilesGiveErrorsWithAssimpsMessage) {
+  const std::string dir = testing::outputDir("assimp_truncated");
+  for (const char* model : {"X/BCN_Epileptic.X", "FBX/huesitos.fbx", "PLY/cube_binary.ply", "IQM/mrfixit.iqm",
+                            "X/test_cube_binary.x"}) {
+    const std::string bytes = readBytes(testing::modelPath(model));
+    ASSERT_FALSE(bytes.empty()) << model;
+    const std::string path =
+        writeBytes(dir, fs::path(model).filename().string(), bytes.substr(0, bytes.size() / 3));
+    Result<Character> result = readWithAssimp(path);
+    if (result.ok()) {
+      // Some text formats read a prefix as a smaller valid file; it must still be a valid Character.
+      EXPECT_TRUE(result->validate().ok()) << model;
+      continue;
+    }
+    EXPECT_EQ(result.error().file, path) << model;
+    // A PLY cut inside its header is caught before Assimp, whose PLY reader would loop forever on it.
+    const bool ply = fs::path(model).extension() == ".ply";
+    EXPECT_NE(result.error().message.find(ply ? "end_header" : "Assimp"), std::string::npos)
+        << result.error().toString();
+  }
+  // The binary FBX cut short is rejected, not half-read.
+  expectCleanError(dir + "/huesitos.fbx");
+}
+
+TEST(AssimpErrors, GarbageWithAKnownExtensionIsRejected) {
+  const std::string dir = testing::outputDir("assimp_garbage");
+  std::mt19937 random(1234);
+  std::string garbage(4096, '\0');
+  for (char& c : garbage) c = static_cast<char>(random() & 0xFF);
+  for (const char* name :
+       {"a.fbx", "a.x", "a.ply", "a.blend", "a.dae", "a.3ds", "a.iqm", "a.md5mesh", "a.stl"}) {
+    expectCleanError(writeBytes(dir, name, garbage));
+  }
+  // Text that no reader understands, under a name no reader claims.
+  expectCleanError(writeBytes(dir, "notes.xyz123", "hello, this is not a model\n"));
+}
+
+TEST(AssimpErrors, InvalidTestModelsNeverCrash) {
+  int errors = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(testing::modelPath("invalid"))) {
+    const std::string path = entry.path().string();
+    if (entry.path().extension() == ".txt") continue;
+    Result<Character> result = readWithAssimp(path);
+    if (!result.ok()) {
+      EXPECT_EQ(result.error().file, path);
+      EXPECT_FALSE(result.error().message.empty());
+      ++errors;
+      continue;
+    }
+    EXPECT_TRUE(result->validate().ok()) << path;
+  }
+  EXPECT_GE(errors, 10);
+  for (const char* empty : {"empty.3ds", "empty.ase", "empty.lwo", "empty.md5mesh", "empty.obj", "empty.off",
+                            "empty.ply", "empty.raw", "empty.smd", "empty.x"}) {
+    expectCleanError(testing::modelPath(std::string("invalid/") + empty));
+  }
+}
+
+}  // namespace
+}  // namespace rigforge
