@@ -155,7 +155,9 @@ Status checkTypes(const nlohmann::json& json, const std::string& path, const std
     return {};
   }
   if (!json.is_object()) return {};
-  for (const auto& [key, value] : json.items()) {
+  for (const auto& item : json.items()) {
+    const std::string& key = item.key();
+    const nlohmann::json& value = item.value();
     const std::string where = path.empty() ? key : path + "." + key;
     const auto fail = [&](const char* expected) {
       return makeError(ErrorCode::kInvalidData,
