@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -463,6 +464,11 @@ std::string upLabel(UpAxis axis) {
 
 Result<Character> readBvhFromText(std::string_view text, const std::string& nameForErrors,
                                   const ImportOptions& options) {
+  if (options.metresPerUnit && !(*options.metresPerUnit > 0.0f && std::isfinite(*options.metresPerUnit))) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a positive metresPerUnit, found " + std::to_string(*options.metresPerUnit),
+                     nameForErrors);
+  }
   Result<ParsedFile> parsed = Parser(text, nameForErrors).parse();
   if (!parsed) return parsed.error();
   nameEndSites(parsed->joints);

@@ -205,6 +205,14 @@ TEST(BvhErrors, ChannelCountMustMatchTheNames) {
             "walk.bvh:5: expected a channel count from 0 to 6 after CHANNELS, found the end of the line");
 }
 
+TEST(BvhErrors, BadUnitOverrideIsAUsageError) {
+  ImportOptions options;
+  options.metresPerUnit = 0.0f;
+  const Result<Character> loaded = readBvhFromText(validFile(), "walk.bvh", options);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().code, ErrorCode::kUsage);
+}
+
 TEST(BvhErrors, MissingFileIsAnIoError) {
   const Result<Character> loaded = readBvh("/nonexistent/walk.bvh");
   ASSERT_FALSE(loaded.ok());
