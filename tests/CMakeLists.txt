@@ -6,9 +6,11 @@ include(GoogleTest)
 set(RIGFORGE_VALIDATOR_DIR "${PROJECT_SOURCE_DIR}/build/tools/node_modules/gltf-validator" CACHE PATH
     "gltf-validator npm package folder")
 
-add_library(rigforge_test_support STATIC support/test_paths.cpp support/gltf_validator.cpp)
+add_library(rigforge_test_support STATIC support/test_paths.cpp support/gltf_validator.cpp
+                                          support/blender_inspect.cpp)
 target_include_directories(rigforge_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rigforge_test_support PUBLIC rigforge::core GTest::gtest PRIVATE rigforge_options)
+target_link_libraries(rigforge_test_support PUBLIC rigforge::core GTest::gtest nlohmann_json::nlohmann_json
+                                            PRIVATE rigforge_options)
 target_compile_definitions(rigforge_test_support PRIVATE
   RIGFORGE_MODELS_DIR="${RIGFORGE_MODELS_DIR}"
   RIGFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,73 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "cli.hpp"
+#include "rigforge/io/character_file.hpp"
+#include "support/blender_inspect.hpp"
+#include "support/test_paths.hpp"
+
+namespace rigforge {
+namespace {
+
+int runCli(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), "rigforge");
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  ::testing::internal::CaptureStdout();
+  const int code = cli::run(static_cast<int>(argv.size()), argv.data());
+  ::testing::internal::GetCapturedStdout();
+  return code;
+}
+
+// Blender 3.4 is the real client: the demo's GLB must come in with its armature, every vertex weighted to it
+// through an Armature modifier, and the whole clip as an action.
+TEST(BlenderImport, DemoKeepsArmatureWeightsAndAction) {
+  if (!testing::blenderAvailable()) GTEST_SKIP() << "Blender is not installed (scripts/setup.sh installs it)";
+  const std::string dir = testing::outputDir("blender_demo");
+  ASSERT_EQ(runCli({"demo", "-o", dir}), cli::kExitSuccess);
+  const std::string glb = dir + "/01_01.glb";
+  Result<Character> character = loadCharacter(glb);
+  ASSERT_TRUE(character.ok());
+
+  const nlohmann::json report = testing::inspectWithBlender(glb);
+  ASSERT_FALSE(report.contains("error")) << report.dump();
+  ASSERT_EQ(report["armatures"].size(), 1u) << report.dump();
+  EXPECT_EQ(report["armatures"][0]["bones"].size(), character->skins[0].joints.size());
+  ASSERT_EQ(report["meshes"].size(), 1u);
+  const nlohmann::json& mesh = report["meshes"][0];
+  EXPECT_EQ(mesh["weightedVertices"], mesh["vertices"]);
+  EXPECT_GT(mesh["vertexGroups"].get<int>(), 20);
+  const auto modifiers = mesh["modifiers"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(modifiers.begin(), modifiers.end(), "ARMATURE"), modifiers.end());
+  ASSERT_EQ(report["actions"].size(), 1u);
+  // 2752 frames at 120 fps last 22.93 s: 550 frames at Blender's default 24 fps.
+  const double lastFrame = report["actions"][0]["frameRange"][1].get<double>();
+  EXPECT_NEAR(lastFrame, character->clips[0].duration() * 24.0, 2.0);
+  EXPECT_GE(report["actions"][0]["bones"].get<int>(), 25);
+}
+
+// A real skinned glTF exported by RigForge imports in Blender like the original does.
+TEST(BlenderImport, RoundTrippedSimpleSkinMatchesTheOriginal) {
+  if (!testing::blenderAvailable()) GTEST_SKIP() << "Blender is not installed (scripts/setup.sh installs it)";
+  const std::string original = testing::modelPath("glTF2/simple_skin/simple_skin.gltf");
+  Result<Character> character = loadCharacter(original);
+  ASSERT_TRUE(character.ok()) << character.error().toString();
+  const std::string exported = testing::outputDir("blender_simple_skin") + "/simple_skin.glb";
+  ASSERT_TRUE(saveCharacter(*character, exported).ok());
+
+  const nlohmann::json before = testing::inspectWithBlender(original);
+  const nlohmann::json after = testing::inspectWithBlender(exported);
+  ASSERT_FALSE(after.contains("error")) << after.dump();
+  // simple_skin's nodes have no names; RigForge names them node_N on import, Blender would say Node_N.
+  ASSERT_EQ(after["armatures"].size(), before["armatures"].size());
+  EXPECT_EQ(after["armatures"][0]["bones"].size(), before["armatures"][0]["bones"].size());
+  ASSERT_EQ(after["meshes"].size(), before["meshes"].size());
+  EXPECT_EQ(after["meshes"][0]["vertices"], before["meshes"][0]["vertices"]);
+  EXPECT_EQ(after["meshes"][0]["weightedVertices"], before["meshes"][0]["weightedVertices"]);
+  ASSERT_EQ(after["actions"].size(), before["actions"].size());
+  EXPECT_EQ(after["actions"][0]["frameRange"], before["actions"][0]["frameRange"]);
+}
+
+}  // namespace
+}  // namespace rigforge
