@@ -298,9 +298,9 @@ Result<std::string> writeGltfToMemory(const Character& character, const GltfWrit
       if (!character.samplers[s].name.empty()) document["samplers"][s]["name"] = character.samplers[s].name;
     }
     if (!binary.empty()) {
-      nlohmann::json buffer = {{"byteLength", binary.size()}};
-      if (!options.binary) buffer["uri"] = "data:application/octet-stream;base64," + gltf::base64(binary);
-      document["buffers"] = nlohmann::json::array({buffer});
+      nlohmann::json entry = {{"byteLength", binary.size()}};
+      if (!options.binary) entry["uri"] = "data:application/octet-stream;base64," + gltf::base64(binary);
+      document["buffers"] = nlohmann::json::array({entry});
     }
     if (!options.binary) return document.dump(2);
     return assembleGlb(document.dump(), binary);
