@@ -21,7 +21,8 @@ Status ForwardKinematicsJob::validate() const {
                                               std::to_string(parent));
     }
   }
-  if (root != nullptr && (!root->allFinite() || root->row(3) != Eigen::RowVector4f(0, 0, 0, 1))) {
+  if (root != nullptr &&
+      (!root->allFinite() || !root->row(3).isApprox(Eigen::RowVector4f(0, 0, 0, 1), 1e-6f))) {
     return makeError(
         ErrorCode::kUsage,
         "forward kinematics: expected a finite affine root matrix (last row 0 0 0 1), found another");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -202,7 +203,12 @@ void runSkinningParallel(const SkinningJob& job, int threadCount) {
     return static_cast<int>(static_cast<long long>(vertices) * t / threads);
   };
   for (int t = 1; t < threads; ++t) {
-    workers.emplace_back([&job, begin = rangeStart(t), end = rangeStart(t + 1)] { job.run(begin, end); });
+    const int begin = rangeStart(t), end = rangeStart(t + 1);
+    try {
+      workers.emplace_back([&job, begin, end] { job.run(begin, end); });
+    } catch (const std::system_error&) {
+      job.run(begin, end);  // no thread available: do this range here, the result is the same
+    }
   }
   job.run(0, rangeStart(1));
   for (std::thread& worker : workers) worker.join();
