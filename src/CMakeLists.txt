@@ -2,4 +2,4 @@
 rigforge_add_layer(core PUBLIC_DEPS Eigen3::Eigen)
 rigforge_add_layer(kinematics PUBLIC_DEPS rigforge::core)
 rigforge_add_layer(io PUBLIC_DEPS rigforge::core rigforge::kinematics nlohmann_json::nlohmann_json
-                   PRIVATE_DEPS TinyGLTF::TinyGLTF assimp::assimp)
+                   PRIVATE_DEPS TinyGLTF::TinyGLTF assimp::assimp stb)

@@ -17,7 +17,9 @@ Error invalid(const std::string& where, const std::string& what) {
   return makeError(ErrorCode::kInvalidData, what, {}, where);
 }
 
-std::string indexText(const char* kind, size_t index) { return std::string(kind) + "[" + std::to_string(index) + "]"; }
+std::string indexText(const char* kind, size_t index) {
+  return std::string(kind) + "[" + std::to_string(index) + "]";
+}
 
 bool inRange(int index, size_t size) { return index >= 0 && static_cast<size_t>(index) < size; }
 
@@ -26,8 +28,8 @@ Status validatePrimitive(const Primitive& primitive, const std::string& where, s
   const size_t vertices = primitive.positions.size();
   const auto checkCount = [&](size_t count, const char* attribute) -> Status {
     if (count != 0 && count != vertices) {
-      return invalid(where, std::string("expected ") + std::to_string(vertices) + " " + attribute + ", found " +
-                                std::to_string(count));
+      return invalid(where, std::string("expected ") + std::to_string(vertices) + " " + attribute +
+                                ", found " + std::to_string(count));
     }
     return {};
   };
@@ -37,15 +39,17 @@ Status validatePrimitive(const Primitive& primitive, const std::string& where, s
   if (Status s = checkCount(primitive.texcoords1.size(), "texcoords1"); !s) return s;
   if (Status s = checkCount(primitive.colors0.size(), "colors0"); !s) return s;
   for (size_t v = 0; v < vertices; ++v) {
-    if (!primitive.positions[v].allFinite()) return invalid(where, "expected finite positions, vertex " + std::to_string(v));
+    if (!primitive.positions[v].allFinite())
+      return invalid(where, "expected finite positions, vertex " + std::to_string(v));
   }
   if (primitive.indices.size() % 3 != 0) {
-    return invalid(where, "expected a multiple of 3 triangle indices, found " + std::to_string(primitive.indices.size()));
+    return invalid(where, "expected a multiple of 3 triangle indices, found " +
+                              std::to_string(primitive.indices.size()));
   }
   for (size_t i = 0; i < primitive.indices.size(); ++i) {
     if (primitive.indices[i] >= vertices) {
-      return invalid(where, "expected vertex indices below " + std::to_string(vertices) + ", index " + std::to_string(i) +
-                                " is " + std::to_string(primitive.indices[i]));
+      return invalid(where, "expected vertex indices below " + std::to_string(vertices) + ", index " +
+                                std::to_string(i) + " is " + std::to_string(primitive.indices[i]));
     }
   }
   if (primitive.material != -1 && !inRange(primitive.material, materialCount)) {
@@ -54,7 +58,8 @@ Status validatePrimitive(const Primitive& primitive, const std::string& where, s
   const VertexInfluences& influences = primitive.influences;
   if (!influences.empty()) {
     if (influences.perVertex != 4 && influences.perVertex != 8) {
-      return invalid(where, "expected 4 or 8 influences per vertex, found " + std::to_string(influences.perVertex));
+      return invalid(where,
+                     "expected 4 or 8 influences per vertex, found " + std::to_string(influences.perVertex));
     }
     const size_t expected = vertices * static_cast<size_t>(influences.perVertex);
     if (influences.joints.size() != expected || influences.weights.size() != expected) {
@@ -66,7 +71,8 @@ Status validatePrimitive(const Primitive& primitive, const std::string& where, s
                                   " joints, vertex " + std::to_string(i / influences.perVertex));
       }
       if (!std::isfinite(influences.weights[i]) || influences.weights[i] < 0.0f) {
-        return invalid(where, "expected finite non-negative weights, vertex " + std::to_string(i / influences.perVertex));
+        return invalid(where, "expected finite non-negative weights, vertex " +
+                                  std::to_string(i / influences.perVertex));
       }
     }
   }
@@ -87,10 +93,14 @@ Status Character::validate() const {
       return invalid(where, "expected one inverse bind matrix per joint");
     }
     for (int joint : skin.joints) {
-      if (!inRange(joint, skeletons[skin.skeleton].parents.size())) return invalid(where, "expected valid joint indices");
+      if (!inRange(joint, skeletons[skin.skeleton].parents.size()))
+        return invalid(where, "expected valid joint indices");
     }
     for (const Mat4& matrix : skin.inverseBindMatrices) {
       if (!matrix.allFinite()) return invalid(where, "expected finite inverse bind matrices");
+      if ((matrix.row(3) - Eigen::RowVector4f(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-4f) {
+        return invalid(where, "expected affine inverse bind matrices (bottom row 0 0 0 1)");
+      }
     }
   }
   for (size_t i = 0; i < instances.size(); ++i) {
@@ -103,7 +113,8 @@ Status Character::validate() const {
     if (instance.node != -1 && !inRange(instance.node, skeletons[instance.skeleton].parents.size())) {
       return invalid(where, "expected a valid node index");
     }
-    if (instance.skin != -1 && !inRange(instance.skin, skins.size())) return invalid(where, "expected a valid skin index");
+    if (instance.skin != -1 && !inRange(instance.skin, skins.size()))
+      return invalid(where, "expected a valid skin index");
   }
   for (size_t m = 0; m < meshes.size(); ++m) {
     size_t skinJoints = 0;
@@ -114,7 +125,8 @@ Status Character::validate() const {
     }
     for (size_t p = 0; p < meshes[m].primitives.size(); ++p) {
       const std::string where = indexText("meshes", m) + "." + indexText("primitives", p);
-      if (Status s = validatePrimitive(meshes[m].primitives[p], where, materials.size(), skinJoints); !s) return s;
+      if (Status s = validatePrimitive(meshes[m].primitives[p], where, materials.size(), skinJoints); !s)
+        return s;
     }
   }
   for (size_t c = 0; c < clips.size(); ++c) {
@@ -133,8 +145,9 @@ Status Character::validate() const {
   }
   for (size_t m = 0; m < materials.size(); ++m) {
     const Material& material = materials[m];
-    for (const TextureRef* ref : {&material.baseColorTexture, &material.metallicRoughnessTexture,
-                                  &material.normalTexture, &material.occlusionTexture, &material.emissiveTexture}) {
+    for (const TextureRef* ref :
+         {&material.baseColorTexture, &material.metallicRoughnessTexture, &material.normalTexture,
+          &material.occlusionTexture, &material.emissiveTexture}) {
       if (ref->texture != -1 && !inRange(ref->texture, textures.size())) {
         return invalid(indexText("materials", m), "expected a valid texture index");
       }

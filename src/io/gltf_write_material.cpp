@@ -2,6 +2,7 @@
 // its extension names into extensionsUsed.
 #include "gltf_json_value.hpp"
 #include "gltf_write.hpp"
+#include "image_png.hpp"
 
 namespace rigforge::gltf {
 
@@ -112,17 +113,27 @@ Status writeMaterials(WriteContext& context) {
     tinygltf::Image out;
     out.name = image.name;
     out.mimeType = image.mimeType;
-    if (image.bytes.empty()) {
+    const std::vector<std::uint8_t>* bytes = &image.bytes;
+    std::vector<std::uint8_t> png;
+    if (!image.bytes.empty() && !isGltfImageMimeType(image.mimeType)) {
+      Result<std::vector<std::uint8_t>> reencoded =
+          reencodeAsPng(image.bytes, "images[" + std::to_string(i) + "]");
+      if (!reencoded) return reencoded.error();
+      png = std::move(*reencoded);
+      bytes = &png;
+      out.mimeType = "image/png";
+    }
+    if (bytes->empty()) {
       if (image.uri.empty()) {
         return makeError(ErrorCode::kInvalidData,
                          "expected encoded image bytes or an external uri, found neither", {},
                          "images[" + std::to_string(i) + "]");
       }
       out.uri = image.uri;
-    } else if (!context.binary && dataUriReadable(image.mimeType)) {
-      out.uri = "data:" + image.mimeType + ";base64," + base64(image.bytes);
+    } else if (!context.binary && dataUriReadable(out.mimeType)) {
+      out.uri = "data:" + out.mimeType + ";base64," + base64(*bytes);
     } else {
-      out.bufferView = context.buffer.addView(image.bytes.data(), image.bytes.size(), 0);
+      out.bufferView = context.buffer.addView(bytes->data(), bytes->size(), 0);
       if (out.mimeType.empty()) out.mimeType = "image/png";
     }
     context.model.images.push_back(std::move(out));

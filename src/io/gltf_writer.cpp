@@ -137,8 +137,13 @@ std::vector<int> writeSkins(WriteContext& context, const std::vector<int>& offse
     for (int joint : skin.joints) out.joints.push_back(offsets[static_cast<size_t>(skin.skeleton)] + joint);
     std::vector<float> matrices;
     matrices.reserve(16 * skin.inverseBindMatrices.size());
-    for (const Mat4& matrix : skin.inverseBindMatrices)
-      matrices.insert(matrices.end(), matrix.data(), matrix.data() + 16);
+    for (const Mat4& matrix : skin.inverseBindMatrices) {
+      // Inverse bind matrices are affine; glTF requires the bottom row to be exactly 0 0 0 1, which float
+      // products (e.g. Assimp's FBX offsets) miss by an ulp.
+      Mat4 affine = matrix;
+      affine.row(3) << 0.0f, 0.0f, 0.0f, 1.0f;
+      matrices.insert(matrices.end(), affine.data(), affine.data() + 16);
+    }
     out.inverseBindMatrices = context.buffer.addFloats(matrices.data(), skin.inverseBindMatrices.size(),
                                                        TINYGLTF_TYPE_MAT4, 0, false);
     context.model.skins.push_back(std::move(out));
