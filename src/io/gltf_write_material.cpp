@@ -56,12 +56,6 @@ Status writeMaterial(WriteContext& context, const Material& material, const std:
   return {};
 }
 
-// MIME types tinygltf recognizes in data URIs; other images go into a bufferView even in .gltf files.
-bool dataUriReadable(const std::string& mimeType) {
-  return mimeType == "image/png" || mimeType == "image/jpeg" || mimeType == "image/bmp" ||
-         mimeType == "image/gif";
-}
-
 }  // namespace
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
@@ -130,7 +124,7 @@ Status writeMaterials(WriteContext& context) {
                          "images[" + std::to_string(i) + "]");
       }
       out.uri = image.uri;
-    } else if (!context.binary && dataUriReadable(out.mimeType)) {
+    } else if (!context.binary) {
       out.uri = "data:" + out.mimeType + ";base64," + base64(*bytes);
     } else {
       out.bufferView = context.buffer.addView(bytes->data(), bytes->size(), 0);

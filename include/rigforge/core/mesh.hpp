@@ -25,9 +25,11 @@ struct VertexInfluences {
 };
 
 // One drawable part of a mesh: vertex attributes, triangles and a material. Attributes other than positions
-// are either empty or have one entry per vertex.
+// are either empty or have one entry per vertex. Vertex space follows glTF: a rigid primitive is in the space
+// of the node its MeshInstance hangs from; a skinned primitive is in bind space (the space the skin's inverse
+// bind matrices map from, model space at bind time), and its node's transform does not apply.
 struct Primitive {
-  std::vector<Vec3> positions;    // #V in the mesh node's space, metres
+  std::vector<Vec3> positions;    // #V in node space (rigid) or bind space (skinned), metres
   std::vector<Vec3> normals;      // #V unit vectors, same space
   std::vector<Vec4> tangents;     // #V xyz unit tangent, w = ±1 bitangent sign
   std::vector<Vec2> texcoords0;   // #V UV set 0
