@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Quick start (2): installs what is needed, then runs the whole test suite:
 #   1. a Release build with warnings as errors, and every GoogleTest (glTF-Validator checks included);
-#   2. the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer;
+#   2. the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer (-O1);
 #   3. each libFuzzer target for a short fixed time from its seed corpus.
 # Exits non-zero on the first failure.
 set -euo pipefail
@@ -14,8 +14,10 @@ bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON
 ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)" --timeout 600
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build =="
-bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIGFORGE_SANITIZE=ON \
-  -DRIGFORGE_WERROR=ON -DRIGFORGE_BUILD_BENCH=OFF
+# Warnings are already errors in stage 1; GCC's -fsanitize builds add false maybe-uninitialized warnings
+# inside libstdc++, so this stage does not treat them as errors.
+bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
+  -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200
 

@@ -26,7 +26,8 @@ struct Bounds {
 
 Bounds restBounds(const Character& character) {
   std::vector<std::vector<Mat4>> model;
-  for (const Skeleton& skeleton : character.skeletons) model.push_back(computeModelMatrices(skeleton, Pose::rest(skeleton)));
+  for (const Skeleton& skeleton : character.skeletons)
+    model.push_back(computeModelMatrices(skeleton, Pose::rest(skeleton)));
   Bounds bounds;
   for (const MeshInstance& instance : character.instances) {
     Mat4 placement = Mat4::Identity();
@@ -120,7 +121,8 @@ std::string formatSummary(const nlohmann::json& summary) {
                 unit["detected"].get<std::string>().c_str(), unit["metresPerUnit"].get<double>(),
                 unit["up"].get<std::string>().c_str());
   out << line;
-  for (const auto& conversion : summary["conversions"]) out << "  converted: " << conversion.get<std::string>() << "\n";
+  for (const auto& conversion : summary["conversions"])
+    out << "  converted: " << conversion.get<std::string>() << "\n";
   for (const auto& warning : summary["warnings"]) out << "  warning: " << warning.get<std::string>() << "\n";
   if (summary.contains("height")) {
     const auto& min = summary["bounds"]["min"];
@@ -143,16 +145,18 @@ std::string formatSummary(const nlohmann::json& summary) {
   out << "  materials: " << summary["materials"] << ", textures: " << summary["textures"]
       << ", images: " << summary["images"] << "\n";
   for (const auto& skeleton : summary["skeletons"]) {
-    out << "  skeleton '" << skeleton["name"].get<std::string>() << "': " << skeleton["jointCount"] << " joints\n";
+    out << "  skeleton '" << skeleton["name"].get<std::string>() << "': " << skeleton["jointCount"]
+        << " joints\n";
     for (const auto& joint : skeleton["joints"]) {
-      out << "    " << std::string(2 * joint["depth"].get<size_t>(), ' ') << joint["name"].get<std::string>() << "\n";
+      out << "    " << std::string(2 * joint["depth"].get<size_t>(), ' ') << joint["name"].get<std::string>()
+          << "\n";
     }
   }
   out << "  clips: " << summary["clips"].size() << "\n";
   for (const auto& clip : summary["clips"]) {
     std::snprintf(line, sizeof line, "    %s: %.3f s, %d keys, %.2f fps, %d animated joints\n",
-                  clip["name"].get<std::string>().c_str(), clip["duration"].get<double>(), clip["keys"].get<int>(),
-                  clip["fps"].get<double>(), clip["animatedJoints"].get<int>());
+                  clip["name"].get<std::string>().c_str(), clip["duration"].get<double>(),
+                  clip["keys"].get<int>(), clip["fps"].get<double>(), clip["animatedJoints"].get<int>());
     out << line;
   }
   return out.str();

@@ -3,12 +3,15 @@
 #include <iostream>
 #include <vector>
 
+#include "verbs.hpp"
+
 namespace rigforge::cli {
 
 void printError(const Error& error) { std::cerr << "rigforge: " << error.toString() << "\n"; }
 
 int run(int argc, char** argv) {
-  CLI::App app{"RigForge: load, convert, rig, solve IK and retarget humanoid characters and motion.", "rigforge"};
+  CLI::App app{"RigForge: load, convert, rig, solve IK and retarget humanoid characters and motion.",
+               "rigforge"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "rigforge 0.1.0");
 
@@ -23,7 +26,8 @@ int run(int argc, char** argv) {
   };
   add("info", "Describe a character or motion file: meshes, skins, joints, clips, size, units.", addInfoVerb);
   add("convert", "Convert any supported file to glTF/GLB or BVH.", addConvertVerb);
-  add("demo", "Run the main job on built-in defaults (CMU 01_01.bvh to an animated, skinned glTF).", addDemoVerb);
+  add("demo", "Run the main job on built-in defaults (CMU 01_01.bvh to an animated, skinned glTF).",
+      addDemoVerb);
 
   try {
     app.parse(argc, argv);

@@ -7,10 +7,12 @@
 namespace rigforge::cli {
 
 void ImportFlags::addTo(CLI::App& command) {
-  command.add_option("--unit", unit, "File length unit: m, cm, mm, inch, ft, cmu (0.0564 m) or metres per unit")
+  command
+      .add_option("--unit", unit, "File length unit: m, cm, mm, inch, ft, cmu (0.0564 m) or metres per unit")
       ->type_name("UNIT");
   command.add_option("--up", up, "File up axis: y, z, -z or x (default: detect)")->type_name("AXIS");
-  command.add_flag("--keep-units", keepUnits, "Keep the file's own units and axes (no conversion to metres, +Y up)");
+  command.add_flag("--keep-units", keepUnits,
+                   "Keep the file's own units and axes (no conversion to metres, +Y up)");
 }
 
 Result<ImportOptions> ImportFlags::toOptions() const {
@@ -18,27 +20,29 @@ Result<ImportOptions> ImportFlags::toOptions() const {
   options.convertToMetresYUp = !keepUnits;
   if (!unit.empty()) {
     static const std::map<std::string, float> kNamedUnits = {
-        {"m", 1.0f}, {"cm", 0.01f}, {"mm", 0.001f}, {"dm", 0.1f}, {"inch", 0.0254f}, {"in", 0.0254f},
-        {"ft", 0.3048f}, {"cmu", 0.056444f}};
+        {"m", 1.0f},       {"cm", 0.01f},   {"mm", 0.001f},  {"dm", 0.1f},
+        {"inch", 0.0254f}, {"in", 0.0254f}, {"ft", 0.3048f}, {"cmu", 0.056444f}};
     if (const auto named = kNamedUnits.find(unit); named != kNamedUnits.end()) {
       options.metresPerUnit = named->second;
     } else {
       float value = 0.0f;
       const auto [end, ec] = std::from_chars(unit.data(), unit.data() + unit.size(), value);
       if (ec != std::errc() || end != unit.data() + unit.size() || !std::isfinite(value) || value <= 0.0f) {
-        return makeError(ErrorCode::kUsage,
-                         "--unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" +
-                             unit + "'");
+        return makeError(
+            ErrorCode::kUsage,
+            "--unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" + unit +
+                "'");
       }
       options.metresPerUnit = value;
     }
   }
   if (!up.empty()) {
     static const std::map<std::string, UpAxis> kAxes = {
-        {"y", UpAxis::kY}, {"+y", UpAxis::kY}, {"z", UpAxis::kZ}, {"+z", UpAxis::kZ}, {"-z", UpAxis::kNegZ},
-        {"x", UpAxis::kX}, {"+x", UpAxis::kX}};
+        {"y", UpAxis::kY},     {"+y", UpAxis::kY}, {"z", UpAxis::kZ}, {"+z", UpAxis::kZ},
+        {"-z", UpAxis::kNegZ}, {"x", UpAxis::kX},  {"+x", UpAxis::kX}};
     const auto axis = kAxes.find(up);
-    if (axis == kAxes.end()) return makeError(ErrorCode::kUsage, "--up: expected y, z, -z or x, found '" + up + "'");
+    if (axis == kAxes.end())
+      return makeError(ErrorCode::kUsage, "--up: expected y, z, -z or x, found '" + up + "'");
     options.up = axis->second;
   }
   return options;

@@ -6,7 +6,8 @@
 
 namespace rigforge::cli {
 
-ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), start_(std::chrono::steady_clock::now()) {
+ProgressLine::ProgressLine(std::string label)
+    : label_(std::move(label)), start_(std::chrono::steady_clock::now()) {
   if (::isatty(STDERR_FILENO) == 1) thread_ = std::thread([this] { show(); });
 }
 

@@ -8,6 +8,7 @@
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/character_transform.hpp"
 #include "rigforge/kinematics/clip_resample.hpp"
+#include "verbs.hpp"
 
 namespace rigforge::cli {
 
@@ -27,7 +28,8 @@ Status keepOnlyClip(Character& character, const std::string& clipName, const std
   const int clip = character.findClip(clipName);
   if (clip < 0) {
     std::string available;
-    for (const AnimationClip& each : character.clips) available += (available.empty() ? "" : ", ") + each.name;
+    for (const AnimationClip& each : character.clips)
+      available += (available.empty() ? "" : ", ") + each.name;
     return makeError(ErrorCode::kUsage,
                      "--clip: expected one of [" + available + "], found '" + clipName + "'", file);
   }
@@ -41,7 +43,8 @@ Status runConvert(const ConvertOptions& options) {
   Result<ImportOptions> importOptions = options.import.toOptions();
   if (!importOptions) return importOptions.error();
   if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
-    return makeError(ErrorCode::kUsage, "--scale: expected a positive factor, found " + std::to_string(options.scale));
+    return makeError(ErrorCode::kUsage,
+                     "--scale: expected a positive factor, found " + std::to_string(options.scale));
   }
   Result<Character> loaded = [&] {
     ProgressLine progress("loading " + options.input);
@@ -72,7 +75,8 @@ Status runConvert(const ConvertOptions& options) {
     ProgressLine progress("writing " + options.output);
     if (Status status = saveCharacter(character, options.output, save); !status) return status;
   }
-  for (const std::string& warning : character.source.warnings) std::cerr << "rigforge: warning: " << warning << "\n";
+  for (const std::string& warning : character.source.warnings)
+    std::cerr << "rigforge: warning: " << warning << "\n";
   std::cout << "wrote " << options.output << "\n";
   return {};
 }
@@ -84,9 +88,11 @@ VerbAction addConvertVerb(CLI::App& app) {
   app.add_option("IN", options->input, "Input file (glTF, GLB, BVH, FBX, DAE, OBJ, PLY, X, …)")->required();
   app.add_option("OUT", options->output, "Output file: .glb, .gltf or .bvh")->required();
   options->import.addTo(app);
-  app.add_option("--scale", options->scale, "Uniform scale applied after unit conversion")->type_name("FACTOR");
+  app.add_option("--scale", options->scale, "Uniform scale applied after unit conversion")
+      ->type_name("FACTOR");
   app.add_option("--clip", options->clip, "Keep only the clip with this name")->type_name("NAME");
-  app.add_option("--fps", options->fps, "Resample every clip at this frame rate")->type_name("N")
+  app.add_option("--fps", options->fps, "Resample every clip at this frame rate")
+      ->type_name("N")
       ->check(CLI::PositiveNumber);
   app.add_option("--rotation-order", options->rotationOrder, "Euler channel order for BVH output")
       ->check(CLI::IsMember({"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}))

@@ -7,6 +7,7 @@
 #include "progress_line.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/stick_figure.hpp"
+#include "verbs.hpp"
 
 namespace rigforge::cli {
 
@@ -28,7 +29,8 @@ Status runDemo(const DemoOptions& options) {
 
   std::error_code ec;
   std::filesystem::create_directories(options.outputDir, ec);
-  if (ec) return makeError(ErrorCode::kIo, "cannot create the output folder: " + ec.message(), options.outputDir);
+  if (ec)
+    return makeError(ErrorCode::kIo, "cannot create the output folder: " + ec.message(), options.outputDir);
   const std::string stem = std::filesystem::path(options.motion).stem().string();
   const std::string output = (std::filesystem::path(options.outputDir) / (stem + ".glb")).string();
   {
@@ -47,7 +49,8 @@ Status runDemo(const DemoOptions& options) {
 
 VerbAction addDemoVerb(CLI::App& app) {
   auto options = std::make_shared<DemoOptions>();
-  app.add_option("--motion", options->motion, "Motion file to animate (default: CMU 01_01.bvh)")->type_name("FILE");
+  app.add_option("--motion", options->motion, "Motion file to animate (default: CMU 01_01.bvh)")
+      ->type_name("FILE");
   app.add_option("-o,--output", options->outputDir, "Output folder")->type_name("DIR");
   return [options] { return runDemo(*options); };
 }

@@ -6,6 +6,7 @@
 #include "import_flags.hpp"
 #include "progress_line.hpp"
 #include "rigforge/io/character_file.hpp"
+#include "verbs.hpp"
 
 namespace rigforge::cli {
 

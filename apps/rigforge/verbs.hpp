@@ -1,0 +1,22 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "rigforge/core/result.hpp"
+
+namespace rigforge::cli {
+
+// A verb registers its options on its CLI11 subcommand and returns the action to run once parsing succeeded.
+// The action returns a Status; its error becomes the one-line message and the exit code.
+using VerbAction = std::function<Status()>;
+
+// One registration function per verb, each in its own verb_<name>.cpp.
+VerbAction addInfoVerb(CLI::App& app);
+VerbAction addConvertVerb(CLI::App& app);
+VerbAction addDemoVerb(CLI::App& app);
+
+// Prints an error the way every verb does: `rigforge: <file>:<place>: <message>` on stderr.
+void printError(const Error& error);
+
+}  // namespace rigforge::cli
