@@ -116,20 +116,6 @@ std::vector<Vec3> detectionPoints(const Character& character, const ParsedFile& 
   return computeJointPositions(skeleton, first);
 }
 
-std::string upLabel(UpAxis axis) {
-  switch (axis) {
-    case UpAxis::kY:
-      return "+Y";
-    case UpAxis::kZ:
-      return "+Z";
-    case UpAxis::kNegZ:
-      return "-Z";
-    case UpAxis::kX:
-      return "+X";
-  }
-  return "+Y";
-}
-
 }  // namespace
 
 Result<Character> readBvhFromText(std::string_view text, const std::string& nameForErrors,
@@ -156,7 +142,7 @@ Result<Character> readBvhFromText(std::string_view text, const std::string& name
   const std::vector<Vec3> points = detectionPoints(character, *parsed);
   const UnitDetection detection = detectUnitsAndUp(points, true, options);
   character.source.detectedUnit = detection.unit;
-  character.source.detectedUp = upLabel(detection.up);
+  character.source.detectedUp = toString(detection.up);
   character.source.metresPerUnit = detection.metresPerUnit;
   character.source.conversions.push_back("Detected: " + detection.reason);
   if (options.convertToMetresYUp) {
@@ -167,7 +153,7 @@ Result<Character> readBvhFromText(std::string_view text, const std::string& name
     }
   } else {
     character.source.warnings.push_back("Lengths and axes kept as in the file (" + detection.unit + ", " +
-                                        upLabel(detection.up) + " up) because conversion was turned off.");
+                                        toString(detection.up) + " up) because conversion was turned off.");
   }
   if (Status s = character.validate(); !s) {
     Error e = s.error();

@@ -44,6 +44,8 @@ std::string jsonIndex(const char* array, size_t index);
 
 // The glTF name of a TINYGLTF_TYPE_* value ("VEC3") and of a component type ("UNSIGNED_SHORT").
 std::string typeName(int type);
+// Number of components of an accessor type (3 for VEC3, 16 for MAT4), 0 for an unknown type.
+int componentCount(int type);
 std::string componentTypeName(int componentType);
 
 }  // namespace rigforge::gltf

@@ -4,28 +4,9 @@
 #include <cstring>
 #include <limits>
 
+#include "gltf_accessors.hpp"
+
 namespace rigforge::gltf {
-
-namespace {
-
-int componentsOf(int type) {
-  switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-      return 1;
-    case TINYGLTF_TYPE_VEC2:
-      return 2;
-    case TINYGLTF_TYPE_VEC3:
-      return 3;
-    case TINYGLTF_TYPE_VEC4:
-      return 4;
-    case TINYGLTF_TYPE_MAT4:
-      return 16;
-    default:
-      return 0;
-  }
-}
-
-}  // namespace
 
 int BufferBuilder::addView(const void* data, size_t byteCount, int target) {
   bytes_.resize((bytes_.size() + 3) & ~size_t{3}, 0);
@@ -52,7 +33,7 @@ int BufferBuilder::addAccessor(int view, int componentType, size_t count, int ty
 }
 
 int BufferBuilder::addFloats(const float* data, size_t count, int type, int target, bool withBounds) {
-  const size_t components = static_cast<size_t>(componentsOf(type));
+  const size_t components = static_cast<size_t>(componentCount(type));
   const int view = addView(data, count * components * sizeof(float), target);
   const int index = addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, count, type);
   if (withBounds) {

@@ -32,20 +32,6 @@ constexpr float kTypicalHeight = 1.7f;   // metres
 // extent of its joints.
 constexpr float kJointExtentToHeight = 1.08f;
 
-const char* upName(UpAxis axis) {
-  switch (axis) {
-    case UpAxis::kY:
-      return "+Y";
-    case UpAxis::kZ:
-      return "+Z";
-    case UpAxis::kNegZ:
-      return "-Z";
-    case UpAxis::kX:
-      return "+X";
-  }
-  return "+Y";
-}
-
 std::string formatFloat(float value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", static_cast<double>(value));
@@ -122,10 +108,10 @@ UnitDetection detectUnitsAndUp(std::span<const Vec3> points, bool pointsAreJoint
   if (options.up) {
     detection.up = *options.up;
     detection.upForced = true;
-    upReason = std::string("up axis ") + upName(detection.up) + " set by the import options";
+    upReason = std::string("up axis ") + toString(detection.up) + " set by the import options";
   } else {
     detection.up = extent.z() > extent.y() ? UpAxis::kZ : UpAxis::kY;
-    upReason = std::string("up axis ") + upName(detection.up) + " because the Y extent " +
+    upReason = std::string("up axis ") + toString(detection.up) + " because the Y extent " +
                formatFloat(extent.y()) + " is " + (detection.up == UpAxis::kZ ? "smaller" : "not smaller") +
                " than the Z extent " + formatFloat(extent.z());
   }
