@@ -18,7 +18,8 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build =="
 # inside libstdc++, so this stage does not treat them as errors.
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
   -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_BENCH=OFF
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200
 
 echo "== fuzz smoke runs (${fuzz_seconds} s each) =="

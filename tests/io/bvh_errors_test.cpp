@@ -56,7 +56,8 @@ TEST(BvhErrors, EmptyFile) {
 }
 
 TEST(BvhErrors, WrongMagicSuchAsGlbBytes) {
-  const std::string glb("glTF\x02\x00\x00\x00\x10\x00\x00\x00JSON{}", 20);
+  static constexpr char kGlbHead[] = "glTF\x02\x00\x00\x00\x10\x00\x00\x00JSON{}";
+  const std::string glb(kGlbHead, sizeof kGlbHead - 1);
   const Result<Character> loaded = readBvhFromText(glb, "walk.bvh");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().code, ErrorCode::kParse);
