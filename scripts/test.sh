@@ -24,7 +24,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/te
 
 echo "== fuzz smoke runs (${fuzz_seconds} s each) =="
 bash "$root/scripts/build.sh" build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_TESTS=OFF -DRIGFORGE_BUILD_BENCH=OFF
+  -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_APPS=OFF -DRIGFORGE_BUILD_TESTS=OFF -DRIGFORGE_BUILD_BENCH=OFF
 for fuzzer in "$root"/build/fuzz/fuzz/fuzz_*; do
   name=$(basename "$fuzzer")
   corpus="$root/fuzz/corpus/${name#fuzz_}"
