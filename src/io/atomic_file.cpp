@@ -29,7 +29,8 @@ std::string temporarySibling(const std::string& path) {
 
 Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   const std::filesystem::path target(path);
-  if (target.filename().empty()) return makeError(ErrorCode::kUsage, "expected a file name, found a folder", path);
+  if (target.filename().empty())
+    return makeError(ErrorCode::kUsage, "expected a file name, found a folder", path);
   std::error_code ec;
   if (std::filesystem::is_directory(target, ec)) {
     return makeError(ErrorCode::kUsage, "expected a file name, found a folder", path);
@@ -62,20 +63,30 @@ Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   return {};
 }
 
-Result<std::vector<std::uint8_t>> readFileBytes(const std::string& path) {
+namespace {
+
+// Reads a whole file into a byte container (std::string or std::vector<std::uint8_t>) with one read call.
+template <typename Container>
+Result<Container> readWholeFile(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::kIo, "expected a file, found a folder", path);
-  std::ifstream stream(path, std::ios::binary);
+  if (std::filesystem::is_directory(path, ec))
+    return makeError(ErrorCode::kIo, "expected a file, found a folder", path);
+  std::ifstream stream(path, std::ios::binary | std::ios::ate);
   if (!stream) return ioError(path, "cannot open");
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-  if (stream.bad()) return ioError(path, "cannot read");
+  const std::streamoff size = stream.tellg();
+  if (size < 0) return ioError(path, "cannot read");
+  Container bytes(static_cast<size_t>(size), 0);
+  stream.seekg(0);
+  if (!stream.read(reinterpret_cast<char*>(bytes.data()), size)) return ioError(path, "cannot read");
   return bytes;
 }
 
-Result<std::string> readFileText(const std::string& path) {
-  Result<std::vector<std::uint8_t>> bytes = readFileBytes(path);
-  if (!bytes) return bytes.error();
-  return std::string(bytes->begin(), bytes->end());
+}  // namespace
+
+Result<std::vector<std::uint8_t>> readFileBytes(const std::string& path) {
+  return readWholeFile<std::vector<std::uint8_t>>(path);
 }
+
+Result<std::string> readFileText(const std::string& path) { return readWholeFile<std::string>(path); }
 
 }  // namespace rigforge
