@@ -1,5 +1,5 @@
 // Loading CMU 01_03.bvh (31 joints, 4,511 frames, 3.4 MB) with RigForge's own BVH reader and with Assimp's
-// (ReadFile, no post-processing) in the same run, plus RigForge's writer. Results: docs/perf/bvh.md.
+// (ReadFile, no post-processing) in the same run, plus RigForge's writer. Results: docs/PERFORMANCE.md.
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
 
