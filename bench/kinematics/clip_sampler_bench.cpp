@@ -19,8 +19,9 @@ Character benchCharacter(bool translations = true) {
   return testing::makeSyntheticCharacter(options);
 }
 
-void BM_SampleClip65Forward(benchmark::State& state) {
-  const Character character = benchCharacter();
+// Plays the clip forward at 60 Hz, the way a viewer or the retargeter walks through it.
+void sampleForward(benchmark::State& state, bool translationTracks) {
+  const Character character = benchCharacter(translationTracks);
   const Skeleton& skeleton = character.skeletons[0];
   ClipSampler sampler(skeleton, character.clips[0]);
   Pose pose = Pose::rest(skeleton);
@@ -35,25 +36,12 @@ void BM_SampleClip65Forward(benchmark::State& state) {
   }
   state.counters["joints"] = skeleton.jointCount();
 }
+
+void BM_SampleClip65Forward(benchmark::State& state) { sampleForward(state, true); }
 BENCHMARK(BM_SampleClip65Forward);
 
 // The same clip with a translation track on the root only (as in BVH files): rotations dominate.
-void BM_SampleClip65ForwardRotationsOnly(benchmark::State& state) {
-  const Character character = benchCharacter(false);
-  const Skeleton& skeleton = character.skeletons[0];
-  ClipSampler sampler(skeleton, character.clips[0]);
-  Pose pose = Pose::rest(skeleton);
-  const float end = character.clips[0].endTime();
-  float time = 0.0f;
-  for (auto _ : state) {
-    sampler.sample(time, pose);
-    benchmark::DoNotOptimize(pose.local.data());
-    benchmark::ClobberMemory();
-    time += 1.0f / 60.0f;
-    if (time > end) time = 0.0f;
-  }
-  state.counters["joints"] = skeleton.jointCount();
-}
+void BM_SampleClip65ForwardRotationsOnly(benchmark::State& state) { sampleForward(state, false); }
 BENCHMARK(BM_SampleClip65ForwardRotationsOnly);
 
 void BM_SampleClip65Random(benchmark::State& state) {
