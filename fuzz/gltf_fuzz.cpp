@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rigforge::Result<rigforge::Character> character = rigforge::readGltfFromMemory(bytes, "fuzz.glb", "");
   if (character.ok()) {
     rigforge::Result<std::string> written = rigforge::writeGltfToMemory(*character);
-    if (!written.ok()) __builtin_trap();
+    // The only accepted refusal: an image under a MIME type glTF forbids that stb_image cannot convert.
+    if (!written.ok() && written.error().code != rigforge::ErrorCode::kUnsupported) __builtin_trap();
   }
   return 0;
 }
