@@ -16,11 +16,19 @@ if(RIGFORGE_SANITIZE)
   target_link_options(rigforge_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# rigforge_add_layer(NAME DEPENDS <targets...>) builds src/NAME/*.cpp into the library rigforge_NAME (alias
-# rigforge::NAME). Public headers are included as "rigforge/NAME/file.hpp" from src/.
+# rigforge_add_layer(NAME PUBLIC_DEPS <targets...> PRIVATE_DEPS <targets...>) builds src/NAME/*.cpp into the
+# library rigforge_NAME (alias rigforge::NAME). Public headers are included as "rigforge/NAME/file.hpp". A
+# layer whose sources are not written yet is a header-only interface library, so the graph stays complete.
 function(rigforge_add_layer name)
   cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    add_library(rigforge_${name} INTERFACE)
+    add_library(rigforge::${name} ALIAS rigforge_${name})
+    target_include_directories(rigforge_${name} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(rigforge_${name} INTERFACE ${ARG_PUBLIC_DEPS})
+    return()
+  endif()
   add_library(rigforge_${name} STATIC ${sources})
   add_library(rigforge::${name} ALIAS rigforge_${name})
   target_include_directories(rigforge_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -15,6 +15,10 @@ using VerbAction = std::function<Status()>;
 VerbAction addInfoVerb(CLI::App& app);
 VerbAction addConvertVerb(CLI::App& app);
 VerbAction addDemoVerb(CLI::App& app);
+VerbAction addIkVerb(CLI::App& app);
+VerbAction addBenchIkVerb(CLI::App& app);
+VerbAction addMatchVerb(CLI::App& app);
+VerbAction addRenderVerb(CLI::App& app);
 
 // Prints an error the way every verb does: `rigforge: <file>:<place>: <message>` on stderr.
 void printError(const Error& error);
