@@ -27,6 +27,7 @@ find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(meshoptimizer REQUIRED)
+find_package(orocos_kdl REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 

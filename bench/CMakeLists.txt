@@ -1,6 +1,5 @@
 # Google Benchmark programs (not part of the test run): bench_<layer>_<name> from bench/<layer>/*_bench.cpp.
 find_package(benchmark REQUIRED)
-find_package(orocos_kdl REQUIRED)
 file(GLOB_RECURSE bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source IN LISTS bench_sources)
   get_filename_component(stem ${source} NAME_WE)
@@ -12,8 +11,7 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${target} PRIVATE rigforge::io rigforge::kinematics rigforge::ik rigforge::armature
                                           rigforge::rig rigforge::render benchmark::benchmark rigforge_options)
   if(layer STREQUAL "ik")
-    target_link_libraries(${target} PRIVATE ${orocos_kdl_LIBRARIES})
-    target_include_directories(${target} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+    target_link_libraries(${target} PRIVATE rigforge::eval orocos_kdl_peer)
   endif()
   target_compile_definitions(${target} PRIVATE RIGFORGE_MODELS_DIR="${RIGFORGE_MODELS_DIR}")
 endforeach()

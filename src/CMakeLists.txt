@@ -9,3 +9,9 @@ rigforge_add_layer(rig PUBLIC_DEPS rigforge::core rigforge::kinematics
                    PRIVATE_DEPS rigforge::io meshoptimizer::meshoptimizer Threads::Threads)
 rigforge_add_layer(render PUBLIC_DEPS rigforge::core rigforge::kinematics
                    PRIVATE_DEPS rigforge::io OpenGL::OpenGL OpenGL::EGL stb)
+# The peers the comparisons measure against (orocos KDL) are private to the eval layer.
+add_library(orocos_kdl_peer INTERFACE)
+target_include_directories(orocos_kdl_peer SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(orocos_kdl_peer INTERFACE ${orocos_kdl_LIBRARIES})
+rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature rigforge::rig
+                   PRIVATE_DEPS rigforge::io orocos_kdl_peer)
