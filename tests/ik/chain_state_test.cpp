@@ -26,8 +26,7 @@ TEST(ChainState, FramesMatchForwardKinematicsIncludingAncestorsAndScale) {
     EXPECT_NEAR(Quat(rotation).angularDistance(state.worldRotation(i).cast<float>()), 0.0f, 1e-4f);
   }
   EXPECT_NEAR(state.boneLength(0), 0.2 * 1.5, 1e-5);
-  EXPECT_NEAR(state.reach(), 0.2 * (1.5 * 1.5 + std::pow(1.5, 3) + std::pow(1.5, 4) + std::pow(1.5, 5)),
-              1e-4);
+  EXPECT_NEAR(state.reach(), 0.2 * (1.5 + 1.5 * 1.5 + std::pow(1.5, 3) + std::pow(1.5, 4)), 1e-5);
 }
 
 TEST(ChainState, WorldRotationTurnsTheSubtreeAboutTheJoint) {
