@@ -109,7 +109,9 @@ Status writeMaterials(WriteContext& context) {
     out.mimeType = image.mimeType;
     const std::vector<std::uint8_t>* bytes = &image.bytes;
     std::vector<std::uint8_t> png;
-    if (!image.bytes.empty() && !isGltfImageMimeType(image.mimeType)) {
+    const std::string signature = gltfMimeTypeFromSignature(image.bytes);
+    if (!signature.empty()) out.mimeType = signature;
+    if (!image.bytes.empty() && signature.empty()) {
       Result<std::vector<std::uint8_t>> reencoded =
           reencodeAsPng(image.bytes, "images[" + std::to_string(i) + "]");
       if (!reencoded) return reencoded.error();

@@ -3,13 +3,23 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
+#include <iterator>
 #include <limits>
 #include <memory>
 
 namespace rigforge {
 
-bool isGltfImageMimeType(const std::string& mimeType) {
-  return mimeType == "image/png" || mimeType == "image/jpeg";
+std::string gltfMimeTypeFromSignature(const std::vector<std::uint8_t>& encoded) {
+  static constexpr std::uint8_t kPng[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static constexpr std::uint8_t kJpeg[] = {0xff, 0xd8, 0xff};
+  if (encoded.size() >= sizeof(kPng) && std::equal(std::begin(kPng), std::end(kPng), encoded.begin())) {
+    return "image/png";
+  }
+  if (encoded.size() >= sizeof(kJpeg) && std::equal(std::begin(kJpeg), std::end(kJpeg), encoded.begin())) {
+    return "image/jpeg";
+  }
+  return {};
 }
 
 Result<std::vector<std::uint8_t>> reencodeAsPng(const std::vector<std::uint8_t>& encoded,

@@ -91,5 +91,29 @@ TEST(GltfWriter, WritesLargeMeshesWithUnsignedIntIndices) {
   EXPECT_TRUE(testing::sameCharacter(character, *back));
 }
 
+TEST(GltfWriter, TrustsTheImageSignatureOverADeclaredMimeType) {
+  Character character = texturedCylinder(4);
+  character.images[0].mimeType = "image/jpg";
+  const std::string path = testing::outputDir("gltf_writer_mime") + "/mislabelled.glb";
+  ASSERT_TRUE(writeGltf(character, path).ok());
+  EXPECT_TRUE(testing::passesGltfValidator(path));
+  Result<Character> back = readGltf(path);
+  ASSERT_TRUE(back.ok()) << back.error().toString();
+  EXPECT_EQ(back->images[0].mimeType, "image/png");
+  EXPECT_EQ(back->images[0].bytes, kPng);
+}
+
+TEST(GltfWriter, RefusesAnUndecodableImageAndLeavesNoFile) {
+  Character character = texturedCylinder(4);
+  character.images[0].mimeType = "image/x-bogus";
+  character.images[0].bytes = {1, 2, 3, 4, 5, 6, 7, 8};
+  const std::string path = testing::outputDir("gltf_writer_bad_image") + "/bad.glb";
+  const Status status = writeGltf(character, path);
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().code, ErrorCode::kUnsupported);
+  EXPECT_EQ(status.error().location, "images[0]");
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 }  // namespace
 }  // namespace rigforge
