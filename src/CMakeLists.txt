@@ -5,6 +5,10 @@ rigforge_add_layer(io PUBLIC_DEPS rigforge::core rigforge::kinematics nlohmann_j
                    PRIVATE_DEPS TinyGLTF::TinyGLTF assimp::assimp stb)
 rigforge_add_layer(ik PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::io)
 rigforge_add_layer(armature PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::io)
+include(EmbedFiles)
+rigforge_embed_files(rigforge_armature NAME profiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/*.json)
+rigforge_add_layer(retarget PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature
+                   PRIVATE_DEPS rigforge::io Threads::Threads)
 rigforge_add_layer(rig PUBLIC_DEPS rigforge::core rigforge::kinematics
                    PRIVATE_DEPS rigforge::io meshoptimizer::meshoptimizer Threads::Threads)
 rigforge_add_layer(render PUBLIC_DEPS rigforge::core rigforge::kinematics
@@ -13,5 +17,6 @@ rigforge_add_layer(render PUBLIC_DEPS rigforge::core rigforge::kinematics
 add_library(orocos_kdl_peer INTERFACE)
 target_include_directories(orocos_kdl_peer SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(orocos_kdl_peer INTERFACE ${orocos_kdl_LIBRARIES})
-rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature rigforge::rig
+rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature
+                   rigforge::retarget rigforge::rig
                    PRIVATE_DEPS rigforge::io orocos_kdl_peer)

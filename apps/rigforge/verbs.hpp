@@ -19,6 +19,7 @@ VerbAction addIkVerb(CLI::App& app);
 VerbAction addBenchIkVerb(CLI::App& app);
 VerbAction addMatchVerb(CLI::App& app);
 VerbAction addRenderVerb(CLI::App& app);
+VerbAction addRetargetVerb(CLI::App& app);
 
 // Prints an error the way every verb does: `rigforge: <file>:<place>: <message>` on stderr.
 void printError(const Error& error);
