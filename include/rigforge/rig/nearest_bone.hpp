@@ -1,0 +1,50 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "rigforge/rig/bone_segments.hpp"
+#include "rigforge/rig/bone_visibility.hpp"
+#include "rigforge/rig/weights_options.hpp"
+#include "rigforge/rig/weights_table.hpp"
+
+namespace rigforge {
+
+// Distances from one vertex to every bone, sorted, with the visibility test on demand: the shared first step
+// of nearest-bone and bone-heat weights. Holds its scratch so that one query serves a whole mesh without
+// allocating per vertex.
+class NearestBoneQuery {
+ public:
+  // `bvh` may be null (every bone is then visible). `epsilon` (metres) is the length near the vertex in which
+  // hits are ignored, so the vertex's own surface does not hide the bone.
+  NearestBoneQuery(const BoneSet& bones, const TriangleBvh* bvh, float epsilon);
+
+  // Measures the distances from `point` to every bone and orders the bones nearest first (ties by index).
+  void measure(const Vec3& point);
+  std::span<const float> distances() const { return distance_; }  // per bone, metres
+  std::span<const int> order() const { return order_; }           // bones, nearest first
+
+  // True when the segment from the measured point to the nearest point of `bone` stays off the mesh
+  // (`vertex` is the point's vertex index in the BVH's mesh, or UINT32_MAX).
+  bool visible(int bone, std::uint32_t vertex) const;
+
+ private:
+  const BoneSet& bones_;
+  const TriangleBvh* bvh_;
+  float epsilon_;
+  Vec3 point_ = Vec3::Zero();
+  std::vector<float> distance_;
+  std::vector<Vec3> closest_;
+  std::vector<int> order_;
+};
+
+// Nearest-bone baseline: fills `table` (#positions by #bones) with weights ∝ (d_min / d)^falloffPower (or
+// one weight on the nearest bone when rigid). With visibility on, bones hidden from the vertex are left out
+// unless none is visible. `globalIds` maps each position to its vertex index in the BVH's mesh (empty: the
+// identity). Returns the number of vertices that saw no bone.
+int computeNearestWeights(std::span<const Vec3> positions, std::span<const std::uint32_t> globalIds,
+                          const BoneSet& bones, const TriangleBvh* bvh, const NearestOptions& options,
+                          float epsilon, WeightTable& table);
+
+}  // namespace rigforge
