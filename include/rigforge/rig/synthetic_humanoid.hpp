@@ -1,0 +1,101 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "rigforge/core/character.hpp"
+#include "rigforge/core/mesh.hpp"
+#include "rigforge/core/result.hpp"
+#include "rigforge/core/skeleton.hpp"
+
+namespace rigforge {
+
+// The ground-truth joints of a synthetic humanoid, in skeleton order (parent before child). Names follow
+// Mixamo without its "mixamorig:" prefix, so a fitted rig with the default profile compares name to name.
+enum class HumanoidJoint : int {
+  kHips,
+  kSpine,
+  kSpine1,
+  kSpine2,
+  kNeck,
+  kHead,
+  kHeadTop,
+  kLeftShoulder,
+  kLeftArm,
+  kLeftForeArm,
+  kLeftHand,
+  kRightShoulder,
+  kRightArm,
+  kRightForeArm,
+  kRightHand,
+  kLeftUpLeg,
+  kLeftLeg,
+  kLeftFoot,
+  kLeftToeBase,
+  kRightUpLeg,
+  kRightLeg,
+  kRightFoot,
+  kRightToeBase,
+  kCount
+};
+
+inline constexpr int kHumanoidJointCount = static_cast<int>(HumanoidJoint::kCount);
+
+// Name of a ground-truth joint ("Hips", "LeftForeArm", …).
+std::string_view humanoidJointName(HumanoidJoint joint);
+
+// Parent of a ground-truth joint, HumanoidJoint::kCount for the root.
+HumanoidJoint humanoidJointParent(HumanoidJoint joint);
+
+// What a synthetic humanoid looks like: size, proportions, girth and pose, and how finely it is meshed.
+// Lengths are fractions of the height unless a unit is given; angles in degrees. The defaults give an
+// average adult in an A-pose meshed at 1 cm (about 20k vertices).
+struct SyntheticHumanoidParams {
+  float height = 1.75f;        // metres, floor to head top (1.4–2.1)
+  float legRatio = 0.52f;      // hip-joint height / height (0.46–0.56)
+  float armRatio = 0.31f;      // shoulder-to-wrist length / height (0.28–0.35)
+  float headSize = 0.13f;      // chin-to-head-top / height (0.11–0.15); the torso fills what is left
+  float shoulderWidth = 0.2f;  // distance between the upper-arm joints / height (0.18–0.24)
+  float girth = 1.0f;          // multiplies every limb and torso radius (0.8–1.4)
+  float armAngle = 45.0f;      // upper arm from the body's side: 0 hanging, 45 A-pose, 90 T-pose
+  float elbowBend = 0.0f;      // forearm bent forward (+Z) from the upper arm's line
+  float legSpread = 0.0f;      // each leg turned outward from vertical at the hip
+  float kneeBend = 0.0f;       // shin bent backward from the thigh's line (the body is lowered to the floor)
+  float voxelSize = 0.01f;     // marching-cubes grid spacing, metres (0.004 gives about 250k triangles)
+};
+
+// A T-pose (arms horizontal) and an A-pose (arms 45° down) with every other parameter at its default.
+SyntheticHumanoidParams tPose();
+SyntheticHumanoidParams aPose();
+
+// Random but plausible parameters for evaluation runs: proportions, girth and pose drawn uniformly within the
+// ranges given in SyntheticHumanoidParams, from `seed` alone (the same seed gives the same humanoid).
+SyntheticHumanoidParams randomHumanoidParams(std::uint32_t seed, float voxelSize = 0.01f);
+
+// A generated humanoid with its ground truth, in RigForge's frame: metres, +Y up, facing +Z, left = +X,
+// feet on y = 0. The skeleton's joints follow HumanoidJoint order; every joint's +Y axis points at its
+// child (the main child for Hips and Spine2: Spine and Neck; leaves keep their parent's orientation).
+struct SyntheticHumanoid {
+  Primitive mesh;                    // watertight, outward-wound triangles with area-weighted normals
+  Skeleton skeleton;                 // rest pose = the generated pose
+  std::vector<Vec3> jointPositions;  // kHumanoidJointCount model-space joint positions, metres
+  float height = 0.0f;               // measured floor-to-top extent of the mesh, metres
+};
+
+// Builds the implicit surface (tapered capsules and ellipsoids along the bones, blended with a smooth
+// minimum), meshes it with marching cubes and fills in the skeleton. Errors: parameters out of range
+// (height outside 1.4–2.1 m, non-positive or NaN values, a voxel size that would need more than 400 million
+// samples).
+Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params);
+
+// A Character holding the humanoid's mesh (one static primitive at the origin) and its skeleton, ready for
+// saveCharacter to write as a .glb for inspection.
+Character toCharacter(const SyntheticHumanoid& humanoid);
+
+// Area-weighted vertex normals of a triangle mesh (unit length; (0, 1, 0) for a vertex of zero-area faces).
+std::vector<Vec3> computeVertexNormals(const std::vector<Vec3>& positions,
+                                       const std::vector<std::uint32_t>& indices);
+
+}  // namespace rigforge

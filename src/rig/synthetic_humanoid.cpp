@@ -1,0 +1,390 @@
+#include "rigforge/rig/synthetic_humanoid.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "rigforge/rig/marching_cubes.hpp"
+
+namespace rigforge {
+
+namespace {
+
+constexpr float kDegrees = 3.14159265358979323846f / 180.0f;
+
+constexpr std::array<std::string_view, kHumanoidJointCount> kJointNames{
+    "Hips",        "Spine",        "Spine1",    "Spine2",      "Neck",        "Head",
+    "HeadTop_End", "LeftShoulder", "LeftArm",   "LeftForeArm", "LeftHand",    "RightShoulder",
+    "RightArm",    "RightForeArm", "RightHand", "LeftUpLeg",   "LeftLeg",     "LeftFoot",
+    "LeftToeBase", "RightUpLeg",   "RightLeg",  "RightFoot",   "RightToeBase"};
+
+using J = HumanoidJoint;
+
+constexpr std::array<J, kHumanoidJointCount> kParents{
+    J::kCount,         J::kHips,     J::kSpine,        J::kSpine1,   J::kSpine2,      J::kNeck,
+    J::kHead,          J::kSpine2,   J::kLeftShoulder, J::kLeftArm,  J::kLeftForeArm, J::kSpine2,
+    J::kRightShoulder, J::kRightArm, J::kRightForeArm, J::kHips,     J::kLeftUpLeg,   J::kLeftLeg,
+    J::kLeftFoot,      J::kHips,     J::kRightUpLeg,   J::kRightLeg, J::kRightFoot};
+
+int idx(J joint) { return static_cast<int>(joint); }
+
+// One piece of the implicit body: a tapered capsule (radius ra at a to rb at b) or an axis-aligned
+// ellipsoid (centre a, semi-axes `radii`), optionally squashed by `flatten` along the unit axis `flatAxis`.
+struct BodyPart {
+  bool ellipsoid = false;
+  Vec3 a = Vec3::Zero();          // capsule start or ellipsoid centre, metres
+  Vec3 b = Vec3::Zero();          // capsule end, metres
+  float ra = 0.0f, rb = 0.0f;     // capsule radii at a and b, metres
+  Vec3 radii = Vec3::Ones();      // ellipsoid semi-axes, metres
+  Vec3 flatAxis = Vec3::UnitZ();  // capsule squash axis (unit)
+  float flatten = 1.0f;           // capsule extent along flatAxis relative to its radius (≤ 1)
+
+  // An approximate signed distance (metres; exact for an unsquashed capsule of constant radius).
+  float distance(const Vec3& p) const {
+    if (ellipsoid) {
+      const Vec3 q = (p - a).cwiseQuotient(radii);
+      return (q.norm() - 1.0f) * radii.minCoeff();
+    }
+    Vec3 d = p - a;
+    d += (1.0f / flatten - 1.0f) * flatAxis.dot(d) * flatAxis;
+    const Vec3 ab = b - a;
+    const float h = std::clamp(d.dot(ab) / ab.squaredNorm(), 0.0f, 1.0f);
+    return (d - h * ab).norm() * flatten - (ra + h * (rb - ra)) * flatten;
+  }
+
+  // Bounding box corners, metres.
+  std::pair<Vec3, Vec3> bounds() const {
+    if (ellipsoid) return {a - radii, a + radii};
+    const float r = std::max(ra, rb);
+    return {a.cwiseMin(b) - Vec3::Constant(r), a.cwiseMax(b) + Vec3::Constant(r)};
+  }
+};
+
+// Polynomial smooth minimum: equals min(a, b) when they differ by more than k, blends within k.
+float smoothMin(float a, float b, float k) {
+  const float h = std::max(k - std::abs(a - b), 0.0f) / k;
+  return std::min(a, b) - h * h * k * 0.25f;
+}
+
+Vec3 limbDirection(float side, float angleFromDown) {
+  return Vec3(side * std::sin(angleFromDown), -std::cos(angleFromDown), 0.0f);
+}
+
+// Rotation whose +Y is `along` and whose +Z is as close as possible to `reference`.
+Quat frameRotation(const Vec3& along, const Vec3& reference) {
+  const Vec3 y = along.normalized();
+  Vec3 z = reference - reference.dot(y) * y;
+  if (z.norm() < 1e-4f) z = Vec3::UnitY() - Vec3::UnitY().dot(y) * y;
+  z.normalize();
+  Mat3 m;
+  m.col(0) = y.cross(z);
+  m.col(1) = y;
+  m.col(2) = z;
+  return Quat(m).normalized();
+}
+
+Status checkParams(const SyntheticHumanoidParams& p) {
+  const auto bad = [](const std::string& field, float value, const std::string& expected) {
+    return makeError(ErrorCode::kUsage, "expected " + expected + ", found " + std::to_string(value), {},
+                     "SyntheticHumanoidParams." + field);
+  };
+  const std::array<std::pair<const char*, float>, 11> all{{{"height", p.height},
+                                                           {"legRatio", p.legRatio},
+                                                           {"armRatio", p.armRatio},
+                                                           {"headSize", p.headSize},
+                                                           {"shoulderWidth", p.shoulderWidth},
+                                                           {"girth", p.girth},
+                                                           {"armAngle", p.armAngle},
+                                                           {"elbowBend", p.elbowBend},
+                                                           {"legSpread", p.legSpread},
+                                                           {"kneeBend", p.kneeBend},
+                                                           {"voxelSize", p.voxelSize}}};
+  for (const auto& [field, value] : all) {
+    if (!std::isfinite(value)) return bad(field, value, "a finite value");
+  }
+  if (p.height < 1.4f || p.height > 2.1f) return bad("height", p.height, "a height of 1.4–2.1 m");
+  if (p.legRatio < 0.4f || p.legRatio > 0.6f) return bad("legRatio", p.legRatio, "a leg ratio of 0.4–0.6");
+  if (p.armRatio < 0.25f || p.armRatio > 0.4f) return bad("armRatio", p.armRatio, "an arm ratio of 0.25–0.4");
+  if (p.headSize < 0.1f || p.headSize > 0.16f) return bad("headSize", p.headSize, "a head size of 0.1–0.16");
+  if (p.shoulderWidth < 0.18f || p.shoulderWidth > 0.28f) {
+    return bad("shoulderWidth", p.shoulderWidth, "a shoulder width of 0.18–0.28");
+  }
+  if (p.girth < 0.7f || p.girth > 1.5f) return bad("girth", p.girth, "a girth of 0.7–1.5");
+  if (p.armAngle < 0.0f || p.armAngle > 135.0f) return bad("armAngle", p.armAngle, "an arm angle of 0–135°");
+  if (p.elbowBend < 0.0f || p.elbowBend > 120.0f)
+    return bad("elbowBend", p.elbowBend, "an elbow bend of 0–120°");
+  if (p.legSpread < 0.0f || p.legSpread > 30.0f)
+    return bad("legSpread", p.legSpread, "a leg spread of 0–30°");
+  if (p.kneeBend < 0.0f || p.kneeBend > 60.0f) return bad("kneeBend", p.kneeBend, "a knee bend of 0–60°");
+  if (p.voxelSize <= 0.0f) return bad("voxelSize", p.voxelSize, "a positive voxel size");
+  return {};
+}
+
+// Joint positions in metres, before the body is dropped onto the floor.
+std::vector<Vec3> placeJoints(const SyntheticHumanoidParams& p, Vec3& leftHandEnd, Vec3& rightHandEnd) {
+  const float H = p.height;
+  std::vector<Vec3> j(kHumanoidJointCount, Vec3::Zero());
+  const float ankleY = 0.045f * H;
+  const float hipY = p.legRatio * H;
+  const float neckY = H * (1.0f - p.headSize) - 0.02f * H;
+  j[idx(J::kHips)] = Vec3(0, hipY + 0.02f * H, 0);
+  j[idx(J::kNeck)] = Vec3(0, neckY, 0);
+  const Vec3 hipsToNeck = j[idx(J::kNeck)] - j[idx(J::kHips)];
+  j[idx(J::kSpine)] = j[idx(J::kHips)] + 0.2f * hipsToNeck;
+  j[idx(J::kSpine1)] = j[idx(J::kHips)] + 0.45f * hipsToNeck;
+  j[idx(J::kSpine2)] = j[idx(J::kHips)] + 0.7f * hipsToNeck;
+  j[idx(J::kHead)] = Vec3(0, neckY + 0.045f * H * p.headSize / 0.13f, 0);
+  j[idx(J::kHeadTop)] = Vec3(0, H, 0);
+  const float upperArm = 0.56f * p.armRatio * H;
+  const float forearm = 0.44f * p.armRatio * H;
+  const float legLength = 0.5f * (hipY - ankleY);
+  for (int s = 0; s < 2; ++s) {
+    const float side = s == 0 ? 1.0f : -1.0f;
+    const int o = s == 0 ? 0 : idx(J::kRightShoulder) - idx(J::kLeftShoulder);
+    const int l = s == 0 ? 0 : idx(J::kRightUpLeg) - idx(J::kLeftUpLeg);
+    j[idx(J::kLeftShoulder) + o] = Vec3(side * 0.02f * H, neckY - 0.025f * H, 0);
+    j[idx(J::kLeftArm) + o] = Vec3(side * 0.5f * p.shoulderWidth * H, neckY - 0.035f * H, 0);
+    const Vec3 armDir = limbDirection(side, p.armAngle * kDegrees);
+    const Vec3 foreDir =
+        std::cos(p.elbowBend * kDegrees) * armDir + std::sin(p.elbowBend * kDegrees) * Vec3::UnitZ();
+    j[idx(J::kLeftForeArm) + o] = j[idx(J::kLeftArm) + o] + upperArm * armDir;
+    j[idx(J::kLeftHand) + o] = j[idx(J::kLeftForeArm) + o] + forearm * foreDir;
+    (s == 0 ? leftHandEnd : rightHandEnd) = j[idx(J::kLeftHand) + o] + 0.095f * H * foreDir;
+    const Vec3 thighDir = limbDirection(side, p.legSpread * kDegrees);
+    const Vec3 shinDir =
+        std::cos(p.kneeBend * kDegrees) * thighDir - std::sin(p.kneeBend * kDegrees) * Vec3::UnitZ();
+    j[idx(J::kLeftUpLeg) + l] = Vec3(side * 0.05f * H, hipY, 0);
+    j[idx(J::kLeftLeg) + l] = j[idx(J::kLeftUpLeg) + l] + legLength * thighDir;
+    j[idx(J::kLeftFoot) + l] = j[idx(J::kLeftLeg) + l] + legLength * shinDir;
+    j[idx(J::kLeftToeBase) + l] = j[idx(J::kLeftFoot) + l] + Vec3(0, -0.03f * H, 0.1f * H);
+  }
+  return j;
+}
+
+std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vector<Vec3>& j,
+                                const Vec3& leftHandEnd, const Vec3& rightHandEnd) {
+  const float H = p.height;
+  const float g = p.girth * H;
+  std::vector<BodyPart> parts;
+  const auto capsule = [&parts](Vec3 a, Vec3 b, float ra, float rb, Vec3 axis = Vec3::UnitZ(),
+                                float flat = 1.0f) {
+    BodyPart part;
+    part.a = a;
+    part.b = b;
+    part.ra = ra;
+    part.rb = rb;
+    part.flatAxis = axis.normalized();
+    part.flatten = flat;
+    parts.push_back(part);
+  };
+  const auto ellipsoid = [&parts](Vec3 centre, Vec3 radii) {
+    BodyPart part;
+    part.ellipsoid = true;
+    part.a = centre;
+    part.radii = radii;
+    parts.push_back(part);
+  };
+  const Vec3 pelvisLow = j[idx(J::kHips)] - Vec3(0, 0.03f * H, 0);
+  capsule(pelvisLow, j[idx(J::kSpine1)], 0.095f * g, 0.083f * g, Vec3::UnitZ(), 0.68f);
+  capsule(j[idx(J::kSpine1)], j[idx(J::kSpine2)] + Vec3(0, 0.035f * H, 0), 0.085f * g, 0.1f * g,
+          Vec3::UnitZ(), 0.62f);
+  capsule(j[idx(J::kNeck)] - Vec3(0, 0.02f * H, 0), j[idx(J::kHead)], 0.034f * g, 0.03f * g);
+  const float headScale = p.headSize / 0.13f * H;
+  const Vec3 headCentre(0, H - 0.065f * headScale, 0.01f * headScale);
+  ellipsoid(headCentre, Vec3(0.05f, 0.066f, 0.058f) * headScale);
+  ellipsoid(headCentre + Vec3(0, -0.012f * headScale, 0.056f * headScale),
+            Vec3::Constant(0.012f * headScale));
+  for (int s = 0; s < 2; ++s) {
+    const float side = s == 0 ? 1.0f : -1.0f;
+    const int o = s == 0 ? 0 : idx(J::kRightShoulder) - idx(J::kLeftShoulder);
+    const int l = s == 0 ? 0 : idx(J::kRightUpLeg) - idx(J::kLeftUpLeg);
+    const Vec3 arm = j[idx(J::kLeftArm) + o], elbow = j[idx(J::kLeftForeArm) + o];
+    const Vec3 wrist = j[idx(J::kLeftHand) + o], handEnd = s == 0 ? leftHandEnd : rightHandEnd;
+    capsule(j[idx(J::kLeftShoulder) + o], arm, 0.036f * g, 0.036f * g);
+    capsule(arm, elbow, 0.033f * g, 0.024f * g);
+    capsule(elbow, wrist, 0.024f * g, 0.017f * g);
+    const Vec3 palmNormal = (handEnd - wrist).cross(Vec3::UnitZ());
+    capsule(wrist, handEnd, 0.02f * g, 0.015f * g, palmNormal.norm() > 1e-6f ? palmNormal : Vec3::UnitX(),
+            0.45f);
+    const Vec3 hip = j[idx(J::kLeftUpLeg) + l], knee = j[idx(J::kLeftLeg) + l];
+    const Vec3 ankle = j[idx(J::kLeftFoot) + l], toe = j[idx(J::kLeftToeBase) + l];
+    capsule(hip + Vec3(0, 0.02f * H, 0), knee, 0.05f * g, 0.032f * g);
+    capsule(knee, ankle, 0.034f * g, 0.021f * g);
+    capsule(ankle + Vec3(0, -0.02f * H, -0.03f * H), toe + Vec3(0, -0.003f * H, 0.035f * H), 0.024f * g,
+            0.018f * g, Vec3::UnitY(), 0.6f);
+    ellipsoid(Vec3(side * 0.042f * H, j[idx(J::kLeftUpLeg)].y(), -0.035f * g),
+              Vec3(0.05f, 0.055f, 0.045f) * g);
+  }
+  return parts;
+}
+
+}  // namespace
+
+std::string_view humanoidJointName(HumanoidJoint joint) { return kJointNames[idx(joint)]; }
+
+HumanoidJoint humanoidJointParent(HumanoidJoint joint) { return kParents[idx(joint)]; }
+
+SyntheticHumanoidParams tPose() {
+  SyntheticHumanoidParams params;
+  params.armAngle = 90.0f;
+  return params;
+}
+
+SyntheticHumanoidParams aPose() { return SyntheticHumanoidParams{}; }
+
+SyntheticHumanoidParams randomHumanoidParams(std::uint32_t seed, float voxelSize) {
+  std::mt19937 rng(seed);
+  const auto uniform = [&rng](float lo, float hi) {
+    return lo + (hi - lo) * static_cast<float>(rng() / 4294967296.0);
+  };
+  SyntheticHumanoidParams p;
+  p.height = uniform(1.5f, 2.0f);
+  p.legRatio = uniform(0.48f, 0.55f);
+  p.armRatio = uniform(0.29f, 0.33f);
+  p.headSize = uniform(0.115f, 0.145f);
+  p.shoulderWidth = uniform(0.19f, 0.22f);
+  p.girth = uniform(0.85f, 1.3f);
+  p.armAngle = uniform(30.0f, 95.0f);
+  p.elbowBend = uniform(0.0f, 30.0f);
+  p.legSpread = uniform(0.0f, 12.0f);
+  p.kneeBend = uniform(0.0f, 15.0f);
+  p.voxelSize = voxelSize;
+  return p;
+}
+
+std::vector<Vec3> computeVertexNormals(const std::vector<Vec3>& positions,
+                                       const std::vector<std::uint32_t>& indices) {
+  std::vector<Vec3> normals(positions.size(), Vec3::Zero());
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const Vec3& a = positions[indices[t]];
+    const Vec3 n = (positions[indices[t + 1]] - a).cross(positions[indices[t + 2]] - a);
+    for (int c = 0; c < 3; ++c) normals[indices[t + c]] += n;
+  }
+  for (Vec3& n : normals) {
+    const float length = n.norm();
+    n = length > 0.0f && std::isfinite(length) ? Vec3(n / length) : Vec3(Vec3::UnitY());
+  }
+  return normals;
+}
+
+Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params) {
+  if (Status status = checkParams(params); !status) return status.error();
+  Vec3 leftHandEnd, rightHandEnd;
+  std::vector<Vec3> joints = placeJoints(params, leftHandEnd, rightHandEnd);
+  const std::vector<BodyPart> parts = bodyParts(params, joints, leftHandEnd, rightHandEnd);
+  const float blend = 0.015f * params.height;
+  const float margin = blend + 2.0f * params.voxelSize;
+  Vec3 lo = Vec3::Constant(1e9f), hi = Vec3::Constant(-1e9f);
+  for (const BodyPart& part : parts) {
+    const auto [a, b] = part.bounds();
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(b);
+  }
+  lo -= Vec3::Constant(margin);
+  hi += Vec3::Constant(margin);
+  ScalarGrid grid;
+  grid.voxelSize = params.voxelSize;
+  grid.origin = lo;
+  const Vec3 extent = (hi - lo) / params.voxelSize;
+  const double samples = (double(extent.x()) + 2) * (double(extent.y()) + 2) * (double(extent.z()) + 2);
+  if (samples > 4e8) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a voxel size needing at most 400 million samples, found " +
+                         std::to_string(samples) + " samples at " + std::to_string(params.voxelSize) + " m",
+                     {}, "SyntheticHumanoidParams.voxelSize");
+  }
+  grid.nx = static_cast<int>(std::ceil(extent.x())) + 2;
+  grid.ny = static_cast<int>(std::ceil(extent.y())) + 2;
+  grid.nz = static_cast<int>(std::ceil(extent.z())) + 2;
+  grid.values.assign(size_t(grid.nx) * grid.ny * grid.nz, 1e3f);
+  for (const BodyPart& part : parts) {
+    auto [a, b] = part.bounds();
+    a -= Vec3::Constant(margin);
+    b += Vec3::Constant(margin);
+    const auto cell = [&grid](float x, float o, int n) {
+      return std::clamp(static_cast<int>(std::floor((x - o) / grid.voxelSize)), 0, n - 1);
+    };
+    // Border samples stay outside so the surface closes.
+    const int i0 = std::max(cell(a.x(), lo.x(), grid.nx), 1),
+              i1 = std::min(cell(b.x(), lo.x(), grid.nx) + 1, grid.nx - 2);
+    const int j0 = std::max(cell(a.y(), lo.y(), grid.ny), 1),
+              j1 = std::min(cell(b.y(), lo.y(), grid.ny) + 1, grid.ny - 2);
+    const int k0 = std::max(cell(a.z(), lo.z(), grid.nz), 1),
+              k1 = std::min(cell(b.z(), lo.z(), grid.nz) + 1, grid.nz - 2);
+    for (int k = k0; k <= k1; ++k) {
+      for (int jj = j0; jj <= j1; ++jj) {
+        for (int i = i0; i <= i1; ++i) {
+          float& v = grid.at(i, jj, k);
+          v = smoothMin(v, part.distance(grid.position(i, jj, k)), blend);
+        }
+      }
+    }
+  }
+  Result<IsoSurface> surface = marchingCubes(grid);
+  if (!surface) return surface.error();
+  SyntheticHumanoid humanoid;
+  humanoid.mesh.positions = std::move(surface->positions);
+  humanoid.mesh.indices = std::move(surface->indices);
+  float floor = 1e9f, top = -1e9f;
+  for (const Vec3& p : humanoid.mesh.positions) {
+    floor = std::min(floor, p.y());
+    top = std::max(top, p.y());
+  }
+  const Vec3 drop(0, -floor, 0);
+  for (Vec3& p : humanoid.mesh.positions) p += drop;
+  for (Vec3& p : joints) p += drop;
+  humanoid.height = top - floor;
+  humanoid.mesh.normals = computeVertexNormals(humanoid.mesh.positions, humanoid.mesh.indices);
+
+  // Skeleton: world orientations with +Y towards the (main) child, then local TRS.
+  const std::array<J, kHumanoidJointCount> mainChild{
+      J::kSpine,        J::kSpine1,    J::kSpine2,      J::kNeck,         J::kHead,     J::kHeadTop,
+      J::kCount,        J::kLeftArm,   J::kLeftForeArm, J::kLeftHand,     J::kCount,    J::kRightArm,
+      J::kRightForeArm, J::kRightHand, J::kCount,       J::kLeftLeg,      J::kLeftFoot, J::kLeftToeBase,
+      J::kCount,        J::kRightLeg,  J::kRightFoot,   J::kRightToeBase, J::kCount};
+  std::vector<Quat> world(kHumanoidJointCount, Quat::Identity());
+  for (int i = 0; i < kHumanoidJointCount; ++i) {
+    const J child = mainChild[i];
+    if (child == J::kCount) {
+      world[i] = world[idx(kParents[i])];
+      continue;
+    }
+    const Vec3 along = joints[idx(child)] - joints[i];
+    const Vec3 reference = std::abs(along.normalized().z()) > 0.7f ? Vec3::UnitY() : Vec3::UnitZ();
+    world[i] = frameRotation(along, reference);
+  }
+  humanoid.skeleton.name = "SyntheticHumanoid";
+  for (int i = 0; i < kHumanoidJointCount; ++i) {
+    const J parent = kParents[i];
+    Transform local;
+    if (parent == J::kCount) {
+      local.translation = joints[i];
+      local.rotation = world[i];
+    } else {
+      const Quat inverse = world[idx(parent)].conjugate();
+      local.translation = inverse * (joints[i] - joints[idx(parent)]);
+      local.rotation = (inverse * world[i]).normalized();
+    }
+    humanoid.skeleton.addJoint(std::string(kJointNames[i]), parent == J::kCount ? kNoParent : idx(parent),
+                               local);
+  }
+  humanoid.jointPositions = std::move(joints);
+  return humanoid;
+}
+
+Character toCharacter(const SyntheticHumanoid& humanoid) {
+  Character character;
+  character.name = "SyntheticHumanoid";
+  character.skeletons.push_back(humanoid.skeleton);
+  Mesh mesh;
+  mesh.name = "SyntheticHumanoid";
+  mesh.primitives.push_back(humanoid.mesh);
+  character.meshes.push_back(std::move(mesh));
+  character.instances.push_back(MeshInstance{0, 0, -1, -1});
+  character.source.format = "synthetic";
+  return character;
+}
+
+}  // namespace rigforge
