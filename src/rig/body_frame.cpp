@@ -1,0 +1,306 @@
+#include "rigforge/rig/body_frame.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "rigforge/rig/mesh_point_grid.hpp"
+
+namespace rigforge {
+
+namespace {
+
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b, c);
+  return buffer;
+}
+
+// Area-weighted surface samples drawn with a fixed seed.
+std::vector<Vec3> sampleSurface(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                                const std::vector<double>& cumulativeArea, int count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  const auto uniform = [&rng] { return rng() / 4294967296.0; };
+  std::vector<Vec3> samples;
+  samples.reserve(count);
+  const double total = cumulativeArea.back();
+  for (int i = 0; i < count; ++i) {
+    const double pick = uniform() * total;
+    const size_t t = std::min<size_t>(
+        std::upper_bound(cumulativeArea.begin(), cumulativeArea.end(), pick) - cumulativeArea.begin(),
+        cumulativeArea.size() - 1);
+    const float r1 = float(std::sqrt(uniform())), r2 = float(uniform());
+    const Vec3& a = positions[indices[3 * t]];
+    const Vec3& b = positions[indices[3 * t + 1]];
+    const Vec3& c = positions[indices[3 * t + 2]];
+    samples.push_back((1 - r1) * a + r1 * (1 - r2) * b + r1 * r2 * c);
+  }
+  return samples;
+}
+
+// Mean distance from the mirrored samples to the nearest target sample.
+float mirrorError(const std::vector<Vec3>& queries, const PointGrid& targets, const Vec3& centre,
+                  const Vec3& normal) {
+  double sum = 0.0;
+  for (const Vec3& p : queries) {
+    const Vec3 mirrored = p - 2.0f * normal.dot(p - centre) * normal;
+    float distance = 0.0f;
+    targets.nearest(mirrored, &distance);
+    sum += distance;
+  }
+  return float(sum / std::max<size_t>(1, queries.size()));
+}
+
+// Samples whose height above the lowest point (along `up`, as a fraction of the range) is in [from, to).
+template <typename F>
+void forSlab(const std::vector<Vec3>& samples, const Vec3& centre, const Vec3& up, float low, float range,
+             float from, float to, F&& visit) {
+  for (const Vec3& p : samples) {
+    const float h = ((p - centre).dot(up) - low) / range;
+    if (h >= from && h < to) visit(p - centre);
+  }
+}
+
+// Share of a slab's samples near the mirror plane: low for two legs, high for a head.
+float centreOccupancy(const std::vector<Vec3>& samples, const Vec3& centre, const Vec3& up, const Vec3& left,
+                      float low, float range, float from, float to) {
+  float lo = 1e30f, hi = -1e30f;
+  std::vector<float> xs;
+  forSlab(samples, centre, up, low, range, from, to, [&](const Vec3& d) {
+    xs.push_back(d.dot(left));
+    lo = std::min(lo, xs.back());
+    hi = std::max(hi, xs.back());
+  });
+  if (xs.size() < 10) return -1.0f;
+  const float band = 0.1f * (hi - lo);
+  return float(std::count_if(xs.begin(), xs.end(), [band](float x) { return std::abs(x) < band; })) /
+         float(xs.size());
+}
+
+struct Unit {
+  const char* name;
+  float metres;
+};
+
+}  // namespace
+
+Transform BodyFrame::toCanonical() const {
+  Mat3 rotation;
+  rotation.row(0) = left;
+  rotation.row(1) = up;
+  rotation.row(2) = facing;
+  Transform change;
+  change.rotation = Quat(rotation).normalized();
+  change.scale = Vec3::Constant(metresPerUnit);
+  change.translation = -metresPerUnit * (rotation * origin);
+  return change;
+}
+
+Result<BodyFrame> detectBodyFrame(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                                  const BodyFrameOptions& options) {
+  if (indices.size() < 3 || indices.size() % 3 != 0) {
+    return makeError(ErrorCode::kInvalidData,
+                     "expected at least one triangle (a multiple of 3 indices), found " +
+                         std::to_string(indices.size()) + " indices",
+                     {}, "indices");
+  }
+  for (size_t i = 0; i < indices.size(); ++i) {
+    if (indices[i] >= positions.size()) {
+      return makeError(ErrorCode::kInvalidData,
+                       "expected a vertex index below " + std::to_string(positions.size()) + ", found " +
+                           std::to_string(indices[i]),
+                       {}, "indices[" + std::to_string(i) + "]");
+    }
+    if (!positions[indices[i]].allFinite()) {
+      return makeError(ErrorCode::kInvalidData, "expected finite vertex coordinates, found a NaN or infinity",
+                       {}, "positions[" + std::to_string(indices[i]) + "]");
+    }
+  }
+  // Area-weighted moments: ∫x dA and ∫x xᵀ dA = A/12 (Σ vᵢvᵢᵀ + s sᵀ) per triangle, s = Σ vᵢ.
+  const size_t triangles = indices.size() / 3;
+  std::vector<double> cumulative(triangles);
+  double area = 0.0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d shift = positions[indices[0]].cast<double>();
+  for (size_t t = 0; t < triangles; ++t) {
+    const Eigen::Vector3d a = positions[indices[3 * t]].cast<double>() - shift;
+    const Eigen::Vector3d b = positions[indices[3 * t + 1]].cast<double>() - shift;
+    const Eigen::Vector3d c = positions[indices[3 * t + 2]].cast<double>() - shift;
+    const double triangleArea = 0.5 * (b - a).cross(c - a).norm();
+    const Eigen::Vector3d s = a + b + c;
+    area += triangleArea;
+    cumulative[t] = area;
+    first += triangleArea * s / 3.0;
+    second +=
+        triangleArea / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  }
+  if (!(area > 0.0)) {
+    return makeError(ErrorCode::kInvalidData, "expected triangles with a non-zero total area, found 0", {},
+                     "indices");
+  }
+  const Eigen::Vector3d mean = first / area;
+  const Eigen::Matrix3d covariance = second / area - mean * mean.transpose();
+  const Vec3 centre = (mean + shift).cast<float>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  std::array<Vec3, 3> axes;
+  for (int i = 0; i < 3; ++i) axes[i] = solver.eigenvectors().col(i).cast<float>().normalized();
+
+  const std::vector<Vec3> queries =
+      sampleSurface(positions, indices, cumulative, options.samples, options.seed);
+  const PointGrid targets(
+      sampleSurface(positions, indices, cumulative, 4 * options.samples, options.seed + 1));
+  BodyFrame frame;
+  Vec3 up, left, facing;
+  float axisConfidence = 1.0f;
+  if (options.up == UpHint::kAuto) {
+    facing = axes[0];
+    const float e1 = mirrorError(queries, targets, centre, axes[1]);
+    const float e2 = mirrorError(queries, targets, centre, axes[2]);
+    left = e1 <= e2 ? axes[1] : axes[2];
+    up = e1 <= e2 ? axes[2] : axes[1];
+    axisConfidence = 1.0f - std::min(e1, e2) / std::max({e1, e2, 1e-12f});
+    frame.notes.push_back(
+        format("Front-back is the thinnest principal axis (spread %.3g against %.3g and %.3g); ",
+               std::sqrt(solver.eigenvalues()[0]), std::sqrt(solver.eigenvalues()[1]),
+               std::sqrt(solver.eigenvalues()[2])) +
+        format("of the other two, the mirror test picks left-right (error %.3g against %.3g).",
+               std::min(e1, e2), std::max(e1, e2)));
+  } else {
+    up = options.up == UpHint::kY ? Vec3::UnitY() : Vec3::UnitZ();
+    // In-plane principal axes of the surface, then the mirror test.
+    const Eigen::Vector3d u = up.cast<double>();
+    const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - u * u.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> planar(projector * covariance * projector);
+    // Eigenvalue 0 belongs to `up`; the other two span the horizontal plane.
+    std::array<Vec3, 2> horizontal;
+    int n = 0;
+    for (int i = 0; i < 3 && n < 2; ++i) {
+      const Vec3 axis = planar.eigenvectors().col(i).cast<float>().normalized();
+      if (std::abs(axis.dot(up)) < 0.5f) horizontal[n++] = axis;
+    }
+    const float e1 = mirrorError(queries, targets, centre, horizontal[0]);
+    const float e2 = mirrorError(queries, targets, centre, horizontal[1]);
+    left = e1 <= e2 ? horizontal[0] : horizontal[1];
+    facing = e1 <= e2 ? horizontal[1] : horizontal[0];
+    frame.notes.push_back(std::string("Up is +") + (options.up == UpHint::kY ? "Y" : "Z") +
+                          format(" as requested; the mirror test picks left-right (error %.3g against %.3g).",
+                                 std::min(e1, e2), std::max(e1, e2)));
+  }
+  float low = 1e30f, high = -1e30f;
+  for (const Vec3& p : positions) {
+    const float h = (p - centre).dot(up);
+    low = std::min(low, h);
+    high = std::max(high, h);
+  }
+  float range = std::max(high - low, 1e-12f);
+  if (options.up == UpHint::kAuto) {
+    const float bottom = centreOccupancy(queries, centre, up, left, low, range, 0.03f, 0.15f);
+    const float top = centreOccupancy(queries, centre, up, left, low, range, 0.85f, 0.97f);
+    const float strength =
+        (bottom < 0 || top < 0) ? 0.0f : std::abs(top - bottom) / std::max({top, bottom, 1e-6f});
+    bool flip = false;
+    float signConfidence = 0.0f;
+    if (strength >= 0.3f) {
+      flip = bottom > top;
+      signConfidence = std::min(1.0f, strength);
+      frame.notes.push_back(
+          format("Up's sign: the middle of the slab near the feet is %.0f%% occupied against %.0f%% "
+                 "near the head (two legs against one head).",
+                 100.0 * std::min(top, bottom), 100.0 * std::max(top, bottom)));
+    } else {
+      const float centroidHeight = -low / range;
+      flip = centroidHeight < 0.5f;
+      signConfidence = std::min(1.0f, std::abs(centroidHeight - 0.5f) * 10.0f) * 0.5f;
+      frame.notes.push_back(
+          format("Up's sign from the area centroid (at %.0f%% of the height): the slab test was "
+                 "inconclusive (%.0f%% against %.0f%% central occupancy).",
+                 100.0 * std::max(centroidHeight, 1.0f - centroidHeight), 100.0 * bottom, 100.0 * top));
+    }
+    if (flip) {
+      up = -up;
+      std::swap(low, high);
+      low = -low;
+      high = -high;
+    }
+    frame.upConfidence = std::min(axisConfidence, signConfidence);
+  } else {
+    frame.upConfidence = 1.0f;
+  }
+  range = high - low;
+  // Facing's sign: feet forward of the shins.
+  double feet = 0.0, shins = 0.0;
+  int feetCount = 0, shinCount = 0;
+  forSlab(queries, centre, up, low, range, 0.0f, 0.05f, [&](const Vec3& d) {
+    feet += d.dot(facing);
+    ++feetCount;
+  });
+  forSlab(queries, centre, up, low, range, 0.12f, 0.25f, [&](const Vec3& d) {
+    shins += d.dot(facing);
+    ++shinCount;
+  });
+  const float reach = feetCount > 5 && shinCount > 5 ? float(feet / feetCount - shins / shinCount) : 0.0f;
+  const float reachStrength = std::abs(reach) / (0.02f * range);
+  if (reachStrength >= 0.25f) {
+    if (reach < 0) facing = -facing;
+    frame.facingConfidence = std::min(1.0f, reachStrength);
+    frame.notes.push_back(format("Facing: the feet reach %.2g%% of the height ahead of the shins.",
+                                 100.0 * std::abs(reach) / range));
+  } else {
+    // The face: the front of the head slab sticks out further from its mean than the back.
+    float lo = 1e30f, hi = -1e30f;
+    double sum = 0.0;
+    int count = 0;
+    forSlab(queries, centre, up, low, range, 0.86f, 0.96f, [&](const Vec3& d) {
+      const float z = d.dot(facing);
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+      sum += z;
+      ++count;
+    });
+    const float meanZ = count > 0 ? float(sum / count) : 0.0f;
+    const float skew = count > 5 ? (hi - meanZ) - (meanZ - lo) : 0.0f;
+    if (skew < 0) facing = -facing;
+    frame.facingConfidence = std::min(1.0f, std::abs(skew) / (0.02f * range)) * 0.5f;
+    frame.notes.push_back(
+        format("Facing from the head's profile (nose side %.2g%% of the height further out): the "
+               "feet test was inconclusive.",
+               100.0 * std::abs(skew) / range));
+  }
+  left = up.cross(facing).normalized();
+  frame.up = up;
+  frame.facing = facing;
+  frame.left = left;
+  frame.origin = centre + low * up;
+  frame.height = range;
+  frame.symmetryError = mirrorError(queries, targets, centre, left) / range;
+  static constexpr std::array<Unit, 6> kUnits{
+      {{"m", 1.0f}, {"cm", 0.01f}, {"mm", 0.001f}, {"inch", 0.0254f}, {"dm", 0.1f}, {"ft", 0.3048f}}};
+  float bestMiss = 1e30f;
+  for (const Unit& unit : kUnits) {
+    const float metres = range * unit.metres;
+    if (metres >= 1.4f && metres <= 2.1f && std::abs(metres - 1.7f) < bestMiss) {
+      bestMiss = std::abs(metres - 1.7f);
+      frame.unit = unit.name;
+      frame.metresPerUnit = unit.metres;
+    }
+  }
+  if (bestMiss > 1e29f) {
+    frame.unit = "rescaled";
+    frame.metresPerUnit = 1.75f / range;
+    frame.notes.push_back(
+        format("Rescaled: a height of %.4g units is no human height in m, cm, mm, inch, dm or ft, "
+               "so it is scaled by %.4g to 1.75 m.",
+               range, frame.metresPerUnit));
+  } else {
+    frame.notes.push_back(
+        format("Unit: a height of %.4g units is %.3g m in ", range, range * frame.metresPerUnit) +
+        frame.unit + ".");
+  }
+  return frame;
+}
+
+}  // namespace rigforge
