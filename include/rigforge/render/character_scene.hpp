@@ -1,0 +1,48 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rigforge/core/character.hpp"
+#include "rigforge/core/result.hpp"
+#include "rigforge/render/scene.hpp"
+
+namespace rigforge {
+
+// What of a character a picture shows.
+struct CharacterSceneOptions {
+  int clip = -1;             // index into Character::clips, -1 for the rest pose
+  std::string weightsJoint;  // name of a joint whose skin weights colour the meshes as a heat map, or empty
+  bool showMeshes = true;
+  bool showSkeletons = true;
+  Vec4 boneColor = Vec4(0.95f, 0.85f, 0.35f, 1.0f);  // display RGBA
+  float boneThickness = 0.0f;  // SceneSkeleton::thickness; 0 picks 1 for a bare skeleton, 0.4 with meshes
+};
+
+// Turns a Character at any time of one of its clips into a Scene: samples the clip, runs forward kinematics,
+// skins every skinned mesh instance on the CPU (rigid instances follow their joint), and colours vertices by
+// their material's base colour or, with `weightsJoint`, by that joint's weight (heatColor). Meshes no
+// instance places are drawn at the origin. It keeps a pointer to the character, which must outlive it.
+class CharacterPoser {
+ public:
+  // Fails (kUsage, naming the character's file) on a clip index out of range or a `weightsJoint` that no
+  // skeleton has or that weights no vertex; on an invalid character (Character::validate).
+  static Result<std::unique_ptr<CharacterPoser>> create(const Character& character,
+                                                        const CharacterSceneOptions& options);
+
+  // The scene at `timeSeconds` of the clip (clamped to its range; ignored for the rest pose).
+  Scene pose(float timeSeconds);
+
+ private:
+  CharacterPoser() = default;
+
+  const Character* character_ = nullptr;
+  CharacterSceneOptions options_;
+  // Per drawn mesh (instances in order, then meshes without an instance), per primitive: the per-vertex
+  // weight of `weightsJoint` in [0, 1]; empty without `weightsJoint`.
+  std::vector<std::vector<std::vector<float>>> weightField_;
+  std::vector<int> unplacedMeshes_;  // meshes that no instance places
+};
+
+}  // namespace rigforge

@@ -1,0 +1,233 @@
+#include "rigforge/render/character_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rigforge/kinematics/clip_sampler.hpp"
+#include "rigforge/kinematics/forward_kinematics.hpp"
+#include "rigforge/kinematics/skinning.hpp"
+#include "rigforge/render/heat_map.hpp"
+
+namespace rigforge {
+
+namespace {
+
+// Linear RGBA (glTF material factors) to display values.
+Vec4 toDisplay(const Vec4& linear) {
+  const auto encode = [](float value) { return std::pow(std::clamp(value, 0.0f, 1.0f), 1.0f / 2.2f); };
+  return Vec4(encode(linear.x()), encode(linear.y()), encode(linear.z()), 1.0f);
+}
+
+std::string jointList(const Character& character) {
+  std::string list;
+  int shown = 0;
+  for (const Skeleton& skeleton : character.skeletons) {
+    for (const std::string& name : skeleton.jointNames) {
+      if (shown == 6) return list + ", …";
+      list += (shown++ == 0 ? "" : ", ") + name;
+    }
+  }
+  return list.empty() ? "none" : list;
+}
+
+// Per-vertex weight of joint `joint` of skeleton `skeletonIndex` in one primitive placed by `instance`.
+std::vector<float> weightsOf(const Character& character, const MeshInstance& instance,
+                             const Primitive& primitive, int skeletonIndex, int joint) {
+  std::vector<float> field(primitive.positions.size(), 0.0f);
+  if (instance.skeleton != skeletonIndex) return field;
+  if (instance.skin >= 0 && !primitive.influences.empty()) {
+    const Skin& skin = character.skins[instance.skin];
+    if (skin.skeleton != skeletonIndex) return field;
+    const int per = primitive.influences.perVertex;
+    for (size_t v = 0; v < field.size(); ++v) {
+      for (int k = 0; k < per; ++k) {
+        const size_t slot = v * per + k;
+        const int skinJoint = primitive.influences.joints[slot];
+        if (skinJoint < static_cast<int>(skin.joints.size()) && skin.joints[skinJoint] == joint) {
+          field[v] += primitive.influences.weights[slot];
+        }
+      }
+    }
+  } else if (instance.node == joint) {
+    std::fill(field.begin(), field.end(), 1.0f);
+  }
+  return field;
+}
+
+// Smooth-ish normals for a primitive that has none: area-weighted face normals summed per vertex.
+std::vector<Vec3> faceNormals(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& indices) {
+  std::vector<Vec3> normals(positions.size(), Vec3::Zero());
+  for (size_t i = 0; i + 2 < indices.size(); i += 3) {
+    const std::uint32_t a = indices[i];
+    const std::uint32_t b = indices[i + 1];
+    const std::uint32_t c = indices[i + 2];
+    if (a >= positions.size() || b >= positions.size() || c >= positions.size()) continue;
+    const Vec3 n = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
+    normals[a] += n;
+    normals[b] += n;
+    normals[c] += n;
+  }
+  for (Vec3& n : normals) {
+    const float length = n.norm();
+    n = length > 1e-12f ? Vec3(n / length) : Vec3::Zero();
+  }
+  return normals;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<CharacterPoser>> CharacterPoser::create(const Character& character,
+                                                               const CharacterSceneOptions& options) {
+  if (Status valid = character.validate(); !valid) {
+    Error error = valid.error();
+    if (error.file.empty()) error.file = character.source.file;
+    return error;
+  }
+  if (options.clip < -1 || options.clip >= static_cast<int>(character.clips.size())) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a clip index below " + std::to_string(character.clips.size()) + ", found " +
+                         std::to_string(options.clip),
+                     character.source.file);
+  }
+  std::unique_ptr<CharacterPoser> poser(new CharacterPoser);
+  poser->character_ = &character;
+  poser->options_ = options;
+  std::vector<bool> placed(character.meshes.size(), false);
+  for (const MeshInstance& instance : character.instances) placed[instance.mesh] = true;
+  for (int mesh = 0; mesh < static_cast<int>(character.meshes.size()); ++mesh) {
+    if (!placed[mesh]) poser->unplacedMeshes_.push_back(mesh);
+  }
+  if (options.weightsJoint.empty()) return poser;
+
+  int skeletonIndex = -1;
+  int joint = -1;
+  for (int s = 0; s < static_cast<int>(character.skeletons.size()) && joint < 0; ++s) {
+    joint = character.skeletons[s].findJoint(options.weightsJoint);
+    skeletonIndex = s;
+  }
+  if (joint < 0) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a joint named \"" + options.weightsJoint +
+                         "\", found none of that name (joints: " + jointList(character) + ")",
+                     character.source.file, "--weights");
+  }
+  if (character.meshes.empty()) {
+    return makeError(
+        ErrorCode::kUsage,
+        "expected a mesh to show the weights of \"" + options.weightsJoint + "\" on, found a bare skeleton",
+        character.source.file, "--weights");
+  }
+  for (const MeshInstance& instance : character.instances) {
+    std::vector<std::vector<float>>& perPrimitive = poser->weightField_.emplace_back();
+    for (const Primitive& primitive : character.meshes[instance.mesh].primitives) {
+      perPrimitive.push_back(weightsOf(character, instance, primitive, skeletonIndex, joint));
+    }
+  }
+  for (int mesh : poser->unplacedMeshes_) {
+    std::vector<std::vector<float>>& perPrimitive = poser->weightField_.emplace_back();
+    for (const Primitive& primitive : character.meshes[mesh].primitives) {
+      perPrimitive.emplace_back(primitive.positions.size(), 0.0f);
+    }
+  }
+  return poser;
+}
+
+Scene CharacterPoser::pose(float timeSeconds) {
+  const Character& character = *character_;
+  std::vector<std::vector<Mat4>> model(character.skeletons.size());
+  for (size_t s = 0; s < character.skeletons.size(); ++s) {
+    const Skeleton& skeleton = character.skeletons[s];
+    const bool animated =
+        options_.clip >= 0 && character.clips[options_.clip].skeleton == static_cast<int>(s);
+    const Pose pose =
+        animated ? samplePose(skeleton, character.clips[options_.clip], timeSeconds) : Pose::rest(skeleton);
+    model[s] = computeModelMatrices(skeleton, pose);
+  }
+
+  Scene scene;
+  if (options_.showSkeletons) {
+    for (size_t s = 0; s < character.skeletons.size(); ++s) {
+      SceneSkeleton& drawn = scene.skeletons.emplace_back();
+      drawn.parents = character.skeletons[s].parents;
+      drawn.boneColor = options_.boneColor;
+      drawn.thickness = options_.boneThickness > 0.0f ? options_.boneThickness
+                        : character.meshes.empty()    ? 1.0f
+                                                      : 0.4f;
+      for (const Mat4& matrix : model[s]) drawn.jointPositions.push_back(matrix.topRightCorner<3, 1>());
+    }
+  }
+  if (!options_.showMeshes) return scene;
+
+  const auto addPrimitive = [&](const Primitive& primitive, const MeshInstance* instance,
+                                const std::vector<float>* weights) {
+    SceneMesh& drawn = scene.meshes.emplace_back();
+    drawn.positions.resize(primitive.positions.size());
+    const bool hasNormals = primitive.normals.size() == primitive.positions.size();
+    if (hasNormals) drawn.normals.resize(primitive.normals.size());
+    bool skinned = false;
+    if (instance != nullptr && instance->skin >= 0 && !primitive.influences.empty()) {
+      const Skin& skin = character.skins[instance->skin];
+      std::vector<Mat4> skinMatrices(skin.joints.size());
+      computeSkinMatrices(skin, model[skin.skeleton], skinMatrices);
+      SkinningJob job;
+      job.influencesPerVertex = primitive.influences.perVertex;
+      job.joints = primitive.influences.joints;
+      job.weights = primitive.influences.weights;
+      job.skinMatrices = skinMatrices;
+      job.inPositions = primitive.positions;
+      job.outPositions = drawn.positions;
+      if (hasNormals) {
+        job.inNormals = primitive.normals;
+        job.outNormals = drawn.normals;
+      }
+      if (job.validate()) {
+        job.run();
+        skinned = true;
+      }
+    }
+    if (!skinned) {
+      const bool hung = instance != nullptr && instance->node >= 0;
+      const Mat4 placement = hung ? model[instance->skeleton][instance->node] : Mat4::Identity();
+      const Mat3 linear = placement.topLeftCorner<3, 3>();
+      const Mat3 normalMatrix = linear.inverse().transpose();
+      for (size_t v = 0; v < primitive.positions.size(); ++v) {
+        drawn.positions[v] = linear * primitive.positions[v] + placement.topRightCorner<3, 1>();
+        if (hasNormals) drawn.normals[v] = (normalMatrix * primitive.normals[v]).normalized();
+      }
+    }
+    if (primitive.indices.empty()) {
+      for (std::uint32_t v = 0; v + 2 < drawn.positions.size(); ++v) drawn.indices.push_back(v);
+      drawn.indices.resize(drawn.indices.size() - drawn.indices.size() % 3);
+    } else {
+      drawn.indices = primitive.indices;
+    }
+    if (!hasNormals) drawn.normals = faceNormals(drawn.positions, drawn.indices);
+    drawn.colors.resize(drawn.positions.size());
+    if (weights != nullptr) {
+      for (size_t v = 0; v < drawn.colors.size(); ++v) drawn.colors[v] = heatColor((*weights)[v]);
+    } else {
+      const Vec4 base = primitive.material >= 0 ? character.materials[primitive.material].baseColorFactor
+                                                : Vec4(0.8f, 0.8f, 0.8f, 1.0f);
+      std::fill(drawn.colors.begin(), drawn.colors.end(), toDisplay(base));
+    }
+  };
+
+  const bool heat = !weightField_.empty();
+  for (size_t i = 0; i < character.instances.size(); ++i) {
+    const MeshInstance& instance = character.instances[i];
+    const Mesh& mesh = character.meshes[instance.mesh];
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      addPrimitive(mesh.primitives[p], &instance, heat ? &weightField_[i][p] : nullptr);
+    }
+  }
+  for (size_t u = 0; u < unplacedMeshes_.size(); ++u) {
+    const Mesh& mesh = character.meshes[unplacedMeshes_[u]];
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      addPrimitive(mesh.primitives[p], nullptr,
+                   heat ? &weightField_[character.instances.size() + u][p] : nullptr);
+    }
+  }
+  return scene;
+}
+
+}  // namespace rigforge

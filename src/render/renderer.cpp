@@ -1,0 +1,229 @@
+#include "rigforge/render/renderer.hpp"
+
+#include "gl.hpp"
+#include "gl_program.hpp"
+#include "overlay_geometry.hpp"
+
+namespace rigforge {
+
+namespace {
+
+constexpr const char* kSurfaceVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 color;
+uniform mat4 viewProjection;
+out vec3 vPosition;
+out vec3 vNormal;
+out vec4 vColor;
+void main() {
+  vPosition = position;
+  vNormal = normal;
+  vColor = color;
+  gl_Position = viewProjection * vec4(position, 1.0);
+}
+)";
+
+// Two-sided Lambert from a light at the eye, a little above; a zero normal means "flat: use the face's".
+constexpr const char* kSurfaceFragment = R"(#version 330 core
+in vec3 vPosition;
+in vec3 vNormal;
+in vec4 vColor;
+uniform vec3 lightDirection;
+out vec4 fragColor;
+void main() {
+  vec3 n = dot(vNormal, vNormal) > 1e-8 ? vNormal : cross(dFdx(vPosition), dFdy(vPosition));
+  float len = length(n);
+  float diffuse = len > 0.0 ? abs(dot(n / len, lightDirection)) : 1.0;
+  fragColor = vec4(vColor.rgb * (0.35 + 0.65 * diffuse), vColor.a);
+}
+)";
+
+constexpr const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec4 color;
+uniform mat4 viewProjection;
+out vec4 gColor;
+void main() {
+  gColor = color;
+  gl_Position = viewProjection * vec4(position, 1.0);
+}
+)";
+
+// Widens each line into a screen-aligned quad `lineWidth` pixels wide (core profile has no wide lines),
+// after cutting it at a plane just in front of the eye.
+constexpr const char* kLineGeometry = R"(#version 330 core
+layout(lines) in;
+layout(triangle_strip, max_vertices = 4) out;
+uniform vec2 viewportSize;
+uniform float lineWidth;
+in vec4 gColor[];
+out vec4 fColor;
+void main() {
+  vec4 p0 = gl_in[0].gl_Position;
+  vec4 p1 = gl_in[1].gl_Position;
+  const float nearW = 1e-4;
+  if (p0.w < nearW && p1.w < nearW) return;
+  if (p0.w < nearW) p0 = mix(p0, p1, (nearW - p0.w) / (p1.w - p0.w));
+  if (p1.w < nearW) p1 = mix(p1, p0, (nearW - p1.w) / (p0.w - p1.w));
+  vec2 s0 = p0.xy / p0.w * viewportSize;
+  vec2 s1 = p1.xy / p1.w * viewportSize;
+  vec2 along = s1 - s0;
+  along = dot(along, along) > 1e-12 ? normalize(along) : vec2(1.0, 0.0);
+  vec2 offset = vec2(-along.y, along.x) * lineWidth / viewportSize;
+  fColor = gColor[0]; gl_Position = p0 + vec4(offset * p0.w, 0.0, 0.0); EmitVertex();
+  fColor = gColor[0]; gl_Position = p0 - vec4(offset * p0.w, 0.0, 0.0); EmitVertex();
+  fColor = gColor[1]; gl_Position = p1 + vec4(offset * p1.w, 0.0, 0.0); EmitVertex();
+  fColor = gColor[1]; gl_Position = p1 - vec4(offset * p1.w, 0.0, 0.0); EmitVertex();
+  EndPrimitive();
+}
+)";
+
+constexpr const char* kLineFragment = R"(#version 330 core
+in vec4 fColor;
+out vec4 fragColor;
+void main() { fragColor = fColor; }
+)";
+
+constexpr float kGridLineWidth = 1.0f;  // pixels
+constexpr float kAxisLineWidth = 3.0f;  // pixels
+
+}  // namespace
+
+struct Renderer::Impl {
+  GLuint surfaceProgram = 0;
+  GLuint lineProgram = 0;
+  GLuint surfaceArray = 0;
+  GLuint surfaceVertices = 0;
+  GLuint surfaceIndices = 0;
+  GLuint lineArray = 0;
+  GLuint lineVertices = 0;
+  render_detail::TriangleBatch batch;
+  render_detail::LineBatch gridLines;
+  render_detail::LineBatch axisLines;
+
+  ~Impl() {
+    glDeleteBuffers(1, &surfaceVertices);
+    glDeleteBuffers(1, &surfaceIndices);
+    glDeleteBuffers(1, &lineVertices);
+    glDeleteVertexArrays(1, &surfaceArray);
+    glDeleteVertexArrays(1, &lineArray);
+    glDeleteProgram(surfaceProgram);
+    glDeleteProgram(lineProgram);
+  }
+
+  void drawBatch() {
+    if (batch.indices.empty()) return;
+    glBindVertexArray(surfaceArray);
+    glBindBuffer(GL_ARRAY_BUFFER, surfaceVertices);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(batch.vertices.size() * sizeof(float)),
+                 batch.vertices.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(batch.indices.size() * sizeof(std::uint32_t)), batch.indices.data(),
+                 GL_STREAM_DRAW);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(batch.indices.size()), GL_UNSIGNED_INT, nullptr);
+  }
+
+  void drawLines(const render_detail::LineBatch& lines, float width) {
+    if (lines.vertexCount() == 0) return;
+    glUniform1f(glGetUniformLocation(lineProgram, "lineWidth"), width);
+    glBindVertexArray(lineArray);
+    glBindBuffer(GL_ARRAY_BUFFER, lineVertices);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.vertices.size() * sizeof(float)),
+                 lines.vertices.data(), GL_STREAM_DRAW);
+    glDrawArrays(GL_LINES, 0, lines.vertexCount());
+  }
+};
+
+Result<std::unique_ptr<Renderer>> Renderer::create() {
+  auto impl = std::make_unique<Impl>();
+  Result<GLuint> surface = render_detail::buildProgram("surface", kSurfaceVertex, nullptr, kSurfaceFragment);
+  if (!surface) return surface.error();
+  impl->surfaceProgram = *surface;
+  Result<GLuint> line = render_detail::buildProgram("line", kLineVertex, kLineGeometry, kLineFragment);
+  if (!line) return line.error();
+  impl->lineProgram = *line;
+
+  constexpr GLsizei kSurfaceStride = render_detail::TriangleBatch::kFloatsPerVertex * sizeof(float);
+  glGenVertexArrays(1, &impl->surfaceArray);
+  glGenBuffers(1, &impl->surfaceVertices);
+  glGenBuffers(1, &impl->surfaceIndices);
+  glBindVertexArray(impl->surfaceArray);
+  glBindBuffer(GL_ARRAY_BUFFER, impl->surfaceVertices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, impl->surfaceIndices);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kSurfaceStride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kSurfaceStride, reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, kSurfaceStride, reinterpret_cast<void*>(6 * sizeof(float)));
+
+  constexpr GLsizei kLineStride = render_detail::LineBatch::kFloatsPerVertex * sizeof(float);
+  glGenVertexArrays(1, &impl->lineArray);
+  glGenBuffers(1, &impl->lineVertices);
+  glBindVertexArray(impl->lineArray);
+  glBindBuffer(GL_ARRAY_BUFFER, impl->lineVertices);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kLineStride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kLineStride, reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+    return makeError(
+        ErrorCode::kUnsupported,
+        "expected the renderer's buffers to be created, found GL error " + std::to_string(error));
+  }
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Renderer::~Renderer() = default;
+
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height) {
+  Impl& impl = *impl_;
+  const Mat4 viewProjection = camera.projection * camera.view;
+  const Vec3 towardsEye = camera.view.block<1, 3>(2, 0).transpose();
+  const Vec3 up = camera.view.block<1, 3>(1, 0).transpose();
+  const Vec3 light = (towardsEye + 0.35f * up).normalized();
+
+  glViewport(0, 0, width, height);
+  glClearColor(scene.background.x(), scene.background.y(), scene.background.z(), scene.background.w());
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+
+  impl.gridLines.vertices.clear();
+  impl.axisLines.vertices.clear();
+  render_detail::appendGrid(scene.grid, impl.gridLines, impl.axisLines);
+  glUseProgram(impl.lineProgram);
+  glUniformMatrix4fv(glGetUniformLocation(impl.lineProgram, "viewProjection"), 1, GL_FALSE,
+                     viewProjection.data());
+  glUniform2f(glGetUniformLocation(impl.lineProgram, "viewportSize"), static_cast<float>(width),
+              static_cast<float>(height));
+  impl.drawLines(impl.gridLines, kGridLineWidth);
+  impl.drawLines(impl.axisLines, kAxisLineWidth);
+
+  glUseProgram(impl.surfaceProgram);
+  glUniformMatrix4fv(glGetUniformLocation(impl.surfaceProgram, "viewProjection"), 1, GL_FALSE,
+                     viewProjection.data());
+  glUniform3f(glGetUniformLocation(impl.surfaceProgram, "lightDirection"), light.x(), light.y(), light.z());
+  for (const SceneMesh& mesh : scene.meshes) {
+    impl.batch.clear();
+    render_detail::appendMesh(mesh, impl.batch);
+    impl.drawBatch();
+  }
+
+  glClear(GL_DEPTH_BUFFER_BIT);
+  impl.batch.clear();
+  for (const SceneSkeleton& skeleton : scene.skeletons) render_detail::appendSkeleton(skeleton, impl.batch);
+  for (const SceneMarker& marker : scene.markers) render_detail::appendMarker(marker, impl.batch);
+  impl.drawBatch();
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+}  // namespace rigforge
