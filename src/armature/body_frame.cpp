@@ -105,6 +105,20 @@ int mainRootLimb(const LimbSet& set, const SubtreeStats& stats) {
   return best;
 }
 
+// Without arms: the largest limb that leaves the legs' ancestry (the spine), searched upwards from the legs.
+int trunkLimb(const LimbSet& set, const SubtreeStats& stats, const LimbPair& legs) {
+  for (int p = set.limbs[at(legs.a)].parentLimb; p >= 0; p = set.limbs[at(p)].parentLimb) {
+    int best = -1;
+    for (size_t i = 0; i < set.limbs.size(); ++i) {
+      const int limb = static_cast<int>(i);
+      if (set.limbs[i].parentLimb != p || inSubtree(set, legs.a, limb) || limb == legs.b) continue;
+      if (best < 0 || stats.length[i] > stats.length[at(best)]) best = limb;
+    }
+    if (best >= 0) return best;
+  }
+  return -1;
+}
+
 }  // namespace
 
 Vec3 BodyFrame::toBody(const Vec3& point) const { return directionToBody(point - origin) / height; }
@@ -162,8 +176,11 @@ BodyFrame detectBodyFrame(const Skeleton& skeleton, const std::vector<Vec3>& pos
       }
     }
     Vec3 direction = Vec3::Zero();
+    const int trunk = legs && !arms ? trunkLimb(set, stats, *legs) : -1;
     if (legs && arms) {
       direction = pairMid(set, positions, *arms) - pairMid(set, positions, *legs);
+    } else if (trunk >= 0) {
+      direction = positions[at(set.limbs[at(trunk)].effector())] - pairMid(set, positions, *legs);
     } else if (counted > 0) {
       centroid /= static_cast<float>(counted);
       direction =

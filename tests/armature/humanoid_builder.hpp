@@ -1,0 +1,133 @@
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rigforge/core/skeleton.hpp"
+
+// A seeded synthetic humanoid skeleton for armature tests: Mixamo-style joints in a T-pose (+Y up, facing +Z,
+// left +X), proportions jittered per seed (the same for both sides), with options for the variations the
+// matching must survive: spine joint count, a missing arm, a tail, fingers, end sites, another up axis or
+// facing, a mirror image, swapped or meaningless names.
+namespace rigforge::testing {
+
+enum class Naming {
+  kMixamo,       // "mixamorig:LeftArm", …
+  kSwapped,      // Mixamo names with Left and Right exchanged
+  kMeaningless,  // "bone7": no name profile can help
+};
+
+struct HumanoidSpec {
+  unsigned seed = 1;
+  int spineJoints = 3;  // joints between the hips and the neck
+  bool leftArm = true;
+  bool rightArm = true;
+  bool fingers = true;                  // five three-joint fingers per hand
+  bool tail = false;                    // a five-joint tail leaving the hips backwards
+  bool endSites = true;                 // "HeadTop_End" and toe "_End" leaves
+  bool mirrored = false;                // every offset's x negated (left and right geometry exchanged)
+  Quat orientation = Quat::Identity();  // applied to the whole body (e.g. Z-up, facing -X)
+  float scale = 1.0f;                   // overall size factor
+  Naming naming = Naming::kMixamo;
+};
+
+class HumanoidBuilder {
+ public:
+  explicit HumanoidBuilder(const HumanoidSpec& spec) : spec_(spec), random_(spec.seed) {}
+
+  Skeleton build() {
+    std::uniform_real_distribution<float> jitter(0.9f, 1.1f);
+    for (float& j : jitter_) j = jitter(random_);
+    skeleton_.name = "humanoid";
+    const Vec3 hipsPosition = spec_.orientation * Vec3(0.0f, 1.0f * spec_.scale, 0.0f);
+    const int hips =
+        skeleton_.addJoint(nameOf("Hips"), kNoParent, Transform{hipsPosition, spec_.orientation});
+    int spine = hips;
+    for (int s = 0; s < spec_.spineJoints; ++s) {
+      const std::string name = s == 0 ? "Spine" : "Spine" + std::to_string(s);
+      spine = add(name, spine, Vec3(0.0f, (s == 0 ? 0.1f : 0.0f) + 0.4f / spec_.spineJoints, -0.005f), 0);
+    }
+    const int neck = add("Neck", spine, Vec3(0.0f, 0.1f, 0.0f), 1);
+    const int head = add("Head", neck, Vec3(0.0f, 0.1f, 0.02f), 2);
+    if (spec_.endSites) add("HeadTop_End", head, Vec3(0.0f, 0.17f, 0.0f), 3);
+    for (const char* side : {"Left", "Right"}) {
+      const float x = side[0] == 'L' ? 1.0f : -1.0f;
+      if ((x > 0 && spec_.leftArm) || (x < 0 && spec_.rightArm)) addArm(side, x, spine);
+    }
+    for (const char* side : {"Left", "Right"}) addLeg(side, side[0] == 'L' ? 1.0f : -1.0f, hips);
+    if (spec_.tail) {
+      int tail = add("Tail", hips, Vec3(0.0f, 0.0f, -0.1f), 4);
+      for (int t = 1; t < 5; ++t) tail = add("Tail" + std::to_string(t), tail, Vec3(0.0f, -0.04f, -0.12f), 4);
+    }
+    return skeleton_;
+  }
+
+ private:
+  void addArm(const std::string& side, float x, int chest) {
+    const int shoulder = add(side + "Shoulder", chest, Vec3(0.06f * x, 0.05f, 0.0f), 5);
+    const int arm = add(side + "Arm", shoulder, Vec3(0.12f * x, 0.0f, 0.0f), 6);
+    const int foreArm = add(side + "ForeArm", arm, Vec3(0.28f * x, 0.0f, 0.0f), 7);
+    const int hand = add(side + "Hand", foreArm, Vec3(0.25f * x, 0.0f, 0.0f), 8);
+    if (!spec_.fingers) return;
+    const char* names[] = {"Thumb", "Index", "Middle", "Ring", "Pinky"};
+    const Vec3 bases[] = {Vec3(0.03f * x, -0.01f, 0.04f), Vec3(0.09f * x, 0.0f, 0.03f),
+                          Vec3(0.095f * x, 0.0f, 0.01f), Vec3(0.09f * x, 0.0f, -0.01f),
+                          Vec3(0.08f * x, 0.0f, -0.03f)};
+    for (int f = 0; f < 5; ++f) {
+      int joint = add(side + "Hand" + names[f] + "1", hand, bases[f], 9);
+      const Vec3 step = f == 0 ? Vec3(0.02f * x, 0.0f, 0.02f) : Vec3(0.03f * x, 0.0f, 0.0f);
+      for (int k = 2; k <= 3; ++k) joint = add(side + "Hand" + names[f] + std::to_string(k), joint, step, 9);
+    }
+  }
+
+  void addLeg(const std::string& side, float x, int hips) {
+    const int upLeg = add(side + "UpLeg", hips, Vec3(0.09f * x, -0.05f, 0.0f), 10);
+    const int leg = add(side + "Leg", upLeg, Vec3(0.0f, -0.45f, 0.0f), 11);
+    const int foot = add(side + "Foot", leg, Vec3(0.0f, -0.42f, 0.0f), 12);
+    const int toe = add(side + "ToeBase", foot, Vec3(0.0f, -0.06f, 0.12f), 13);
+    if (spec_.endSites) add(side + "Toe_End", toe, Vec3(0.0f, 0.0f, 0.06f), 14);
+  }
+
+  // Adds a joint with a jittered offset (`bone` selects the jitter, shared by both sides).
+  int add(const std::string& name, int parent, Vec3 offset, int bone) {
+    offset *= jitter_[static_cast<size_t>(bone)] * spec_.scale;
+    if (spec_.mirrored) offset.x() = -offset.x();
+    return skeleton_.addJoint(nameOf(name), parent, Transform{offset});
+  }
+
+  std::string nameOf(std::string name) const {
+    switch (spec_.naming) {
+      case Naming::kMeaningless:
+        return "bone" + std::to_string(skeleton_.jointCount());
+      case Naming::kSwapped:
+        if (name.rfind("Left", 0) == 0) {
+          name = "Right" + name.substr(4);
+        } else if (name.rfind("Right", 0) == 0) {
+          name = "Left" + name.substr(5);
+        }
+        break;
+      case Naming::kMixamo:
+        break;
+    }
+    return "mixamorig:" + name;
+  }
+
+  HumanoidSpec spec_;
+  std::mt19937 random_;
+  float jitter_[15] = {};
+  Skeleton skeleton_;
+};
+
+inline Skeleton makeHumanoid(const HumanoidSpec& spec = {}) { return HumanoidBuilder(spec).build(); }
+
+// Rotation taking +Y up to +Z up (a Z-up file's body).
+inline Quat zUpOrientation() {
+  return Quat(Eigen::AngleAxisf(static_cast<float>(M_PI) / 2.0f, Vec3::UnitX()));
+}
+// Rotation turning the facing from +Z to -X.
+inline Quat facingMinusX() {
+  return Quat(Eigen::AngleAxisf(-static_cast<float>(M_PI) / 2.0f, Vec3::UnitY()));
+}
+
+}  // namespace rigforge::testing
