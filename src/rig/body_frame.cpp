@@ -190,12 +190,15 @@ Result<BodyFrame> detectBodyFrame(std::span<const Vec3> positions, std::span<con
                           format(" as requested; the mirror test picks left-right (error %.3g against %.3g).",
                                  std::min(e1, e2), std::max(e1, e2)));
   }
-  float low = 1e30f, high = -1e30f;
-  for (const Vec3& p : positions) {
-    const float h = (p - centre).dot(up);
-    low = std::min(low, h);
-    high = std::max(high, h);
-  }
+  // Extent along up, ignoring the outermost 0.05% of the vertices at each end (fins and spikes of a scan).
+  std::vector<float> heights;
+  heights.reserve(positions.size());
+  for (const Vec3& p : positions) heights.push_back((p - centre).dot(up));
+  const size_t skip = heights.size() / 2000;
+  std::nth_element(heights.begin(), heights.begin() + skip, heights.end());
+  float low = heights[skip];
+  std::nth_element(heights.begin(), heights.end() - 1 - skip, heights.end());
+  float high = heights[heights.size() - 1 - skip];
   float range = std::max(high - low, 1e-12f);
   if (options.up == UpHint::kAuto) {
     const float bottom = centreOccupancy(queries, centre, up, left, low, range, 0.03f, 0.15f);

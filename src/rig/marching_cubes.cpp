@@ -217,7 +217,7 @@ Result<IsoSurface> marchingCubes(const ScalarGrid& grid, float isoLevel) {
                                               : zEdges[slot];
           if (id < 0) {
             const float a = value[edge.low], b = value[edge.high];
-            const float t = std::clamp((isoLevel - a) / (b - a), 1e-3f, 1.0f - 1e-3f);
+            const float t = std::clamp((isoLevel - a) / (b - a), 0.01f, 0.99f);
             const Vec3 p = grid.position(li, lj, k + lk);
             Vec3 q = p;
             q[edge.axis] += grid.voxelSize;
