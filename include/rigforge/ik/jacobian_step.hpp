@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+#include "rigforge/ik/jacobian_layout.hpp"
+#include "rigforge/ik/solver_kind.hpp"
+#include "rigforge/ik/solver_settings.hpp"
+
+namespace rigforge {
+
+// Turns a Jacobian J (rows × columns, rows 3 or 6) and a task error e into joint steps Δθ by one of the four
+// methods of the Jacobian family (Buss 2004; Buss & Kim 2005):
+// - transpose: Δθ = α Jᵀe with α = ⟨e, JJᵀe⟩ / ⟨JJᵀe, JJᵀe⟩;
+// - pseudo-inverse: Δθ = J⁺e through an SVD, singular values below cut-off × σmax dropped;
+// - damped least squares: Δθ = Jᵀ(JJᵀ + λ²I)⁻¹e (LDLT of the rows × rows matrix), λ fixed or adaptive;
+// - selectively damped least squares: each singular direction's step clamped by its own γ_i ≤ γ_max.
+// The SVD workspaces are sized by `bind`; `compute` does not allocate.
+class JacobianStep {
+ public:
+  // Sizes the workspaces for `columns` Jacobian columns.
+  void bind(int columns);
+
+  // Writes Δθ (radians per column, model-space axes) into `step` (size columns). `errorNorm` is the
+  // unclamped position error, metres, and `reach` the chain's reach, metres (both for adaptive damping).
+  // Transpose, pseudo-inverse and DLS steps are scaled so that no joint turns by more than
+  // settings.maxStepAngle; SDLS clamps by settings.sdlsMaxAngle as in Buss & Kim.
+  void compute(SolverKind kind, const SolverSettings& settings, const JacobianLayout& layout,
+               const JacobianMatrix& jacobian, int rows, const TaskVector& error, double errorNorm,
+               double reach, Eigen::VectorXd& step);
+
+  // The damping λ the DLS step uses for `settings` at position error `errorNorm` on a chain of `reach`:
+  // settings.damping, or with adaptive damping that value scaled down linearly once the error is below a
+  // tenth of the reach, never below a tenth of settings.damping. Metres.
+  static double dampingFor(const SolverSettings& settings, double errorNorm, double reach);
+
+ private:
+  template <int Rows>
+  void transpose(const JacobianMatrix& jacobian, const TaskVector& error, Eigen::VectorXd& step);
+  template <int Rows>
+  void dampedLeastSquares(const JacobianMatrix& jacobian, const TaskVector& error, double lambda,
+                          Eigen::VectorXd& step);
+  // Decomposes the top `rows` rows of `jacobian` into the SVD workspace matching `rows`.
+  const Eigen::JacobiSVD<Eigen::MatrixXd>& decompose(const JacobianMatrix& jacobian, int rows);
+  void pseudoInverse(const JacobianMatrix& jacobian, int rows, const TaskVector& error, double cutoff,
+                     Eigen::VectorXd& step);
+  void selectivelyDamped(const JacobianMatrix& jacobian, int rows, const TaskVector& error, double maxAngle,
+                         const JacobianLayout& layout, Eigen::VectorXd& step);
+
+  Eigen::MatrixXd rows3_;  // 3 × columns copy of a position-only Jacobian for the SVD
+  Eigen::MatrixXd rows6_;  // 6 × columns copy of a position-and-orientation Jacobian
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd3_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd6_;
+  Eigen::VectorXd gradient_;     // columns: Jᵀe or one singular direction's contribution
+  Eigen::VectorXd columnNorms_;  // columns: SDLS ρ_j, the summed norms of each column's 3-row blocks
+};
+
+}  // namespace rigforge
