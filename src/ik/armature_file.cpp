@@ -45,11 +45,13 @@ class ArmatureReader {
       out.armature.mode = *parsed;
     } else {
       std::string names;
-      for (const ArmatureMode each : allArmatureModes()) names += (names.empty() ? "" : ", ") + inQuotes(std::string(toString(each)));
+      for (const ArmatureMode each : allArmatureModes())
+        names += (names.empty() ? "" : ", ") + inQuotes(std::string(toString(each)));
       return error("/mode", "expected one of [" + names + "], found " + inQuotes(mode));
     }
     if (body.contains("settings")) {
-      if (Status status = readSettings(body["settings"], out.armature.settings); !status) return status.error();
+      if (Status status = readSettings(body["settings"], out.armature.settings); !status)
+        return status.error();
     }
     top.get<json>("settings", json::object());
     const json chains = top.require<json>("chains");
@@ -77,7 +79,8 @@ class ArmatureReader {
       for (size_t c = 0; c < out.armature.chains.size(); ++c) {
         if (out.armature.chains[c].chain.name == name) found = static_cast<int>(c);
       }
-      if (found < 0) return error(place, "expected the name of a chain of this file, found " + inQuotes(name));
+      if (found < 0)
+        return error(place, "expected the name of a chain of this file, found " + inQuotes(name));
       out.armature.order.push_back(found);
     }
     noteUnknown(top);
@@ -115,7 +118,8 @@ class ArmatureReader {
     if (!value.is_string()) return error(path, "expected a joint name, found " + value.dump());
     const int joint = skeleton_.findJoint(value.get<std::string>());
     if (joint < 0) {
-      return error(path, "expected a joint of skeleton " + inQuotes(skeleton_.name) + ", found " + value.dump());
+      return error(path,
+                   "expected a joint of skeleton " + inQuotes(skeleton_.name) + ", found " + value.dump());
     }
     return joint;
   }
@@ -143,7 +147,8 @@ class ArmatureReader {
       entry.chain.solver = *kind;
     } else {
       std::string names;
-      for (const SolverKind each : allSolverKinds()) names += (names.empty() ? "" : ", ") + inQuotes(std::string(toString(each)));
+      for (const SolverKind each : allSolverKinds())
+        names += (names.empty() ? "" : ", ") + inQuotes(std::string(toString(each)));
       return error(path + "/solver", "expected one of [" + names + "], found " + inQuotes(solver));
     }
     if (!std::isfinite(entry.chain.weight) || entry.chain.weight < 0.0f) {
@@ -153,7 +158,8 @@ class ArmatureReader {
       return error(path + "/priority", "expected a priority ≥ 0, found " + std::to_string(entry.priority));
     }
     if (!parameters.is_object()) {
-      return error(path + "/parameters", "expected an object of solver parameters, found " + parameters.dump());
+      return error(path + "/parameters",
+                   "expected an object of solver parameters, found " + parameters.dump());
     }
     for (const auto& item : parameters.items()) {
       const std::string place = path + "/parameters/" + item.key();
@@ -205,8 +211,8 @@ class ArmatureReader {
     Result<int> joint = jointNamed(object["joint"], path + "/joint");
     if (!joint) return joint.error();
     if (std::find(chain.joints.begin(), chain.joints.end(), *joint) == chain.joints.end()) {
-      return error(path + "/joint", "expected a joint of chain " + inQuotes(chain.name) + ", found " +
-                                        object["joint"].dump());
+      return error(path + "/joint",
+                   "expected a joint of chain " + inQuotes(chain.name) + ", found " + object["joint"].dump());
     }
     constraint.joint = *joint;
     if (kind == "ball-socket") {
@@ -216,10 +222,12 @@ class ArmatureReader {
     } else if (kind == "twist") {
       constraint.kind = ConstraintKind::kTwist;
     } else {
-      return error(path + "/kind", "expected one of [\"ball-socket\", \"hinge\", \"twist\"], found " + inQuotes(kind));
+      return error(path + "/kind",
+                   "expected one of [\"ball-socket\", \"hinge\", \"twist\"], found " + inQuotes(kind));
     }
     if (!axis.empty()) {
-      if (axis.size() != 3) return error(path + "/axis", "expected 3 numbers, found " + object["axis"].dump());
+      if (axis.size() != 3)
+        return error(path + "/axis", "expected 3 numbers, found " + object["axis"].dump());
       constraint.axis = Vec3(axis[0], axis[1], axis[2]);
     }
     constraint.coneAngle = static_cast<float>(cone / kDegrees);
@@ -227,7 +235,7 @@ class ArmatureReader {
     constraint.maxAngle = static_cast<float>(high / kDegrees);
     if (Status status = validateConstraint(constraint); !status) {
       const std::string field = status.error().location;
-      const std::string key = field == "constraint.coneAngle" ? "cone"
+      const std::string key = field == "constraint.coneAngle"  ? "cone"
                               : field == "constraint.minAngle" ? "min"
                               : field == "constraint.maxAngle" ? "max"
                                                                : "axis";
@@ -313,7 +321,8 @@ Result<std::string> armatureToText(const IkArmature& armature, const Skeleton& s
     object["parameters"] = parameters;
     json constraints = json::array();
     for (const JointConstraint& constraint : chain.constraints) {
-      json limit = {{"joint", skeleton.jointNames[constraint.joint]}, {"kind", constraintKindName(constraint.kind)}};
+      json limit = {{"joint", skeleton.jointNames[constraint.joint]},
+                    {"kind", constraintKindName(constraint.kind)}};
       if (constraint.axis.squaredNorm() > 0.0f) {
         limit["axis"] = {constraint.axis.x(), constraint.axis.y(), constraint.axis.z()};
       }

@@ -100,8 +100,8 @@ Result<ArmatureSolveSummary> ArmatureSolver::solve(Pose& pose, std::span<const I
   for (size_t c = 0; c < chains; ++c) {
     ChainState& state = impl_->measure[c];
     state.load(pose);
-    results[c] = state.measure(targets[c], parameters,
-                               impl_->mode->chainIterations(static_cast<int>(c), *iterations));
+    results[c] =
+        state.measure(targets[c], parameters, impl_->mode->chainIterations(static_cast<int>(c), *iterations));
     if (impl_->weight[c] <= 0.0f) continue;
     summary.maxPositionError = std::max(summary.maxPositionError, results[c].positionError);
     summary.maxOrientationError = std::max(summary.maxOrientationError, results[c].orientationError);

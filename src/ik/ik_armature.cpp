@@ -54,8 +54,9 @@ Status validateArmature(const Skeleton& skeleton, const IkArmature& armature) {
                        place + "/name");
     }
     if (!names.insert(entry.chain.name).second) {
-      return makeError(ErrorCode::kUsage, "expected unique chain names, found \"" + entry.chain.name + "\" twice",
-                       skeleton.name, place + "/name");
+      return makeError(ErrorCode::kUsage,
+                       "expected unique chain names, found \"" + entry.chain.name + "\" twice", skeleton.name,
+                       place + "/name");
     }
     if (entry.priority < 0) {
       return makeError(ErrorCode::kUsage, "expected a priority ≥ 0, found " + std::to_string(entry.priority),
@@ -74,8 +75,9 @@ Status validateArmature(const Skeleton& skeleton, const IkArmature& armature) {
     std::iota(expected.begin(), expected.end(), 0);
     if (sorted != expected) {
       return makeError(ErrorCode::kUsage,
-                       "expected the solve order to list each of the " + std::to_string(armature.chains.size()) +
-                           " chains once, found " + std::to_string(armature.order.size()) + " entries",
+                       "expected the solve order to list each of the " +
+                           std::to_string(armature.chains.size()) + " chains once, found " +
+                           std::to_string(armature.order.size()) + " entries",
                        skeleton.name, "order");
     }
   }
@@ -90,7 +92,8 @@ Status validateArmature(const Skeleton& skeleton, const IkArmature& armature) {
     return settingError("maxStepAngle",
                         "expected a step angle > 0 radians, found " + std::to_string(settings.maxStepAngle));
   }
-  if (!std::isfinite(settings.nullSpaceGain) || settings.nullSpaceGain < 0.0 || settings.nullSpaceGain > 1.0) {
+  if (!std::isfinite(settings.nullSpaceGain) || settings.nullSpaceGain < 0.0 ||
+      settings.nullSpaceGain > 1.0) {
     return settingError("nullSpaceGain",
                         "expected a gain in [0, 1], found " + std::to_string(settings.nullSpaceGain));
   }

@@ -38,7 +38,8 @@ class MultiFabrikMode final : public MultiModeSolver {
     return {};
   }
 
-  Result<int> solve(Pose& pose, std::span<const IkTarget> targets, const SolveParameters& parameters) override {
+  Result<int> solve(Pose& pose, std::span<const IkTarget> targets,
+                    const SolveParameters& parameters) override {
     tree_.load(pose);
     gatherTargets(targets);
     double previous = error(targets);

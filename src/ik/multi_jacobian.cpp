@@ -29,13 +29,16 @@ Quaterniond fromRotationVector(const Vector3d& v) {
   return Quaterniond(AngleAxisd(angle, v / angle));
 }
 
+constexpr double kProjectorRegularisation = 1e-9;  // metres², against a rank-deficient J·Jᵀ
+constexpr int kStallSteps = 3;                     // steps without progress before the solve stops
+
 // One damped least-squares Jacobian over every chain of an armature: 6 rows per chain (position, and
 // orientation when its target has one, each scaled by √(chain weight × target weight)) against 3 model-space
 // rotation columns per tree joint, so a shared spine joint answers to every chain below it at once. The step
-// is Δθ = z + Jᵀ(JJᵀ + λ²I)⁻¹(e − Jz): the damped solution for the targets plus the secondary task z (a pull
-// of each joint towards the reference pose, gain `nullSpaceGain`) projected into the Jacobian's null space
-// (Choi & Ko 2000). Errors are clamped to a quarter of each chain's reach, the step to `maxStepAngle` per
-// joint, and limits are projected after each step (Hauser's clamping).
+// is Δθ = Jᵀ(JJᵀ + λ²I)⁻¹e + (I − J⁺J)z: the damped solution for the targets plus the secondary task z (a
+// pull of each joint towards the reference pose, gain `nullSpaceGain`) projected into the Jacobian's null
+// space (Choi & Ko 2000). Errors are clamped to a quarter of each chain's reach, the step to `maxStepAngle`
+// per joint, and limits are projected after each step (Hauser's clamping).
 class JacobianMode final : public MultiModeSolver {
  public:
   Status bind(const Skeleton& skeleton, const IkArmature& armature) override {
@@ -65,19 +68,23 @@ class JacobianMode final : public MultiModeSolver {
     for (int node = 0; node < tree_.nodeCount(); ++node) reference_[node] = tree_.localRotation(node);
   }
 
-  Result<int> solve(Pose& pose, std::span<const IkTarget> targets, const SolveParameters& parameters) override {
+  Result<int> solve(Pose& pose, std::span<const IkTarget> targets,
+                    const SolveParameters& parameters) override {
     tree_.load(pose);
     measureReach();
-    double previous = error(targets);
+    double best = error(targets);
     int iterations = 0;
+    int stalled = 0;
     if (!converged(targets, parameters)) {
       while (iterations < parameters.maxIterations) {
         step(targets);
         ++iterations;
         if (converged(targets, parameters)) break;
+        // The null-space pull may cost a little error in one step: stop after a few steps without progress.
         const double current = error(targets);
-        if (previous - current < parameters.minProgress) break;
-        previous = current;
+        stalled = best - current < parameters.minProgress ? stalled + 1 : 0;
+        if (stalled >= kStallSteps) break;
+        best = std::min(best, current);
       }
     }
     tree_.store(pose);
@@ -108,8 +115,8 @@ class JacobianMode final : public MultiModeSolver {
       if (positionError.norm() > limit && limit > 0.0) positionError *= limit / positionError.norm();
       error_.segment<3>(row) = positionScale * positionError;
       if (target.orientation) {
-        Vector3d turn = rotationVector(target.orientation->cast<double>() *
-                                       tree_.worldRotation(effector).conjugate());
+        Vector3d turn =
+            rotationVector(target.orientation->cast<double>() * tree_.worldRotation(effector).conjugate());
         if (turn.norm() > settings_.maxStepAngle) turn *= settings_.maxStepAngle / turn.norm();
         error_.segment<3>(row + 3) = orientationScale * turn;
       }
@@ -127,19 +134,27 @@ class JacobianMode final : public MultiModeSolver {
       for (int node = 0; node < tree_.nodeCount(); ++node) {
         if (tree_.locked(node)) continue;
         const Quaterniond& above = tree_.parentWorldRotation(node);
-        const Quaterniond towards = above * reference_[node] * tree_.localRotation(node).conjugate() *
-                                    above.conjugate();
+        const Quaterniond towards =
+            above * reference_[node] * tree_.localRotation(node).conjugate() * above.conjugate();
         secondary_.segment<3>(3 * node) = settings_.nullSpaceGain * rotationVector(towards);
       }
     }
     normal_.noalias() = jacobian_ * jacobian_.transpose();
     normal_.diagonal().array() += settings_.damping * settings_.damping;
-    rhs_ = error_;
-    rhs_.noalias() -= jacobian_ * secondary_;
     factor_.compute(normal_);
-    multipliers_ = factor_.solve(rhs_);
-    step_ = secondary_;
-    step_.noalias() += jacobian_.transpose() * multipliers_;
+    multipliers_ = factor_.solve(error_);
+    step_.noalias() = jacobian_.transpose() * multipliers_;
+    if (settings_.nullSpaceGain > 0.0) {
+      // (I − J⁺J)z with the undamped pseudo-inverse (regularised only against rank loss), so that the pull
+      // does not leak into the targets' directions.
+      normal_.noalias() = jacobian_ * jacobian_.transpose();
+      normal_.diagonal().array() += kProjectorRegularisation;
+      factor_.compute(normal_);
+      rhs_.noalias() = jacobian_ * secondary_;
+      multipliers_ = factor_.solve(rhs_);
+      step_ += secondary_;
+      step_.noalias() -= jacobian_.transpose() * multipliers_;
+    }
 
     double largest = 0.0;
     for (int node = 0; node < tree_.nodeCount(); ++node) {
@@ -189,12 +204,12 @@ class JacobianMode final : public MultiModeSolver {
   MultiTree tree_;
   ArmatureSettings settings_;
   std::vector<double> chainWeight_;
-  std::vector<double> reach_;              // per chain: bone lengths from its tree root to its effector, metres
-  std::vector<Quaterniond> reference_;     // per node: local rotation of the reference pose
-  MatrixXd jacobian_;                      // 6·chains × 3·nodes
-  MatrixXd normal_;                        // JJᵀ + λ²I, 6·chains square
-  VectorXd error_, rhs_, multipliers_;     // 6·chains
-  VectorXd secondary_, step_;              // 3·nodes, model-space rotation vectors, radians
+  std::vector<double> reach_;           // per chain: bone lengths from its tree root to its effector, metres
+  std::vector<Quaterniond> reference_;  // per node: local rotation of the reference pose
+  MatrixXd jacobian_;                   // 6·chains × 3·nodes
+  MatrixXd normal_;                     // JJᵀ + λ²I, 6·chains square
+  VectorXd error_, rhs_, multipliers_;  // 6·chains
+  VectorXd secondary_, step_;           // 3·nodes, model-space rotation vectors, radians
   Eigen::LDLT<MatrixXd> factor_;
 };
 

@@ -21,7 +21,8 @@ class MultiModeSolver {
   virtual Status bind(const Skeleton& skeleton, const IkArmature& armature) = 0;
   // The null-space reference (used by the Jacobian mode only); `reference` has one transform per joint.
   virtual void setReferencePose(const Pose& reference) { static_cast<void>(reference); }
-  virtual Result<int> solve(Pose& pose, std::span<const IkTarget> targets, const SolveParameters& parameters) = 0;
+  virtual Result<int> solve(Pose& pose, std::span<const IkTarget> targets,
+                            const SolveParameters& parameters) = 0;
   // Iterations spent on chain `chain` in the last solve (the shared iteration count unless a mode solves
   // chains one by one).
   virtual int chainIterations(int chain, int sharedIterations) const {

@@ -47,10 +47,10 @@ class SequentialMode final : public MultiModeSolver {
         if (!chain) return chain.error();
         std::unique_ptr<ChainSolver> solver = createSolver(chain->solver, chain->settings);
         if (!solver) {
-          return makeError(ErrorCode::kUnsupported,
-                           "expected an available solver, found none for \"" +
-                               std::string(toString(chain->solver)) + "\"",
-                           skeleton.name, "chain " + entry.chain.name + " solver");
+          return makeError(
+              ErrorCode::kUnsupported,
+              "expected an available solver, found none for \"" + std::string(toString(chain->solver)) + "\"",
+              skeleton.name, "chain " + entry.chain.name + " solver");
         }
         if (Status status = solver->bind(skeleton, *chain); !status) return status;
         levelJoints.insert(chain->joints.begin(), chain->joints.end());
@@ -77,7 +77,8 @@ class SequentialMode final : public MultiModeSolver {
     return {};
   }
 
-  Result<int> solve(Pose& pose, std::span<const IkTarget> targets, const SolveParameters& parameters) override {
+  Result<int> solve(Pose& pose, std::span<const IkTarget> targets,
+                    const SolveParameters& parameters) override {
     std::fill(iterations_.begin(), iterations_.end(), 0);
     int passes = 0;
     for (Stage& stage : stages_) {
@@ -123,10 +124,11 @@ class SequentialMode final : public MultiModeSolver {
     kept.joints.assign(chain.joints.begin() + static_cast<std::ptrdiff_t>(first), chain.joints.end());
     for (const int joint : kept.joints) {
       if (fixed.count(joint)) {
-        return makeError(ErrorCode::kUsage,
-                         "expected the joints shared with higher-priority chains at the chain's root, found \"" +
-                             skeleton.jointNames[joint] + "\" inside it",
-                         skeleton.name, "chain " + chain.name);
+        return makeError(
+            ErrorCode::kUsage,
+            "expected the joints shared with higher-priority chains at the chain's root, found \"" +
+                skeleton.jointNames[joint] + "\" inside it",
+            skeleton.name, "chain " + chain.name);
       }
     }
     std::erase_if(kept.constraints, [&](const JointConstraint& constraint) {

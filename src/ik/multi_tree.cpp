@@ -96,8 +96,8 @@ Status MultiTree::bind(const Skeleton& skeleton, const IkArmature& armature) {
   for (const ArmatureChain& entry : armature.chains) {
     const std::vector<int>& joints = entry.chain.joints;
     for (const JointConstraint& constraint : entry.chain.constraints) {
-      const size_t at = static_cast<size_t>(std::find(joints.begin(), joints.end(), constraint.joint) -
-                                            joints.begin());
+      const size_t at =
+          static_cast<size_t>(std::find(joints.begin(), joints.end(), constraint.joint) - joints.begin());
       Vector3d axis = Vector3d::UnitY();
       if (at + 1 < joints.size()) {
         const Vector3d offset = skeleton.restPose[constraint.joint].scale.cast<double>().cwiseProduct(

@@ -70,11 +70,11 @@ class MultiTree {
     Eigen::Vector3d boneAxis;  // the constrained bone's direction in the joint's rest frame
   };
 
-  std::vector<int> joint_;      // skeleton index per node
-  std::vector<int> parent_;     // node index per node, -1 for tree roots
+  std::vector<int> joint_;   // skeleton index per node
+  std::vector<int> parent_;  // node index per node, -1 for tree roots
   std::vector<char> locked_;
   std::vector<int> childStart_, childList_;
-  std::vector<int> effector_;   // node per chain
+  std::vector<int> effector_;  // node per chain
   std::vector<int> pathStart_, pathList_;
   std::vector<int> ancestorStart_, ancestorList_;  // per node, skeleton joints above a tree root, root first
   std::vector<Eigen::Vector3d> localTranslation_, localScale_, position_;

@@ -1,10 +1,11 @@
+#include "rigforge/ik/armature_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <numbers>
 
 #include "multi_test_rigs.hpp"
-#include "rigforge/ik/armature_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {
@@ -19,9 +20,12 @@ IkArmature sampleArmature(const Skeleton& skeleton) {
   armature.mode = ArmatureMode::kPriority;
   armature.settings.passes = 6;
   armature.settings.nullSpaceGain = 0.25;
-  armature.chains.push_back({chainOf(skeleton, "hips", "chest", "spine", SolverKind::kDampedLeastSquares), 0});
-  armature.chains.push_back({chainOf(skeleton, "leftShoulder", "leftHand", "leftArm", SolverKind::kHybrid), 1});
-  armature.chains.push_back({chainOf(skeleton, "rightArm", "rightHand", "rightArm", SolverKind::kTwoBone), 1});
+  armature.chains.push_back(
+      {chainOf(skeleton, "hips", "chest", "spine", SolverKind::kDampedLeastSquares), 0});
+  armature.chains.push_back(
+      {chainOf(skeleton, "leftShoulder", "leftHand", "leftArm", SolverKind::kHybrid), 1});
+  armature.chains.push_back(
+      {chainOf(skeleton, "rightArm", "rightHand", "rightArm", SolverKind::kTwoBone), 1});
   IkChain& left = armature.chains[1].chain;
   left.weight = 0.5f;
   EXPECT_TRUE(setSolverParameter(left.settings, "damping", "0.2").ok());

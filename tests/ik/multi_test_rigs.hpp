@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <string>
 
@@ -66,8 +67,18 @@ inline Pose randomPose(const Skeleton& skeleton, unsigned seed, float maxAngle) 
   for (Transform& local : pose.local) {
     Vec3 axis(unit(random), unit(random), unit(random));
     if (axis.norm() < 1e-3f) axis = Vec3::UnitX();
-    local.rotation = (Quat(Eigen::AngleAxisf(maxAngle * unit(random), axis.normalized())) * local.rotation)
-                         .normalized();
+    local.rotation =
+        (Quat(Eigen::AngleAxisf(maxAngle * unit(random), axis.normalized())) * local.rotation).normalized();
+  }
+  return pose;
+}
+
+// `pose` with the named joints back at their rest rotation (so that a limb's target, taken from the pose,
+// stays reachable from the limb's root when the joints above it are left at rest).
+inline Pose withRest(const Skeleton& skeleton, Pose pose, std::initializer_list<const char*> names) {
+  for (const char* name : names) {
+    const int joint = skeleton.findJoint(name);
+    pose.local[joint].rotation = skeleton.restPose[joint].rotation;
   }
   return pose;
 }

@@ -16,7 +16,7 @@ struct ArmatureSolveSummary {
   int iterations = 0;             // passes (kSequential, kPriority) or iterations (kMultiFabrik, kJacobian)
   double maxPositionError = 0.0;  // worst effector position error over the chains with weight > 0, metres
   double maxOrientationError = 0.0;  // worst orientation error over those chains, radians
-  bool converged = false;         // every chain with weight > 0 within its tolerances
+  bool converged = false;            // every chain with weight > 0 within its tolerances
 };
 
 // Solves every chain of an IkArmature at once in the armature's mode. `bind` allocates everything (per-chain

@@ -14,10 +14,10 @@ namespace rigforge {
 
 // How an armature moves several chains towards their targets at once.
 enum class ArmatureMode {
-  kSequential,     // each chain by its own solver, in the solve order, repeated while chains share joints
-  kMultiFabrik,    // FABRIK on the tree of all chains, weighted centroids at sub-bases (Aristidou et al. 2016)
-  kJacobian,       // one damped least-squares Jacobian over every chain, optional null-space pull to a pose
-  kPriority,       // priority levels in turn (spine first), joints of earlier levels held fixed (Hecker 2008)
+  kSequential,   // each chain by its own solver, in the solve order, repeated while chains share joints
+  kMultiFabrik,  // FABRIK on the tree of all chains, weighted centroids at sub-bases (Aristidou et al. 2016)
+  kJacobian,     // one damped least-squares Jacobian over every chain, optional null-space pull to a pose
+  kPriority,     // priority levels in turn (spine first), joints of earlier levels held fixed (Hecker 2008)
 };
 
 // The names used in armature files and on the command line: "sequential", "multi-fabrik", "jacobian",
