@@ -62,18 +62,23 @@ Result<SkeletonFromPositions> skeletonFromPositions(const std::vector<std::strin
           place);
     }
   }
-  // Parent-before-child order, breadth first from the roots in the given order.
+  // Parent-before-child order: the given one when it already is, else breadth first from the roots.
   std::vector<std::vector<int>> children(count);
-  std::vector<int> order;
+  bool ordered = true;
   for (int j = 0; j < count; ++j) {
-    if (parents[j] == kNoParent) {
-      order.push_back(j);
-    } else {
-      children[parents[j]].push_back(j);
-    }
+    if (parents[j] != kNoParent) children[parents[j]].push_back(j);
+    ordered = ordered && parents[j] < j;
   }
-  for (size_t at = 0; at < order.size(); ++at) {
-    for (const int child : children[order[at]]) order.push_back(child);
+  std::vector<int> order;
+  if (ordered) {
+    for (int j = 0; j < count; ++j) order.push_back(j);
+  } else {
+    for (int j = 0; j < count; ++j) {
+      if (parents[j] == kNoParent) order.push_back(j);
+    }
+    for (size_t at = 0; at < order.size(); ++at) {
+      for (const int child : children[order[at]]) order.push_back(child);
+    }
   }
   if (static_cast<int>(order.size()) != count) {
     return inputError("expected the parents to form a forest, found a cycle", "joints");

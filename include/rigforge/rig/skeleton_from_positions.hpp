@@ -13,7 +13,7 @@ namespace rigforge {
 // bone axes oriented as Blender and Mixamo do: each joint's +Y points at its child (the first child when it
 // has several, the one `primaryChild` names when given), its roll chosen so that +Z stays as close as
 // possible to the model's +Z (forward); a leaf keeps its parent's orientation. Parents may come in any order:
-// joints are reordered parent-before-child, keeping the given order otherwise. Errors: sizes differ,
+// joints are reordered parent-before-child (breadth first) unless they already are. Errors: sizes differ,
 // non-finite positions, duplicate or empty names, parents out of range or forming a cycle.
 struct SkeletonFromPositions {
   Skeleton skeleton;

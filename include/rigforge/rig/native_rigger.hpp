@@ -1,0 +1,21 @@
+#pragma once
+
+#include "rigforge/rig/auto_rigger.hpp"
+#include "rigforge/rig/humanoid_fitter.hpp"
+
+namespace rigforge {
+
+// RigForge's own humanoid rigger: fits the 23-joint humanoid skeleton inside the mesh (humanoid_fitter.hpp)
+// and computes skin weights for it with the requested method (weights.hpp; bone heat by default). Joints are
+// named like Mixamo without the prefix; renaming to another profile is the caller's choice.
+class NativeHumanoidRigger : public AutoRigger {
+ public:
+  explicit NativeHumanoidRigger(HumanoidFitOptions fitOptions = {});
+  std::string name() const override { return "native"; }
+  Result<RigResult> rig(const RigMesh& mesh, const AutoRigOptions& options) override;
+
+ private:
+  HumanoidFitOptions fitOptions_;
+};
+
+}  // namespace rigforge

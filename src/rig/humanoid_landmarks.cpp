@@ -1,0 +1,198 @@
+#include "rigforge/rig/humanoid_landmarks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "rigforge/rig/voxel_paths.hpp"
+
+namespace rigforge {
+namespace {
+
+// Where an upright humanoid's extremities are, as fractions of its height.
+constexpr float kFeetBand = 0.25f;      // feet: below this height
+constexpr float kHandsOutside = 0.12f;  // hands: at least this far to the side of the torso centre
+constexpr float kHeadBand = 0.75f;      // head: above this height
+constexpr float kHeadHalfWidth = 0.1f;  // head: within this distance of the torso centre line
+constexpr float kMinimumReach = 0.2f;   // an extremity is at least this far (geodesically) from the torso
+constexpr float kUprightCosine = 0.7f;  // legs and trunk within about 45° of +Y
+
+std::string describe(const Vec3& p) {
+  std::ostringstream out;
+  out.precision(3);
+  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return out.str();
+}
+
+Vec3 centreOf(const SolidField& field, int cell) {
+  const Eigen::Vector3i& d = field.grid.dims;
+  return field.grid.centre(cell % d.x(), (cell / d.x()) % d.y(), cell / (d.x() * d.y()));
+}
+
+// Cell positions with a small moving average, so paths do not zig-zag along voxel rows.
+MedialPath smoothPath(const SolidField& field, const std::vector<int>& cells, int last) {
+  MedialPath path;
+  const int count = last + 1;
+  std::vector<Vec3> raw(count);
+  for (int i = 0; i < count; ++i) raw[i] = centreOf(field, cells[i]);
+  constexpr int kWindow = 2;
+  for (int i = 0; i < count; ++i) {
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (int k = std::max(0, i - kWindow); k <= std::min(count - 1, i + kWindow); ++k, ++n) sum += raw[k];
+    path.points.push_back(i == 0 || i == count - 1 ? raw[i] : Vec3(sum / float(n)));
+  }
+  path.arcLength.push_back(0.0f);
+  for (size_t i = 1; i < path.points.size(); ++i) {
+    path.arcLength.push_back(path.arcLength.back() + (path.points[i] - path.points[i - 1]).norm());
+  }
+  return path;
+}
+
+// Index along `path` (cells from an extremity to the seed) of its first cell that `other` also visits.
+int firstShared(const std::vector<int>& path, const std::vector<int>& other) {
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (std::find(other.begin(), other.end(), path[i]) != other.end()) return static_cast<int>(i);
+  }
+  return static_cast<int>(path.size()) - 1;
+}
+
+}  // namespace
+
+Vec3 MedialPath::at(float s) const {
+  if (points.empty()) return Vec3::Zero();
+  if (s <= 0.0f) return points.front();
+  if (s >= length()) return points.back();
+  const size_t upper = std::upper_bound(arcLength.begin(), arcLength.end(), s) - arcLength.begin();
+  const size_t lower = upper - 1;
+  const float span = arcLength[upper] - arcLength[lower];
+  const float t = span > 0.0f ? (s - arcLength[lower]) / span : 0.0f;
+  return points[lower] + t * (points[upper] - points[lower]);
+}
+
+float MedialPath::arcOfNearest(const Vec3& point) const {
+  float best = std::numeric_limits<float>::infinity();
+  float arc = 0.0f;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const float d = (points[i] - point).squaredNorm();
+    if (d < best) {
+      best = d;
+      arc = arcLength[i];
+    }
+  }
+  return arc;
+}
+
+Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
+  const int cells = field.grid.cellCount();
+  if (field.mainComponent < 0) {
+    return makeError(ErrorCode::kInvalidData,
+                     "expected a closed or nearly closed body, found no solid volume");
+  }
+  HumanoidLandmarks marks;
+  marks.floorY = std::numeric_limits<float>::infinity();
+  marks.topY = -std::numeric_limits<float>::infinity();
+  float maxDepth = 0.0f;
+  for (int cell = 0; cell < cells; ++cell) {
+    if (!field.inMain(cell)) continue;
+    const float y = centreOf(field, cell).y();
+    marks.floorY = std::min(marks.floorY, y);
+    marks.topY = std::max(marks.topY, y);
+    maxDepth = std::max(maxDepth, field.depth[cell]);
+  }
+  const float height = marks.height();
+  int seed = -1;
+  for (int cell = 0; cell < cells; ++cell) {
+    if (!field.inMain(cell)) continue;
+    const float y = centreOf(field, cell).y() - marks.floorY;
+    if (y < 0.4f * height || y > 0.7f * height) continue;
+    if (seed < 0 || field.depth[cell] > field.depth[seed]) seed = cell;
+  }
+  if (seed < 0)
+    return makeError(ErrorCode::kInvalidData, "expected a torso at mid height, found no solid there");
+  marks.seed = centreOf(field, seed);
+
+  // Five extremities: the geodesically farthest points from the torso in the regions where an upright body
+  // has them (legs and arms may touch each other, so one region per extremity rather than one search).
+  const VoxelDistances geodesic = voxelShortestPaths(field, seed);
+  const auto farthestIn = [&](auto&& inRegion) {
+    int best = -1;
+    for (int cell = 0; cell < cells; ++cell) {
+      if (!std::isfinite(geodesic.distance[cell])) continue;
+      if (!inRegion(centreOf(field, cell))) continue;
+      if (best < 0 || geodesic.distance[cell] > geodesic.distance[best]) best = cell;
+    }
+    return best;
+  };
+  const float centreX = marks.seed.x();
+  const float lowBand = marks.floorY + kFeetBand * height;
+  const int leftFoot = farthestIn([&](const Vec3& p) { return p.y() < lowBand && p.x() > centreX; });
+  const int rightFoot = farthestIn([&](const Vec3& p) { return p.y() < lowBand && p.x() <= centreX; });
+  const int leftHand =
+      farthestIn([&](const Vec3& p) { return p.y() >= lowBand && p.x() > centreX + kHandsOutside * height; });
+  const int rightHand =
+      farthestIn([&](const Vec3& p) { return p.y() >= lowBand && p.x() < centreX - kHandsOutside * height; });
+  const int head = farthestIn([&](const Vec3& p) {
+    return p.y() > marks.floorY + kHeadBand * height && std::abs(p.x() - centreX) < kHeadHalfWidth * height;
+  });
+  const std::pair<int, const char*> found[] = {
+      {leftFoot, "a left foot (x > the torso's, in the lowest quarter)"},
+      {rightFoot, "a right foot (x < the torso's, in the lowest quarter)"},
+      {leftHand, "a left hand (an extremity well to the +X side)"},
+      {rightHand, "a right hand (an extremity well to the -X side)"},
+      {head, "a head (an extremity at the top, above the torso)"}};
+  for (const auto& [cell, what] : found) {
+    if (cell < 0 || geodesic.distance[cell] < kMinimumReach * height) {
+      return makeError(ErrorCode::kInvalidData, std::string("expected ") + what +
+                                                    ", found none; is the body upright (+Y), facing +Z?");
+    }
+  }
+
+  // Medial paths: shortest paths where a step through deep cells is cheap.
+  std::vector<float> weight(cells, 1.0f);
+  for (int cell = 0; cell < cells; ++cell) {
+    if (!field.inMain(cell)) continue;
+    const float relative = std::max(field.depth[cell], 0.5f * field.grid.voxelSize) / maxDepth;
+    weight[cell] = std::min(1000.0f, 1.0f / (relative * relative));
+  }
+  const VoxelDistances medial = voxelShortestPaths(field, seed, weight);
+  const std::vector<int> headCells = tracePath(medial, head);
+  const std::vector<int> leftLegCells = tracePath(medial, leftFoot);
+  const std::vector<int> rightLegCells = tracePath(medial, rightFoot);
+  const std::vector<int> leftArmCells = tracePath(medial, leftHand);
+  const std::vector<int> rightArmCells = tracePath(medial, rightHand);
+
+  const int leftLegEnd = firstShared(leftLegCells, rightLegCells);
+  const int rightLegEnd = firstShared(rightLegCells, leftLegCells);
+  marks.paths[HumanoidLandmarks::kLeftLeg] = smoothPath(field, leftLegCells, leftLegEnd);
+  marks.paths[HumanoidLandmarks::kRightLeg] = smoothPath(field, rightLegCells, rightLegEnd);
+  marks.pelvis = centreOf(field, leftLegCells[leftLegEnd]);
+  // The trunk: head top → seed, then seed → pelvis along the leg path.
+  std::vector<int> trunk = headCells;
+  for (int i = static_cast<int>(leftLegCells.size()) - 2; i >= leftLegEnd; --i)
+    trunk.push_back(leftLegCells[i]);
+  marks.paths[HumanoidLandmarks::kTrunk] = smoothPath(field, trunk, static_cast<int>(trunk.size()) - 1);
+  marks.paths[HumanoidLandmarks::kLeftArm] =
+      smoothPath(field, leftArmCells, firstShared(leftArmCells, trunk));
+  marks.paths[HumanoidLandmarks::kRightArm] =
+      smoothPath(field, rightArmCells, firstShared(rightArmCells, trunk));
+  const Vec3 feet = 0.5f * (centreOf(field, leftFoot) + centreOf(field, rightFoot));
+  const Vec3 trunkDirection = (centreOf(field, head) - marks.pelvis).normalized();
+  const Vec3 legDirection = (marks.pelvis - feet).normalized();
+  if (!(trunkDirection.y() > kUprightCosine) || !(legDirection.y() > kUprightCosine)) {
+    return makeError(
+        ErrorCode::kInvalidData,
+        "expected an upright body (pelvis above the feet, head above the pelvis along +Y), found the "
+        "head at " +
+            describe(centreOf(field, head)) + ", the pelvis at " + describe(marks.pelvis) +
+            " and the feet at " + describe(feet));
+  }
+  marks.notes.push_back("extremities: head top " + describe(centreOf(field, head)) + ", hands " +
+                        describe(centreOf(field, leftHand)) + " and " + describe(centreOf(field, rightHand)) +
+                        ", feet " + describe(centreOf(field, leftFoot)) + " and " +
+                        describe(centreOf(field, rightFoot)));
+  return marks;
+}
+
+}  // namespace rigforge

@@ -1,0 +1,35 @@
+#include "rigforge/rig/native_rigger.hpp"
+
+#include <chrono>
+
+#include "rigforge/rig/weights.hpp"
+
+namespace rigforge {
+
+NativeHumanoidRigger::NativeHumanoidRigger(HumanoidFitOptions fitOptions) : fitOptions_(fitOptions) {}
+
+Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Result<HumanoidFit> fit = fitHumanoid(mesh.positions, mesh.indices, fitOptions_);
+  if (!fit) return fit.error();
+  Result<Skeleton> skeleton = humanoidSkeleton(fit->joints);
+  if (!skeleton) return skeleton.error();
+  const WeightsMesh weightsMesh{mesh.positions, mesh.indices};
+  Result<SkinWeights> weights = computeSkinWeights(weightsMesh, *skeleton, options.weights);
+  if (!weights) return weights.error();
+
+  RigResult result;
+  result.skeleton = std::move(*skeleton);
+  result.influences = std::move(weights->influences);
+  result.report.rigger = name();
+  result.report.detected = std::move(fit->detected);
+  result.report.detected.push_back("height " + std::to_string(fit->height) + " m");
+  result.report.assumptions = std::move(fit->assumptions);
+  result.report.warnings = std::move(fit->warnings);
+  for (std::string& sentence : weights->report.sentences())
+    result.report.warnings.push_back(std::move(sentence));
+  result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace rigforge
