@@ -1,3 +1,4 @@
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -19,6 +20,10 @@ constexpr double kPositionStepFraction = 0.4;
 constexpr double kOrientationStep = 1.0;
 // A step that does not lower the weighted error is halved at most this many times before the solve stops.
 constexpr int kBacktracks = 6;
+// A step whose largest joint turn is below this (radians) means the chain is singular for the error; a
+// stuck chain is bent once by kSingularBend per joint to get out.
+constexpr double kSingularStep = 1e-9;
+constexpr double kSingularBend = 0.2;
 // A hinge joint within this many radians of a limit counts as pinned there.
 constexpr double kPinSlack = 1e-6;
 
@@ -43,6 +48,7 @@ class JacobianSolver final : public ChainSolver {
     dropped_.setZero(columns);
     stepper_.bind(columns);
     saved_.assign(state_.size(), Quaterniond::Identity());
+    unbent_.assign(state_.size(), Quaterniond::Identity());
     hasHinges_ = false;
     for (int i = 0; i < state_.size(); ++i) hasHinges_ = hasHinges_ || layout_.isHinge(i);
     bound_ = true;
@@ -95,35 +101,74 @@ class JacobianSolver final : public ChainSolver {
     return false;
   }
 
-  // Runs up to `budget` iterations; returns how many ran.
+  // Runs up to `budget` iterations; returns how many ran. When the chain gets stuck short of a reachable
+  // target (a singular pose such as a straight chain asked to fold back along itself, where the error is
+  // orthogonal to every column, or a stall), it is bent once out of that pose and the iterations go on.
   int iterate(const IkTarget& target, const SolveParameters& parameters, int budget) {
     double error = residual(target);
+    bool bent = false;
+    unbentError_ = std::numeric_limits<double>::infinity();
     for (int iteration = 0; iteration < budget; ++iteration) {
-      if (state_.measure(target, parameters, iteration).converged) return iteration;
+      if (state_.measure(target, parameters, iteration).converged) return finish(target, iteration);
       computeStep(target);
-      if (step_.isZero(0.0)) return iteration;
-      save();
-      bool improved = false;
+      bool stuck = layout_.largestJointAngle(step_) < kSingularStep;
       double next = error;
-      for (int attempt = 0; attempt <= kBacktracks && !improved; ++attempt) {
-        if (attempt > 0) {
-          restore();
-          step_ *= 0.5;
+      if (!stuck) {
+        save();
+        bool improved = false;
+        for (int attempt = 0; attempt <= kBacktracks && !improved; ++attempt) {
+          if (attempt > 0) {
+            restore();
+            step_ *= 0.5;
+          }
+          layout_.apply(state_, step_);
+          project();
+          next = residual(target);
+          improved = next < error;
         }
-        layout_.apply(state_, step_);
-        project();
+        if (!improved) restore();
+        stuck = !improved || error - next < parameters.minProgress;
+      }
+      if (stuck) {
+        if (bent || !bendOutOfSingularity(target, std::min(error, next))) {
+          return finish(target, iteration + 1);
+        }
+        bent = true;
         next = residual(target);
-        improved = next < error;
       }
-      if (!improved) {
-        restore();
-        return iteration + 1;
-      }
-      const bool stalled = error - next < parameters.minProgress;
       error = next;
-      if (stalled) return iteration + 1;
     }
-    return budget;
+    return finish(target, budget);
+  }
+
+  // Ends `iterate` after `iterations`: when a bend out of a singular pose led nowhere better, the pose
+  // before the bend comes back.
+  int finish(const IkTarget& target, int iterations) {
+    if (residual(target) > unbentError_) {
+      for (int i = 0; i < state_.size(); ++i) state_.setLocalRotation(i, unbent_[i]);
+      state_.updateFrom(0);
+    }
+    return iterations;
+  }
+
+  // Bends every bone of a chain stuck at residual `error` by a small deterministic angle, all the same way,
+  // so the next Jacobian sees the error; only for a reachable position target. Remembers the pose before
+  // the bend for `finish`. Returns whether it bent the chain.
+  bool bendOutOfSingularity(const IkTarget& target, double error) {
+    const Vector3d goal = target.position.cast<double>();
+    const Vector3d span = state_.effectorPosition() - state_.position(0);
+    if (target.positionWeight <= 0.0f || state_.size() < 3 || span.squaredNorm() < 1e-24 ||
+        (goal - state_.position(0)).norm() >= state_.reach()) {
+      return false;
+    }
+    for (int i = 0; i < state_.size(); ++i) unbent_[i] = state_.localRotation(i);
+    unbentError_ = error;
+    const Vector3d direction = span.normalized();
+    const Vector3d reference = std::abs(direction.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+    const Quaterniond bend(Eigen::AngleAxisd(kSingularBend, direction.cross(reference).normalized()));
+    for (int i = 0; i + 1 < state_.size(); ++i) state_.rotateWorld(i, bend);
+    project();
+    return true;
   }
 
   // The length of the whole weighted task error (position × positionWeight and orientation rotation vector ×
@@ -176,7 +221,9 @@ class JacobianSolver final : public ChainSolver {
   TaskVector residual_ = TaskVector::Zero();  // unclamped task error, for the progress test
   Eigen::VectorXd step_;
   Eigen::VectorXi dropped_;
-  std::vector<Quaterniond> saved_;  // local rotations before the current step
+  std::vector<Quaterniond> saved_;   // local rotations before the current step
+  std::vector<Quaterniond> unbent_;  // local rotations before a bend out of a singular pose
+  double unbentError_ = std::numeric_limits<double>::infinity();  // residual before that bend
   bool hasHinges_ = false;
   bool bound_ = false;
 };

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "jacobian_test_util.hpp"
+#include "rigforge/ik/jacobian_layout.hpp"
 
 namespace rigforge {
 namespace {
@@ -106,6 +107,28 @@ TEST_P(JacobianRobustness, TargetAtTheRootIsDefinedAndNeverWorse) {
       EXPECT_TRUE(result->reachable);
     }
   }
+}
+
+TEST_P(JacobianRobustness, StraightChainFoldsBackToATargetAtItsRoot) {
+  // Straight along the target direction, every column is orthogonal to the error: the solver must bend out.
+  const Skeleton skeleton = testing::makeChainSkeleton(5, 0.1f, 8);
+  const IkChain chain = testing::chainOf(skeleton);
+  Pose pose = Pose::rest(skeleton);
+  ChainState state;
+  ASSERT_TRUE(state.bind(skeleton, chain));
+  state.load(pose);
+  straightenTowards(state, state.position(0) + Eigen::Vector3d(0.3, 0.2, 0.1));
+  state.store(pose);
+  const std::vector<Vec3> start = testing::chainPositions(skeleton, chain, pose);
+  IkTarget target;
+  target.position = start[0] + 1e-3f * (start.back() - start[0]);
+  auto solver = testing::boundSolver(GetParam(), skeleton, chain);
+  SolveParameters parameters;
+  parameters.maxIterations = GetParam() == SolverKind::kJacobianTranspose ? 2000 : 200;
+  parameters.tolerance = 1e-3 * testing::chainReach(skeleton, chain, pose);
+  const Result<SolveResult> result = solver->solve(pose, target, parameters);
+  ASSERT_TRUE(result.ok());
+  EXPECT_TRUE(result->converged) << "error " << result->positionError;
 }
 
 TEST_P(JacobianRobustness, ZeroLengthBonesConvergeWithoutNaN) {
