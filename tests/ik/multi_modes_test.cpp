@@ -242,7 +242,8 @@ TEST(JacobianMode, NullSpaceTaskKeepsThePoseCloserToTheReference) {
       armature.chains.push_back({chainOf(skeleton, "hips", "leftHand", "left"), 0});
       ArmatureSolver solver;
       ASSERT_TRUE(solver.bind(skeleton, armature).ok());
-      Pose pose = Pose::rest(skeleton);
+      // Start away from the reference (the rest pose): without the pull the start's redundant part stays.
+      Pose pose = randomPose(skeleton, 800 + seed, 0.5f);
       SolveParameters parameters;
       parameters.maxIterations = 300;
       parameters.tolerance = 1e-3;
