@@ -69,7 +69,7 @@ class JacobianSolver final : public ChainSolver {
     bool finished = false;
     const bool done = state_.measure(target, parameters, 0).converged;
     if (!done && atOrBeyondReach(target, parameters)) {
-      finished = stretchTowards(target);
+      finished = stretchTowards(target) || state_.measure(target, parameters, 1).converged;
       iterations = 1;
     }
     if (!done && !finished) iterations += iterate(target, parameters, parameters.maxIterations - iterations);
@@ -101,15 +101,18 @@ class JacobianSolver final : public ChainSolver {
     return false;
   }
 
-  // Runs up to `budget` iterations; returns how many ran. When the chain gets stuck short of a reachable
-  // target (a singular pose such as a straight chain asked to fold back along itself, where the error is
-  // orthogonal to every column, or a stall), it is bent once out of that pose and the iterations go on.
+  // Runs up to `budget` iterations from a pose that does not meet the target; returns how many ran. When the
+  // chain gets stuck short of a reachable target (a singular pose such as a straight chain asked to fold back
+  // along itself, where the error is orthogonal to every column, or a stall), it is bent once out of that
+  // pose and the iterations go on.
   int iterate(const IkTarget& target, const SolveParameters& parameters, int budget) {
     double error = residual(target);
     bool bent = false;
     unbentError_ = std::numeric_limits<double>::infinity();
     for (int iteration = 0; iteration < budget; ++iteration) {
-      if (state_.measure(target, parameters, iteration).converged) return finish(target, iteration);
+      if (iteration > 0 && state_.measure(target, parameters, iteration).converged) {
+        return finish(target, iteration);
+      }
       computeStep(target);
       bool stuck = layout_.largestJointAngle(step_) < kSingularStep;
       double next = error;
@@ -144,7 +147,7 @@ class JacobianSolver final : public ChainSolver {
   // Ends `iterate` after `iterations`: when a bend out of a singular pose led nowhere better, the pose
   // before the bend comes back.
   int finish(const IkTarget& target, int iterations) {
-    if (residual(target) > unbentError_) {
+    if (unbentError_ < std::numeric_limits<double>::infinity() && residual(target) > unbentError_) {
       for (int i = 0; i < state_.size(); ++i) state_.setLocalRotation(i, unbent_[i]);
       state_.updateFrom(0);
     }
