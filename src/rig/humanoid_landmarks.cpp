@@ -11,11 +11,18 @@ namespace rigforge {
 namespace {
 
 // Where an upright humanoid's extremities are, as fractions of its height.
-constexpr float kFeetBand = 0.25f;      // feet: below this height
-constexpr float kHandsOutside = 0.12f;  // hands: at least this far to the side of the torso centre
-constexpr float kHeadBand = 0.75f;      // head: above this height
-constexpr float kHeadHalfWidth = 0.1f;  // head: within this distance of the torso centre line
-constexpr float kMinimumReach = 0.2f;   // an extremity is at least this far (geodesically) from the torso
+constexpr float kFeetBand = 0.25f;         // feet: below this height
+constexpr float kHandsOutside = 0.12f;     // hands: at least this far to the side of the torso centre
+constexpr float kHeadBand = 0.75f;         // head: above this height
+constexpr float kHeadHalfWidth = 0.1f;     // head: within this distance of the torso centre line
+constexpr float kMinimumReach = 0.2f;      // an extremity is at least this far (geodesically) from the torso
+constexpr float kLowestCrotch = 0.3f;      // the crotch is searched down to this height
+constexpr float kCrotchDepthRatio = 0.5f;  // legs are apart where the middle is this much shallower than they
+constexpr float kLegAboveCrotch = 0.1f;    // leg paths end this far above the crotch
+constexpr float kPelvisAboveCrotch = 0.05f;  // the pelvis joint above the crotch
+constexpr float kUsualPelvisHeight =
+    0.53f;                              // usual pelvis joint height (hip joints near 0.51, anatomy tables)
+constexpr int kPeakRadius = 3;          // voxels: an extremity is the farthest cell of its neighbourhood
 constexpr float kUprightCosine = 0.7f;  // legs and trunk within about 45° of +Y
 
 std::string describe(const Vec3& p) {
@@ -48,6 +55,31 @@ MedialPath smoothPath(const SolidField& field, const std::vector<int>& cells, in
     path.arcLength.push_back(path.arcLength.back() + (path.points[i] - path.points[i - 1]).norm());
   }
   return path;
+}
+
+// The point of `path` (from an extremity inwards) where it first comes down to height `y`, walking from its
+// inner end.
+Vec3 pointAtHeight(const MedialPath& path, float y) {
+  for (int i = static_cast<int>(path.points.size()) - 1; i >= 0; --i) {
+    if (path.points[i].y() <= y) return path.points[i];
+  }
+  return path.points.front();
+}
+
+// Appends a point to a path, extending its arc length.
+void appendPoint(MedialPath& path, const Vec3& point) {
+  const float previous =
+      path.points.empty() ? 0.0f : path.arcLength.back() + (point - path.points.back()).norm();
+  path.points.push_back(point);
+  path.arcLength.push_back(previous);
+}
+
+// Index of the last cell of `cells` (from a foot inwards) before the path first rises above `y`.
+int lastBelow(const SolidField& field, const std::vector<int>& cells, float y) {
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (centreOf(field, cells[i]).y() > y) return std::max(0, static_cast<int>(i) - 1);
+  }
+  return static_cast<int>(cells.size()) - 1;
 }
 
 // Index along `path` (cells from an extremity to the seed) of its first cell that `other` also visits.
@@ -116,12 +148,30 @@ Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
   // Five extremities: the geodesically farthest points from the torso in the regions where an upright body
   // has them (legs and arms may touch each other, so one region per extremity rather than one search).
   const VoxelDistances geodesic = voxelShortestPaths(field, seed);
+  // Candidates are local maxima of the geodesic distance (no cell within kPeakRadius voxels is farther), so a
+  // region's boundary cutting through a limb (a thigh entering the hands' region) does not count.
+  const Eigen::Vector3i& dims = field.grid.dims;
+  const auto isPeak = [&](int cell) {
+    const int x = cell % dims.x(), y = (cell / dims.x()) % dims.y(), z = cell / (dims.x() * dims.y());
+    for (int oz = std::max(0, z - kPeakRadius); oz <= std::min(dims.z() - 1, z + kPeakRadius); ++oz) {
+      for (int oy = std::max(0, y - kPeakRadius); oy <= std::min(dims.y() - 1, y + kPeakRadius); ++oy) {
+        for (int ox = std::max(0, x - kPeakRadius); ox <= std::min(dims.x() - 1, x + kPeakRadius); ++ox) {
+          const int other = field.grid.index(ox, oy, oz);
+          if (std::isfinite(geodesic.distance[other]) && geodesic.distance[other] > geodesic.distance[cell]) {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  };
   const auto farthestIn = [&](auto&& inRegion) {
     int best = -1;
     for (int cell = 0; cell < cells; ++cell) {
       if (!std::isfinite(geodesic.distance[cell])) continue;
-      if (!inRegion(centreOf(field, cell))) continue;
-      if (best < 0 || geodesic.distance[cell] > geodesic.distance[best]) best = cell;
+      if (best >= 0 && geodesic.distance[cell] <= geodesic.distance[best]) continue;
+      if (!inRegion(centreOf(field, cell)) || !isPeak(cell)) continue;
+      best = cell;
     }
     return best;
   };
@@ -163,20 +213,61 @@ Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
   const std::vector<int> leftArmCells = tracePath(medial, leftHand);
   const std::vector<int> rightArmCells = tracePath(medial, rightHand);
 
+  // The crotch: the highest height below the torso where the two legs' medial paths are separated, i.e. the
+  // point midway between them is outside the body or much shallower than either leg (thighs that touch).
+  const MedialPath fullLeft = smoothPath(field, leftLegCells, static_cast<int>(leftLegCells.size()) - 1);
+  const MedialPath fullRight = smoothPath(field, rightLegCells, static_cast<int>(rightLegCells.size()) - 1);
+  const float step = field.grid.voxelSize;
+  marks.crotch = 0.5f * (fullLeft.points.front() + fullRight.points.front());
+  for (float y = marks.seed.y(); y > marks.floorY + kLowestCrotch * height; y -= step) {
+    const Vec3 left = pointAtHeight(fullLeft, y);
+    const Vec3 right = pointAtHeight(fullRight, y);
+    const Vec3 middle = 0.5f * (left + right);
+    const float legDepth = std::min(field.depthAt(left), field.depthAt(right));
+    if ((left - right).norm() > 2.0f * step && field.depthAt(middle) < kCrotchDepthRatio * legDepth) {
+      marks.crotch = middle;
+      break;
+    }
+  }
+  // The pelvis: where the two legs' medial paths merge when that is at a usual hip height (a narrow pelvis),
+  // else just above the crotch (a wide pelvis, where the leg paths run apart up into the torso): whichever
+  // lies closer to the usual hip height.
   const int leftLegEnd = firstShared(leftLegCells, rightLegCells);
   const int rightLegEnd = firstShared(rightLegCells, leftLegCells);
-  marks.paths[HumanoidLandmarks::kLeftLeg] = smoothPath(field, leftLegCells, leftLegEnd);
-  marks.paths[HumanoidLandmarks::kRightLeg] = smoothPath(field, rightLegCells, rightLegEnd);
-  marks.pelvis = centreOf(field, leftLegCells[leftLegEnd]);
-  // The trunk: head top → seed, then seed → pelvis along the leg path.
-  std::vector<int> trunk = headCells;
-  for (int i = static_cast<int>(leftLegCells.size()) - 2; i >= leftLegEnd; --i)
-    trunk.push_back(leftLegCells[i]);
-  marks.paths[HumanoidLandmarks::kTrunk] = smoothPath(field, trunk, static_cast<int>(trunk.size()) - 1);
+  const Vec3 merge = centreOf(field, leftLegCells[leftLegEnd]);
+  const Vec3 aboveCrotch = marks.crotch + Vec3(0.0f, kPelvisAboveCrotch * height, 0.0f);
+  const float usualY = marks.floorY + kUsualPelvisHeight * height;
+  const bool byMerge = std::abs(merge.y() - usualY) <= std::abs(aboveCrotch.y() - usualY);
+  MedialPath trunk = smoothPath(field, headCells, static_cast<int>(headCells.size()) - 1);
+  if (byMerge) {
+    marks.pelvis = merge;
+    marks.paths[HumanoidLandmarks::kLeftLeg] = smoothPath(field, leftLegCells, leftLegEnd);
+    marks.paths[HumanoidLandmarks::kRightLeg] = smoothPath(field, rightLegCells, rightLegEnd);
+    std::vector<int> down;
+    for (int i = static_cast<int>(leftLegCells.size()) - 2; i >= leftLegEnd; --i)
+      down.push_back(leftLegCells[i]);
+    for (const int cell : down) appendPoint(trunk, centreOf(field, cell));
+    marks.notes.push_back("pelvis where the leg paths merge, " + describe(merge));
+  } else {
+    marks.pelvis = aboveCrotch;
+    const float legTop = aboveCrotch.y() + kLegAboveCrotch * height;
+    marks.paths[HumanoidLandmarks::kLeftLeg] =
+        smoothPath(field, leftLegCells, lastBelow(field, leftLegCells, legTop));
+    marks.paths[HumanoidLandmarks::kRightLeg] =
+        smoothPath(field, rightLegCells, lastBelow(field, rightLegCells, legTop));
+    const Vec3 seedPoint = trunk.points.back();
+    const int segments = std::max(1, static_cast<int>((aboveCrotch - seedPoint).norm() / step));
+    for (int i = 1; i <= segments; ++i) {
+      appendPoint(trunk, seedPoint + (aboveCrotch - seedPoint) * (float(i) / float(segments)));
+    }
+    marks.notes.push_back("pelvis above the crotch at " + describe(marks.crotch) +
+                          " (the leg paths merge only at " + describe(merge) + ")");
+  }
+  marks.paths[HumanoidLandmarks::kTrunk] = std::move(trunk);
   marks.paths[HumanoidLandmarks::kLeftArm] =
-      smoothPath(field, leftArmCells, firstShared(leftArmCells, trunk));
+      smoothPath(field, leftArmCells, firstShared(leftArmCells, headCells));
   marks.paths[HumanoidLandmarks::kRightArm] =
-      smoothPath(field, rightArmCells, firstShared(rightArmCells, trunk));
+      smoothPath(field, rightArmCells, firstShared(rightArmCells, headCells));
   const Vec3 feet = 0.5f * (centreOf(field, leftFoot) + centreOf(field, rightFoot));
   const Vec3 trunkDirection = (centreOf(field, head) - marks.pelvis).normalized();
   const Vec3 legDirection = (marks.pelvis - feet).normalized();

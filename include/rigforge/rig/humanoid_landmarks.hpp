@@ -23,13 +23,15 @@ struct MedialPath {
 
 // The curve skeleton of an upright humanoid found in its solid field: the five extremities (head top, hand
 // tips, toe tips) and medial paths from each towards the trunk, ending where they join the rest of the body:
-// the legs where the two leg paths merge (the pelvis), the arms where each arm path meets the trunk, and
-// the trunk from the head top down to the pelvis. Left is +X, the body faces +Z, +Y is up.
+// the legs at the pelvis, the arms where each arm path meets the head's path, and the trunk from the head
+// top down through the torso's deepest point to the pelvis. Left is +X, the body faces +Z, +Y
+// is up.
 struct HumanoidLandmarks {
   enum Path { kTrunk, kLeftArm, kRightArm, kLeftLeg, kRightLeg, kPathCount };
   std::array<MedialPath, kPathCount> paths;
   Vec3 seed = Vec3::Zero();    // deepest point of the torso, where the paths start, model space
-  Vec3 pelvis = Vec3::Zero();  // where the leg paths merge
+  Vec3 crotch = Vec3::Zero();  // highest point between the legs where they are apart, model space
+  Vec3 pelvis = Vec3::Zero();  // bottom of the trunk path: the leg paths' merge or above the crotch
   float floorY = 0.0f;         // lowest solid point, metres
   float topY = 0.0f;           // highest solid point, metres
   float height() const { return topY - floorY; }
