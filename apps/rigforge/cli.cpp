@@ -28,6 +28,7 @@ int run(int argc, char** argv) {
   add("convert", "Convert any supported file to glTF/GLB or BVH.", addConvertVerb);
   add("demo", "Run the main job on built-in defaults (CMU 01_01.bvh to an animated, skinned glTF).",
       addDemoVerb);
+  add("match", "Match the limbs of two skeletons and print or write the chain map.", addMatchVerb);
   add("ik", "Solve IK for one pose (chains towards target positions) and write the posed character.",
       addIkVerb);
   add("bench-ik", "Compare every IK solver and orocos KDL on the same seeded chains and targets.",
