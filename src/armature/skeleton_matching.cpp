@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "rigforge/armature/hungarian.hpp"
 
@@ -76,16 +75,82 @@ float sideAgreement(Side a, Side b) {
 
 float closeness(const Vec3& a, const Vec3& b, float scale) { return 1.0f / (1.0f + (a - b).norm() / scale); }
 
-// Canonical joints named in a limb, or an empty set.
-std::set<CanonicalJoint> canonicalSet(const ArmatureAnalysis& analysis, int limbIndex) {
-  std::set<CanonicalJoint> joints;
+// Canonical joints named in a limb, sorted and unique; empty without a matched profile.
+std::vector<CanonicalJoint> canonicalSet(const ArmatureAnalysis& analysis, int limbIndex) {
+  std::vector<CanonicalJoint> joints;
   if (!analysis.profile.profile) return joints;
   for (int joint : analysis.limbs.limbs[at(limbIndex)].joints) {
     if (at(joint) < analysis.profile.canonical.size() && analysis.profile.canonical[at(joint)]) {
-      joints.insert(*analysis.profile.canonical[at(joint)]);
+      joints.push_back(*analysis.profile.canonical[at(joint)]);
     }
   }
+  std::sort(joints.begin(), joints.end());
+  joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
   return joints;
+}
+
+// Per-limb data computed once per skeleton, so scoring a pair is a few vector operations.
+struct PreparedArmature {
+  const ArmatureAnalysis* analysis;
+  std::vector<ChainGeometry> geometry;             // per limb
+  std::vector<std::vector<CanonicalJoint>> names;  // per limb
+};
+
+PreparedArmature prepare(const ArmatureAnalysis& analysis) {
+  PreparedArmature prepared{&analysis, {}, {}};
+  for (size_t i = 0; i < analysis.limbs.limbs.size(); ++i) {
+    prepared.geometry.push_back(geometryOf(analysis, static_cast<int>(i)));
+    prepared.names.push_back(canonicalSet(analysis, static_cast<int>(i)));
+  }
+  return prepared;
+}
+
+MatchTerms scorePrepared(const PreparedArmature& source, int sourceLimb, const PreparedArmature& target,
+                         int targetLimb, const MatchOptions& options) {
+  const ChainGeometry& s = source.geometry[at(sourceLimb)];
+  const ChainGeometry& t = target.geometry[at(targetLimb)];
+  const Limb& sl = source.analysis->limbs.limbs[at(sourceLimb)];
+  const Limb& tl = target.analysis->limbs.limbs[at(targetLimb)];
+  const float scale = std::max(options.distanceScale, 1e-6f);
+  MatchTerms terms;
+  terms.effector = closeness(s.effector, t.effector, scale);
+  terms.root = closeness(s.root, t.root, scale);
+  terms.direction =
+      s.direction.isZero() || t.direction.isZero() ? 0.5f : 0.5f * s.direction.dot(t.direction) + 0.5f;
+  const float longer = std::max(s.length, t.length);
+  terms.length = longer < 1e-6f ? 1.0f : std::min(s.length, t.length) / longer;
+  if (sl.parentLimb < 0 || tl.parentLimb < 0) {
+    terms.connectivity = sl.parentLimb < 0 && tl.parentLimb < 0 ? 1.0f : 0.0f;
+  } else {
+    const ChainGeometry& sp = source.geometry[at(sl.parentLimb)];
+    const ChainGeometry& tp = target.geometry[at(tl.parentLimb)];
+    terms.connectivity = 0.5f * labelAgreement(source.analysis->limbs.limbs[at(sl.parentLimb)].label,
+                                               target.analysis->limbs.limbs[at(tl.parentLimb)].label) +
+                         0.5f * closeness(sp.effector, tp.effector, scale);
+  }
+  const Side sourceSide = sideOf(sl.label) != Side::kCenter ? sideOf(sl.label) : lateralSide(s.mean);
+  const Side targetSide = sideOf(tl.label) != Side::kCenter ? sideOf(tl.label) : lateralSide(t.mean);
+  terms.symmetry = sideAgreement(sourceSide, targetSide);
+  terms.label = labelAgreement(sl.label, tl.label);
+  if (source.analysis->profile.profile && target.analysis->profile.profile) {
+    const std::vector<CanonicalJoint>& a = source.names[at(sourceLimb)];
+    const std::vector<CanonicalJoint>& b = target.names[at(targetLimb)];
+    size_t common = 0;
+    for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+      if (a[i] == b[j]) {
+        ++common;
+        ++i;
+        ++j;
+      } else if (a[i] < b[j]) {
+        ++i;
+      } else {
+        ++j;
+      }
+    }
+    const size_t unionSize = a.size() + b.size() - common;
+    terms.name = unionSize == 0 ? 0.0f : static_cast<float>(common) / static_cast<float>(unionSize);
+  }
+  return terms;
 }
 
 ChainEnds endsOf(const ArmatureAnalysis& analysis, int limbIndex) {
@@ -104,40 +169,7 @@ const ChainPair* ChainMap::find(LimbLabel label) const {
 
 MatchTerms scoreChains(const ArmatureAnalysis& source, int sourceLimb, const ArmatureAnalysis& target,
                        int targetLimb, const MatchOptions& options) {
-  const ChainGeometry s = geometryOf(source, sourceLimb);
-  const ChainGeometry t = geometryOf(target, targetLimb);
-  const Limb& sl = source.limbs.limbs[at(sourceLimb)];
-  const Limb& tl = target.limbs.limbs[at(targetLimb)];
-  const float scale = std::max(options.distanceScale, 1e-6f);
-  MatchTerms terms;
-  terms.effector = closeness(s.effector, t.effector, scale);
-  terms.root = closeness(s.root, t.root, scale);
-  terms.direction =
-      s.direction.isZero() || t.direction.isZero() ? 0.5f : 0.5f * s.direction.dot(t.direction) + 0.5f;
-  const float longer = std::max(s.length, t.length);
-  terms.length = longer < 1e-6f ? 1.0f : std::min(s.length, t.length) / longer;
-  if (sl.parentLimb < 0 || tl.parentLimb < 0) {
-    terms.connectivity = sl.parentLimb < 0 && tl.parentLimb < 0 ? 1.0f : 0.0f;
-  } else {
-    const ChainGeometry sp = geometryOf(source, sl.parentLimb);
-    const ChainGeometry tp = geometryOf(target, tl.parentLimb);
-    terms.connectivity = 0.5f * labelAgreement(source.limbs.limbs[at(sl.parentLimb)].label,
-                                               target.limbs.limbs[at(tl.parentLimb)].label) +
-                         0.5f * closeness(sp.effector, tp.effector, scale);
-  }
-  const Side sourceSide = sideOf(sl.label) != Side::kCenter ? sideOf(sl.label) : lateralSide(s.mean);
-  const Side targetSide = sideOf(tl.label) != Side::kCenter ? sideOf(tl.label) : lateralSide(t.mean);
-  terms.symmetry = sideAgreement(sourceSide, targetSide);
-  terms.label = labelAgreement(sl.label, tl.label);
-  if (source.profile.profile && target.profile.profile) {
-    const std::set<CanonicalJoint> a = canonicalSet(source, sourceLimb);
-    const std::set<CanonicalJoint> b = canonicalSet(target, targetLimb);
-    std::vector<CanonicalJoint> common;
-    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
-    const size_t unionSize = a.size() + b.size() - common.size();
-    terms.name = unionSize == 0 ? 0.0f : static_cast<float>(common.size()) / static_cast<float>(unionSize);
-  }
-  return terms;
+  return scorePrepared(prepare(source), sourceLimb, prepare(target), targetLimb, options);
 }
 
 float totalScore(const MatchTerms& terms, const MatchWeights& weights) {
@@ -166,10 +198,12 @@ ChainMap matchSkeletons(const ArmatureAnalysis& source, const ArmatureAnalysis& 
   std::vector<float> scores(terms.size());
   // Pairs below the threshold cost as much as leaving both chains unmatched, so they are never preferred.
   std::vector<double> cost(terms.size());
+  const PreparedArmature preparedSource = prepare(source);
+  const PreparedArmature preparedTarget = prepare(target);
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < cols; ++j) {
       const size_t k = at(i) * at(cols) + at(j);
-      terms[k] = scoreChains(source, i, target, j, options);
+      terms[k] = scorePrepared(preparedSource, i, preparedTarget, j, options);
       scores[k] = totalScore(terms[k], options.weights);
       cost[k] = scores[k] >= options.threshold ? 1.0 - scores[k] : 1.0 - options.threshold;
     }
