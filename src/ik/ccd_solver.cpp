@@ -27,7 +27,8 @@ constexpr double kKickAngle = 0.35;
 // settings.ccdMaxAngle (damping) and projected onto the joint's limits right after it is made. An
 // orientation target is met by a final turn of the effector joint in each sweep. Frames below the turned
 // joint are tracked as one rigid motion during a sweep and recomputed once at its end, so a sweep costs
-// O(n). Unreachable targets get the straight chain directly.
+// O(n). Unreachable targets, and targets so near full reach that the straight chain meets them within
+// tolerance, get the straight chain directly.
 class CcdSolver final : public ChainSolver {
  public:
   CcdSolver(SolverKind kind, const SolverSettings& settings)
@@ -49,7 +50,7 @@ class CcdSolver final : public ChainSolver {
     const Vector3d goal = target.position.cast<double>();
     int iterations = 0;
     if (!heuristic::targetMet(state_, target, parameters) && parameters.maxIterations > 0) {
-      const bool reachable = (goal - state_.position(0)).norm() < state_.reach();
+      const bool reachable = (goal - state_.position(0)).norm() < state_.reach() - parameters.tolerance;
       if (!reachable) {
         heuristic::straightPoints(state_, goal, points_);
         heuristic::followPoints(state_, points_, target);

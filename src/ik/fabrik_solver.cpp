@@ -36,10 +36,14 @@ Vector3d placeFrom(const Vector3d& anchor, const Vector3d& towards, double lengt
 // every joint keeps its twist. An unreachable target gives the straight chain at once. With limits, the
 // backward pass is done on rotations: each joint is turned towards its reached point and projected onto its
 // limits (cone, hinge, twist) right after, so its children are placed from its limited frame, as in
-// Aristidou's constrained FABRIK; the result meets the limits exactly. An orientation target orients the
+// Aristidou's constrained FABRIK; the result meets the limits exactly. When reaching stalls on a limited
+// chain, the rest of the iteration budget goes to backward CCD sweeps (Kenwright's limits), which cope with
+// hinges and cones better than reaching with limits only in one pass. An orientation target orients the
 // effector joint after the positions. Points live in buffers sized at bind.
 class FabrikSolver final : public ChainSolver {
  public:
+  explicit FabrikSolver(const SolverSettings& settings) : settings_(settings) {}
+
   SolverKind kind() const override { return SolverKind::kFabrik; }
 
   Status bind(const Skeleton& skeleton, const IkChain& chain) override {
@@ -47,6 +51,12 @@ class FabrikSolver final : public ChainSolver {
     points_.assign(chain.joints.size(), Vector3d::Zero());
     saved_.assign(chain.joints.size(), Vector3d::Zero());
     fallback_.assign(chain.joints.size(), Vector3d::UnitY());
+    lengths_.assign(chain.joints.size(), 0.0);
+    finisher_.reset();
+    if (!chain.constraints.empty()) {
+      finisher_ = createCcdSolver(SolverKind::kCcdBackward, settings_);
+      if (Status status = finisher_->bind(skeleton, chain); !status) return status;
+    }
     return {};
   }
 
@@ -57,7 +67,7 @@ class FabrikSolver final : public ChainSolver {
     int iterations = 0;
     if (!heuristic::targetMet(state_, target, parameters) && parameters.maxIterations > 0) {
       const Vector3d goal = target.position.cast<double>();
-      if (state_.size() == 1 || (goal - state_.position(0)).norm() >= state_.reach()) {
+      if (state_.size() == 1 || (goal - state_.position(0)).norm() >= state_.reach() - parameters.tolerance) {
         heuristic::straightPoints(state_, goal, points_);
         heuristic::followPoints(state_, points_, target);
         iterations = 1;
@@ -66,6 +76,15 @@ class FabrikSolver final : public ChainSolver {
       }
     }
     state_.store(pose);
+    if (finisher_ && iterations < parameters.maxIterations &&
+        !heuristic::targetMet(state_, target, parameters)) {
+      SolveParameters rest = parameters;
+      rest.maxIterations = parameters.maxIterations - iterations;
+      const Result<SolveResult> finished = finisher_->solve(pose, target, rest);
+      if (!finished) return finished.error();
+      iterations += finished->iterations;
+      state_.load(pose);
+    }
     return state_.measure(target, parameters, iterations);
   }
 
@@ -94,6 +113,7 @@ class FabrikSolver final : public ChainSolver {
     for (int i = 0; i < n; ++i) points_[i] = state_.position(i);
     for (int i = 0; i + 1 < n; ++i) {
       const Vector3d bone = points_[i + 1] - points_[i];
+      lengths_[i] = bone.norm();
       fallback_[i] = bone.norm() > heuristic::kTinyLength ? Vector3d(bone.normalized())
                                                           : state_.worldRotation(i) * state_.boneAxis(i);
     }
@@ -111,7 +131,7 @@ class FabrikSolver final : public ChainSolver {
       ++iterations;
       points_[n - 1] = goal;
       for (int i = n - 2; i >= 0; --i) {
-        points_[i] = placeFrom(points_[i + 1], points_[i], state_.boneLength(i), -fallback_[i]);
+        points_[i] = placeFrom(points_[i + 1], points_[i], lengths_[i], -fallback_[i]);
       }
       if (state_.hasConstraints()) {
         heuristic::followPoints(state_, points_, target);
@@ -119,7 +139,7 @@ class FabrikSolver final : public ChainSolver {
       } else {
         points_[0] = root;
         for (int i = 0; i + 1 < n; ++i) {
-          points_[i + 1] = placeFrom(points_[i], points_[i + 1], state_.boneLength(i), fallback_[i]);
+          points_[i + 1] = placeFrom(points_[i], points_[i + 1], lengths_[i], fallback_[i]);
         }
       }
       const double error = (points_[n - 1] - goal).norm();
@@ -147,7 +167,7 @@ class FabrikSolver final : public ChainSolver {
     Vector3d across = heuristic::anyPerpendicular(line.normalized());
     if (round % 2 == 0) across = line.normalized().cross(across);
     for (int i = 1; i < n; ++i) {
-      points_[i] += (i % 2 == 1 ? 1.0 : -0.5) * kKickSize * state_.boneLength(i - 1) * across;
+      points_[i] += (i % 2 == 1 ? 1.0 : -0.5) * kKickSize * lengths_[i - 1] * across;
     }
   }
 
@@ -165,12 +185,15 @@ class FabrikSolver final : public ChainSolver {
   std::vector<Vector3d> points_;    // per chain joint, model space, metres: the reaching iterate
   std::vector<Vector3d> saved_;     // per chain joint: the points before the first kick
   std::vector<Vector3d> fallback_;  // per bone, unit, model space: direction used for coincident points
+  std::vector<double> lengths_;     // per bone, metres, measured when the points were loaded
+  SolverSettings settings_;
+  std::unique_ptr<ChainSolver> finisher_;  // backward CCD, bound for limited chains only
 };
 
 }  // namespace
 
-std::unique_ptr<ChainSolver> createFabrikSolver(const SolverSettings&) {
-  return std::make_unique<FabrikSolver>();
+std::unique_ptr<ChainSolver> createFabrikSolver(const SolverSettings& settings) {
+  return std::make_unique<FabrikSolver>(settings);
 }
 
 }  // namespace rigforge

@@ -114,8 +114,8 @@ class TwoBoneSolver final : public ChainSolver {
     const Vector3d root = state_.position(0);
     const Vector3d middle = state_.position(1);
     const Vector3d end = state_.position(2);
-    const double a = state_.boneLength(0);
-    const double b = state_.boneLength(1);
+    const double a = (middle - root).norm();
+    const double b = (end - middle).norm();
     const Vector3d toTarget = target.position.cast<double>() - root;
     const double distance = toTarget.norm();
     Vector3d along = toTarget;
