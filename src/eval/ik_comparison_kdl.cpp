@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <kdl/chain.hpp>
@@ -117,15 +118,18 @@ Result<IkSolverStats> measureKdl(KdlSolver which, const IkBenchChain& bench, IkT
         Vec3(static_cast<float>(tip.p.x()), static_cast<float>(tip.p.y()), static_cast<float>(tip.p.z()));
     outcomes[i].iterations = lma ? lma->lastNrOfIter : std::max(0, fk.calls - 1);
   }
-  const auto begin = std::chrono::steady_clock::now();
-  for (int repetition = 0; repetition < options.repetitions; ++repetition) {
+  // The fastest repetition: on a shared machine the slower ones measure other processes too.
+  double seconds = 0.0;
+  for (int repetition = 0; repetition < std::max(1, options.repetitions); ++repetition) {
+    const auto begin = std::chrono::steady_clock::now();
     for (size_t i = 0; i < cases.size(); ++i) solveOne(i);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    seconds = repetition == 0 ? elapsed : std::min(seconds, elapsed);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
   IkSolverStats stats = summarize(bench, set, cases, outcomes, options.toleranceFraction);
   stats.solver = lma ? "kdl-lma" : "kdl-nr-jl";
-  const double solves = static_cast<double>(cases.size()) * std::max(1, options.repetitions);
+  const double solves = static_cast<double>(cases.size());
   stats.microsecondsPerSolve = solves > 0 ? 1e6 * seconds / solves : 0.0;
   return stats;
 }

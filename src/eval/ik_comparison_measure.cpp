@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 
 #include "ik_comparison_stats.hpp"
@@ -46,17 +47,20 @@ Result<IkSolverStats> measureSolver(SolverKind kind, const IkBenchChain& chain, 
   });
   if (!failure) return failure.error();
 
-  const auto begin = std::chrono::steady_clock::now();
-  for (int repetition = 0; repetition < options.repetitions; ++repetition) {
+  // The fastest repetition: on a shared machine the slower ones measure other processes too.
+  double seconds = 0.0;
+  for (int repetition = 0; repetition < std::max(1, options.repetitions); ++repetition) {
+    const auto begin = std::chrono::steady_clock::now();
     runCases(cases, set, pose, [&](size_t i, Pose& current) {
       static_cast<void>(solver->solve(current, targets[i], parameters));
     });
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    seconds = repetition == 0 ? elapsed : std::min(seconds, elapsed);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
   IkSolverStats stats = summarize(chain, set, cases, outcomes, options.toleranceFraction);
   stats.solver = std::string(toString(kind));
-  const double solves = static_cast<double>(cases.size()) * std::max(1, options.repetitions);
+  const double solves = static_cast<double>(cases.size());
   stats.microsecondsPerSolve = solves > 0 ? 1e6 * seconds / solves : 0.0;
   return stats;
 }

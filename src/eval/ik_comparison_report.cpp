@@ -70,7 +70,7 @@ std::string formatIkComparisonTable(const IkComparison& comparison) {
   std::snprintf(
       line, sizeof line,
       "tolerance %.0e × chain reach, %d iterations at most (KDL LMA 500, NR_JL 100), %d cases per set, "
-      "%d timing repetitions; ×KDL LMA = KDL LMA's µs ÷ the row's µs\n",
+      "time of the fastest of %d repetitions; ×KDL LMA = KDL LMA's µs ÷ the row's µs\n",
       comparison.options.measure.toleranceFraction, comparison.options.measure.maxIterations,
       comparison.options.casesPerSet, comparison.options.measure.repetitions);
   text += line;

@@ -49,7 +49,7 @@ struct IkSolverStats {
   double successRate = 0.0;  // fraction of solves within tolerance (unreachable: of the closest distance)
   double meanIterations = 0.0;
   double p95Iterations = 0.0;
-  double microsecondsPerSolve = 0.0;  // steady_clock over all repetitions, per solve
+  double microsecondsPerSolve = 0.0;  // steady_clock, the fastest repetition over all cases, per solve
   double meanError = 0.0;      // final effector distance to the target (unreachable: beyond the closest), m
   double ratioToKdlLma = 0.0;  // KDL LMA's µs per solve ÷ this solver's on the same set (0 when not run)
 };
