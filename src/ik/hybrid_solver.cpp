@@ -20,6 +20,7 @@ class HybridSolver final : public ChainSolver {
   SolverKind kind() const override { return SolverKind::kHybrid; }
 
   Status bind(const Skeleton& skeleton, const IkChain& chain) override {
+    state_ = ChainState();  // unbound until every part is bound
     for (const SolverKind part : {settings_.hybridFirst, settings_.hybridSecond}) {
       if (part == SolverKind::kHybrid) {
         return makeError(ErrorCode::kUsage,
@@ -27,7 +28,6 @@ class HybridSolver final : public ChainSolver {
                          skeleton.name, "chain " + chain.name + " settings");
       }
     }
-    if (Status status = state_.bind(skeleton, chain); !status) return status;
     first_ = createSolver(settings_.hybridFirst, settings_);
     second_ = createSolver(settings_.hybridSecond, settings_);
     if (!first_ || !second_) {
@@ -37,6 +37,7 @@ class HybridSolver final : public ChainSolver {
     }
     if (Status status = first_->bind(skeleton, chain); !status) return status;
     if (Status status = second_->bind(skeleton, chain); !status) return status;
+    if (Status status = state_.bind(skeleton, chain); !status) return status;
     joints_ = chain.joints;
     firstPose_.local.assign(skeleton.restPose.size(), Transform{});
     secondPose_.local.assign(skeleton.restPose.size(), Transform{});

@@ -128,7 +128,12 @@ TEST_P(HeuristicRobustness, ZeroLengthBonesGiveNoNaN) {
 }
 
 TEST_P(HeuristicRobustness, SingleJointChainTurnsOnlyForAnOrientation) {
-  if (GetParam().kind == SolverKind::kTwoBone) GTEST_SKIP() << "the two-bone solver takes three joints";
+  const SolverSettings& settings = GetParam().settings;
+  if (GetParam().kind == SolverKind::kTwoBone ||
+      (GetParam().kind == SolverKind::kHybrid &&
+       (settings.hybridFirst == SolverKind::kTwoBone || settings.hybridSecond == SolverKind::kTwoBone))) {
+    GTEST_SKIP() << "the two-bone solver takes three joints";
+  }
   Skeleton skeleton = makeChainSkeleton(1, 0.1f, 5);
   IkChain chain = chainOf(skeleton);
   BoundSolver bound =

@@ -19,7 +19,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(RobustnessCase{"fabrikCcd", SolverKind::kHybrid,
                                      hybridOf(SolverKind::kFabrik, SolverKind::kCcdBackward, 0.5, 30), 5},
                       RobustnessCase{"ccdFabrik", SolverKind::kHybrid,
-                                     hybridOf(SolverKind::kCcdForward, SolverKind::kFabrik, 0.3, 2), 5},
+                                     hybridOf(SolverKind::kCcdForward, SolverKind::kFabrik, 0.3, 20), 5},
                       RobustnessCase{"fabrikTwoBone", SolverKind::kHybrid,
                                      hybridOf(SolverKind::kFabrik, SolverKind::kTwoBone, 0.5, 1), 3}),
     robustnessName);
