@@ -40,7 +40,9 @@ Result<ArmatureAnalysis> analyzeSkeleton(const Skeleton& skeleton, const JointUs
   }
   analysis.profile = detectNameProfile(skeleton, consider, options.profileThreshold);
   analysis.frame = detectBodyFrame(skeleton, analysis.restPositions, analysis.limbs, leftHint);
-  const bool named = options.useNames && analysis.profile.profile != nullptr;
+  // Geometry only: the best profile is still reported by name, but nothing downstream may use it.
+  if (!options.useNames) analysis.profile.profile = nullptr;
+  const bool named = analysis.profile.profile != nullptr;
   labelLimbs(skeleton, analysis.restPositions, analysis.frame, analysis.limbs,
              named ? analysis.profile.canonical : std::vector<std::optional<CanonicalJoint>>{});
   return analysis;

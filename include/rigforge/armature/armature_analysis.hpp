@@ -13,7 +13,8 @@ namespace rigforge {
 struct ArmatureOptions {
   ChainExtractionOptions chains;  // see extractLimbs
   float profileThreshold = 0.6f;  // fraction of names a profile must know to count as matched
-  bool useNames = true;           // false: labels from geometry only, even when a profile matches
+  bool useNames = true;           // false: labels and matching from geometry only (profile left null, its
+                                  // best name and fraction still reported)
 };
 
 // Everything the armature layer knows about one skeleton: its labelled limbs, its body frame and the name
