@@ -1,0 +1,119 @@
+#pragma once
+
+#include <vector>
+
+#include "rigforge/armature/armature_analysis.hpp"
+#include "rigforge/armature/chain_map.hpp"
+#include "rigforge/core/animation.hpp"
+#include "rigforge/core/result.hpp"
+#include "rigforge/core/skeleton.hpp"
+#include "rigforge/ik/solver_kind.hpp"
+#include "rigforge/retarget/foot_contacts.hpp"
+#include "rigforge/retarget/rest_alignment.hpp"
+#include "rigforge/retarget/retarget_options.hpp"
+
+namespace rigforge {
+
+// One chain the IK cleanup drives, with what its effector target is made of (steps 4 and 5).
+struct RetargetChain {
+  int pair = -1;  // index into Retargeter::chainMap().pairs
+  LimbLabel label = LimbLabel::kOther;
+  std::vector<int> targetJoints;  // target skeleton joints, IK root → effector
+  int sourceRoot = -1;            // source joint whose position is the source limb's root
+  int sourceEffector = -1;        // source joint whose position is the source limb's end
+  float sourceLength = 0.0f;      // rest length of the source limb from root to end, metres
+  float targetLength = 0.0f;      // rest length of the target chain, metres
+  SolverKind solver = SolverKind::kFabrik;
+  int foot = -1;  // index into Retargeter::feet() for a leg, -1 otherwise
+};
+
+// A foot the contact step pins: its target ankle (the leg chain's effector) and the joints whose lowest one
+// must stay above the floor.
+struct RetargetFoot {
+  int chain = -1;                 // index into Retargeter::chains()
+  int sourceAnkle = -1;           // source joint whose contacts are detected
+  int targetAnkle = -1;           // target joint that is pinned
+  std::vector<int> targetJoints;  // the target ankle and every joint of its leg below it, and the leg tip
+  std::vector<int> sourceJoints;  // the same on the source (for the floor height)
+};
+
+// Everything one retarget run measured and produced besides the clip, per frame, for metrics and reports.
+// Arrays are frame-major: entry [f · count + i].
+struct RetargetRecord {
+  int frames = 0;
+  int joints = 0;                        // target joints
+  int chains = 0;                        // IK chains
+  std::vector<float> times;              // per frame, seconds
+  std::vector<Transform> imitatedLocal;  // frames × joints: after steps 1–3 (joint-angle imitation)
+  std::vector<Transform> finalLocal;     // frames × joints: what was baked
+  std::vector<Vec3> finalPositions;      // frames × joints: target model positions of the baked poses
+  std::vector<Vec3> freeTargets;         // frames × chains: rescaled effector targets before pinning
+  std::vector<Vec3> goals;               // frames × chains: the targets the IK solved for (pinned, clamped)
+  std::vector<Vec3> effectors;           // frames × chains: effector positions of the baked poses
+  std::vector<Vec3> sourceAnkles;        // frames × feet: source ankle positions mapped into target space
+  std::vector<FootContactTrack> feet;    // per foot, from the source
+  Vec3 up = Vec3::UnitY();               // target model up
+  float floorHeight = 0.0f;              // target floor along up, metres
+  float targetHeight = 1.0f;             // target body height, metres
+  double seconds = 0.0;                  // wall time of the retarget (steps 1–8, not loading), seconds
+};
+
+struct RetargetResult {
+  AnimationClip clip;  // the baked clip on the target skeleton
+  RetargetRecord record;
+};
+
+// The retargeting pipeline (issue 4, "Transfer"): built once for a source skeleton, a target skeleton and the
+// chain map between them (skeleton matching's output or a loaded, resolved chain-map file), then run on any
+// number of source clips. Per frame: rest-pose alignment and joint-angle imitation (steps 1–2), root motion
+// (3), target rescaling (4), IK cleanup per chain (5); per clip: foot contacts (6), smoothing (7) and baking
+// (8). Each step is a unit of its own (see the headers beside this one); the Retargeter only composes them
+// and owns the static tables. `run` is const and thread-safe: every run allocates its own context (poses,
+// solvers, per-frame records) once, and the frame loops do not allocate. The result is deterministic.
+class Retargeter {
+ public:
+  // Builds the tables. A pair drives the limb it names (sourceLimb/targetLimb) or, for a chain that is not a
+  // limb (an edited map), the resolved joint lists. Fails on invalid skeletons, analyses that do not describe
+  // them, or a pair naming a limb that does not exist or no joints at all.
+  static Result<Retargeter> create(const Skeleton& source, const ArmatureAnalysis& sourceAnalysis,
+                                   const Skeleton& target, const ArmatureAnalysis& targetAnalysis,
+                                   ChainMap map, const RetargetOptions& options = {});
+
+  // Retargets `clip` (a clip of the source skeleton) onto the target; the clip gets skeleton index
+  // `targetSkeletonIndex` and the options' clip name (or the source clip's).
+  Result<RetargetResult> run(const AnimationClip& clip, int targetSkeletonIndex = 0) const;
+
+  const RetargetOptions& options() const { return options_; }
+  const ChainMap& chainMap() const { return map_; }
+  const std::vector<JointCorrespondence>& correspondences() const { return correspondences_; }
+  const std::vector<RetargetChain>& chains() const { return chains_; }
+  const std::vector<RetargetFoot>& feet() const { return feet_; }
+  const Skeleton& source() const { return source_; }
+  const Skeleton& target() const { return target_; }
+  Quat alignment() const { return alignment_; }   // source model → target model
+  float rootScale() const { return rootScale_; }  // factor on root translations
+  int sourcePelvis() const { return sourcePelvis_; }
+  int targetPelvis() const { return targetPelvis_; }
+
+ private:
+  Retargeter() = default;
+
+  Skeleton source_;
+  Skeleton target_;
+  ArmatureAnalysis sourceAnalysis_;
+  ArmatureAnalysis targetAnalysis_;
+  ChainMap map_;
+  RetargetOptions options_;
+  Quat alignment_ = Quat::Identity();
+  float rootScale_ = 1.0f;
+  int sourcePelvis_ = -1;
+  int targetPelvis_ = -1;
+  std::vector<Quat> sourceRestModel_;
+  std::vector<Transform> targetRestWorld_;
+  std::vector<Quat> targetRestModel_;
+  std::vector<JointCorrespondence> correspondences_;
+  std::vector<RetargetChain> chains_;
+  std::vector<RetargetFoot> feet_;
+};
+
+}  // namespace rigforge

@@ -1,0 +1,228 @@
+#include <algorithm>
+#include <string>
+
+#include "rigforge/armature/name_profile.hpp"
+#include "rigforge/retarget/ik_cleanup.hpp"
+#include "rigforge/retarget/joint_indexing.hpp"
+#include "rigforge/retarget/pose_world.hpp"
+#include "rigforge/retarget/retargeter.hpp"
+#include "rigforge/retarget/root_motion.hpp"
+
+namespace rigforge {
+
+namespace {
+
+// The joint that carries root motion: the first joint of the lowest spine limb, else of the first limb.
+int pelvisJoint(const LimbSet& limbs) {
+  for (const Limb& limb : limbs.limbs) {
+    if (limb.label == LimbLabel::kSpine && !limb.joints.empty()) return limb.root();
+  }
+  return limbs.limbs.empty() || limbs.limbs.front().joints.empty() ? 0 : limbs.limbs.front().root();
+}
+
+bool isAncestorOrSelf(const Skeleton& skeleton, int ancestor, int joint) {
+  for (int j = joint; j != kNoParent; j = skeleton.parents[static_cast<size_t>(j)]) {
+    if (j == ancestor) return true;
+  }
+  return false;
+}
+
+float pathLength(std::span<const Vec3> positions, std::span<const int> joints) {
+  float length = 0.0f;
+  for (size_t i = 1; i < joints.size(); ++i)
+    length +=
+        (positions[static_cast<size_t>(joints[i])] - positions[static_cast<size_t>(joints[i - 1])]).norm();
+  return length;
+}
+
+Status checkAnalysis(const Skeleton& skeleton, const ArmatureAnalysis& analysis, const char* side) {
+  if (Status status = skeleton.validate(); !status) return status;
+  if (analysis.parents != skeleton.parents ||
+      analysis.restPositions.size() != static_cast<size_t>(skeleton.jointCount()) ||
+      analysis.limbs.roles.size() != static_cast<size_t>(skeleton.jointCount())) {
+    return makeError(ErrorCode::kInvalidData,
+                     std::string("expected the ") + side + " analysis of skeleton '" + skeleton.name +
+                         "', found one of another skeleton ('" + analysis.skeletonName + "')");
+  }
+  return {};
+}
+
+std::vector<Quat> restModelRotations(const Skeleton& skeleton, std::vector<Transform>* worldOut = nullptr) {
+  std::vector<Transform> world(static_cast<size_t>(skeleton.jointCount()));
+  computeWorldTransforms(skeleton.parents, skeleton.restPose, world);
+  std::vector<Quat> rotations(world.size());
+  for (size_t j = 0; j < world.size(); ++j) rotations[j] = world[j].rotation;
+  if (worldOut) *worldOut = std::move(world);
+  return rotations;
+}
+
+// Per joint, the canonical joint its name stands for: from the matched profile, else from any built-in one.
+std::vector<std::optional<CanonicalJoint>> canonicalNames(const Skeleton& skeleton,
+                                                          const ArmatureAnalysis& analysis) {
+  std::vector<std::optional<CanonicalJoint>> names(static_cast<size_t>(skeleton.jointCount()));
+  for (size_t j = 0; j < names.size(); ++j) {
+    if (j < analysis.profile.canonical.size()) names[j] = analysis.profile.canonical[j];
+    if (!names[j]) names[j] = guessCanonicalJoint(skeleton.jointNames[j]);
+  }
+  return names;
+}
+
+}  // namespace
+
+Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnalysis& sourceAnalysis,
+                                      const Skeleton& target, const ArmatureAnalysis& targetAnalysis,
+                                      ChainMap map, const RetargetOptions& options) {
+  if (Status status = checkAnalysis(source, sourceAnalysis, "source"); !status) return status.error();
+  if (Status status = checkAnalysis(target, targetAnalysis, "target"); !status) return status.error();
+  const LimbSet& sourceLimbs = sourceAnalysis.limbs;
+  const LimbSet& targetLimbs = targetAnalysis.limbs;
+  // The chains each pair drives: its limbs, or limbs made of its resolved joint lists.
+  std::vector<Limb> sourceChains;
+  std::vector<Limb> targetChains;
+  for (size_t p = 0; p < map.pairs.size(); ++p) {
+    const ChainPair& pair = map.pairs[p];
+    const auto chainOf = [&](const LimbSet& limbs, int index, const std::vector<int>& joints, int jointCount,
+                             const char* side) -> Result<Limb> {
+      if (index >= static_cast<int>(limbs.limbs.size())) {
+        return makeError(ErrorCode::kInvalidData,
+                         std::string("expected a ") + side + " limb index below " +
+                             std::to_string(limbs.limbs.size()) + ", found " + std::to_string(index),
+                         {}, "/chains/" + std::to_string(p));
+      }
+      if (index >= 0) return limbs.limbs[static_cast<size_t>(index)];
+      Limb limb;
+      limb.label = pair.label;
+      limb.joints = joints;
+      if (limb.joints.empty() ||
+          std::any_of(joints.begin(), joints.end(), [&](int j) { return j < 0 || j >= jointCount; })) {
+        return makeError(ErrorCode::kInvalidData,
+                         std::string("expected a resolved ") + side + " chain (see resolveChainMap), found " +
+                             std::to_string(joints.size()) + " joints",
+                         {}, "/chains/" + std::to_string(p));
+      }
+      return limb;
+    };
+    Result<Limb> sourceChain =
+        chainOf(sourceLimbs, pair.sourceLimb, pair.sourceJoints, source.jointCount(), "source");
+    if (!sourceChain) return sourceChain.error();
+    Result<Limb> targetChain =
+        chainOf(targetLimbs, pair.targetLimb, pair.targetJoints, target.jointCount(), "target");
+    if (!targetChain) return targetChain.error();
+    if (targetChain->label == LimbLabel::kOther) targetChain->label = pair.label;
+    sourceChains.push_back(std::move(*sourceChain));
+    targetChains.push_back(std::move(*targetChain));
+  }
+
+  Retargeter r;
+  r.source_ = source;
+  r.target_ = target;
+  r.sourceAnalysis_ = sourceAnalysis;
+  r.targetAnalysis_ = targetAnalysis;
+  r.map_ = std::move(map);
+  r.options_ = options;
+  r.alignment_ = options.alignBodyFrames ? alignBodyFrames(sourceAnalysis.frame, targetAnalysis.frame)
+                                         : Quat::Identity();
+  r.sourcePelvis_ = pelvisJoint(sourceLimbs);
+  r.targetPelvis_ = pelvisJoint(targetLimbs);
+  const std::span<const Vec3> sourceRest = sourceAnalysis.restPositions;
+  const std::span<const Vec3> targetRest = targetAnalysis.restPositions;
+  r.rootScale_ = rootTranslationScale(
+      hipHeight(sourceLimbs, sourceAnalysis.frame, sourceRest, r.sourcePelvis_),
+      hipHeight(targetLimbs, targetAnalysis.frame, targetRest, r.targetPelvis_), options.root);
+  r.sourceRestModel_ = restModelRotations(source);
+  r.targetRestModel_ = restModelRotations(target, &r.targetRestWorld_);
+
+  // Steps 1-2: which source sample every target joint imitates, and its rest correction.
+  r.correspondences_.assign(static_cast<size_t>(target.jointCount()), {});
+  std::vector<RetargetChain> limbChains;
+  std::vector<RetargetChain> spineChains;
+  const std::vector<std::optional<CanonicalJoint>> sourceNames = canonicalNames(source, sourceAnalysis);
+  const std::vector<std::optional<CanonicalJoint>> targetNames = canonicalNames(target, targetAnalysis);
+  for (size_t p = 0; p < r.map_.pairs.size(); ++p) {
+    const Limb& sourceLimb = sourceChains[p];
+    const Limb& targetLimb = targetChains[p];
+    const LimbKind kind = kindOf(targetLimb.label);
+    std::vector<std::pair<int, int>> anchors;
+    std::optional<std::array<int, 3>> sourceCore;
+    std::optional<std::array<int, 3>> targetCore;
+    if (kind == LimbKind::kArm || kind == LimbKind::kLeg) {
+      sourceCore = findTwoBoneCore(sourceLimb, sourceRest, sourceNames);
+      targetCore = findTwoBoneCore(targetLimb, targetRest, targetNames);
+      if (sourceCore && targetCore && options.keyJointAnchors) {
+        for (int i = 0; i < 3; ++i)
+          anchors.emplace_back((*sourceCore)[static_cast<size_t>(i)], (*targetCore)[static_cast<size_t>(i)]);
+      }
+    }
+    const std::vector<JointSample> samples =
+        mapChainJoints({&sourceLimb, sourceRest, &sourceAnalysis.frame},
+                       {&targetLimb, targetRest, &targetAnalysis.frame}, options.indexing, anchors);
+    for (int i = 0; i < targetLimb.jointCount(); ++i) {
+      const int joint = targetLimb.joints[static_cast<size_t>(i)];
+      if (isAncestorOrSelf(target, joint, r.targetPelvis_)) continue;
+      r.correspondences_[static_cast<size_t>(joint)].source = samples[static_cast<size_t>(i)];
+    }
+    // Step 5's chains: the two-bone core of arms and legs, the spine above the pelvis.
+    RetargetChain chain;
+    chain.pair = static_cast<int>(p);
+    chain.label = targetLimb.label;
+    if (sourceCore && targetCore) {
+      for (int i = (*targetCore)[0]; i <= (*targetCore)[2]; ++i)
+        chain.targetJoints.push_back(targetLimb.joints[static_cast<size_t>(i)]);
+      std::vector<int> sourceJoints;
+      for (int i = (*sourceCore)[0]; i <= (*sourceCore)[2]; ++i)
+        sourceJoints.push_back(sourceLimb.joints[static_cast<size_t>(i)]);
+      chain.sourceRoot = sourceJoints.front();
+      chain.sourceEffector = sourceJoints.back();
+      chain.sourceLength = pathLength(sourceRest, sourceJoints);
+      limbChains.push_back(chain);
+    } else if (kind == LimbKind::kSpine && options.ik.spine) {
+      for (int joint : targetLimb.joints) {
+        if (!isAncestorOrSelf(target, joint, r.targetPelvis_)) chain.targetJoints.push_back(joint);
+      }
+      std::vector<int> sourceJoints;
+      for (int joint : sourceLimb.joints) {
+        if (!isAncestorOrSelf(source, joint, r.sourcePelvis_)) sourceJoints.push_back(joint);
+      }
+      if (chain.targetJoints.size() < 2 || sourceJoints.size() < 2) continue;
+      chain.sourceRoot = sourceJoints.front();
+      chain.sourceEffector = sourceJoints.back();
+      chain.sourceLength = pathLength(sourceRest, sourceJoints);
+      spineChains.push_back(chain);
+    }
+  }
+  const std::vector<Vec3> sourceDirections = restBoneDirections(sourceLimbs, sourceRest);
+  const std::vector<Vec3> targetDirections = restBoneDirections(targetLimbs, targetRest);
+  computeRestCorrections(target.parents, targetDirections, sourceDirections, r.alignment_,
+                         options.restAlignment, r.correspondences_);
+
+  // Spine chains first: solving them moves the roots of the arms.
+  if (options.ik.enabled) {
+    r.chains_ = spineChains;
+    r.chains_.insert(r.chains_.end(), limbChains.begin(), limbChains.end());
+  }
+  for (size_t c = 0; c < r.chains_.size(); ++c) {
+    RetargetChain& chain = r.chains_[c];
+    chain.targetLength = pathLength(targetRest, chain.targetJoints);
+    chain.solver =
+        cleanupSolverKind(kindOf(chain.label), static_cast<int>(chain.targetJoints.size()), options.ik);
+    if (kindOf(chain.label) != LimbKind::kLeg) continue;
+    RetargetFoot foot;
+    foot.chain = static_cast<int>(c);
+    foot.sourceAnkle = chain.sourceEffector;
+    foot.targetAnkle = chain.targetJoints.back();
+    const Limb& sourceLimb = sourceChains[static_cast<size_t>(chain.pair)];
+    const Limb& targetLimb = targetChains[static_cast<size_t>(chain.pair)];
+    const auto below = [](const Limb& limb, int ankle, std::vector<int>& out) {
+      const auto at = std::find(limb.joints.begin(), limb.joints.end(), ankle);
+      out.assign(at, limb.joints.end());
+      if (limb.tip >= 0) out.push_back(limb.tip);
+    };
+    below(targetLimb, foot.targetAnkle, foot.targetJoints);
+    below(sourceLimb, foot.sourceAnkle, foot.sourceJoints);
+    chain.foot = static_cast<int>(r.feet_.size());
+    r.feet_.push_back(std::move(foot));
+  }
+  return r;
+}
+
+}  // namespace rigforge
