@@ -39,12 +39,17 @@ TEST(IkComparisonHarness, CasesAreSeededAndOfTheRightKind) {
 TEST(IkComparisonHarness, SuccessIsCountedAgainstTheTolerance) {
   const IkBenchChain chain = makeBenchChain(3, 1);
   std::vector<IkBenchCase> cases = makeBenchCases(chain, IkTargetSet::kReachable, 4, 1);
-  // Two targets exactly at the start pose's effector (already solved), two 10 cm away from it.
+  // Two targets exactly at the start pose's effector (already solved), two 2 cm away from it (inside the
+  // reach, so that no solver takes its out-of-reach shortcut).
   const Vec3 start = computeJointPositions(chain.skeleton, cases[0].start).back();
   cases[0].target = start;
   cases[1].target = start;
-  cases[2].target = start + Vec3(0.1f, 0.0f, 0.0f);
-  cases[3].target = start + Vec3(0.0f, 0.1f, 0.0f);
+  const Vec3 inwards = (chain.skeleton.restPose[0].translation - start).normalized();
+  cases[2].target = start + 0.02f * inwards;
+  cases[3].target = start + 0.015f * inwards;
+  for (const IkBenchCase& each : cases) {
+    ASSERT_LT((each.target - chain.skeleton.restPose[0].translation).norm(), chain.reach);
+  }
   IkMeasureOptions options;
   options.repetitions = 1;
   options.maxIterations = 0;  // the solver may not move: exactly the two solved cases succeed
@@ -53,7 +58,7 @@ TEST(IkComparisonHarness, SuccessIsCountedAgainstTheTolerance) {
   ASSERT_TRUE(stats.ok()) << stats.error().toString();
   EXPECT_EQ(stats->solves, 4);
   EXPECT_DOUBLE_EQ(stats->successRate, 0.5);
-  EXPECT_NEAR(stats->meanError, 0.05, 1e-4);
+  EXPECT_NEAR(stats->meanError, (0.02 + 0.015) / 4, 1e-4);
   EXPECT_EQ(stats->meanIterations, 0.0);
   options.maxIterations = 200;
   stats = measureSolver(SolverKind::kDampedLeastSquares, chain, IkTargetSet::kReachable, cases, options);
