@@ -1,0 +1,155 @@
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "progress_line.hpp"
+#include "rigforge/armature/name_profile.hpp"
+#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/io/character_file.hpp"
+#include "rigforge/rig/character_rigging.hpp"
+#include "rigforge/rig/external_rigger.hpp"
+#include "rigforge/rig/native_rigger.hpp"
+#include "verbs.hpp"
+
+namespace rigforge::cli {
+
+namespace {
+
+struct RigOptions {
+  std::string input;
+  std::string output;
+  std::string profile = "mixamo";
+  std::string weights = "heat";
+  std::string rigger = "native";
+  std::string config;
+  std::string up = "auto";
+  std::string report;
+  int influences = 4;
+};
+
+// Renames the native rigger's Mixamo-style joints into another built-in profile's names; joints the profile
+// lacks keep their name.
+Status renameJoints(Skeleton& skeleton, const std::string& profile) {
+  if (profile == "mixamo") return {};
+  const NameProfile* mixamo = findNameProfile("mixamo");
+  if (findNameProfile(profile) == nullptr || mixamo == nullptr) {
+    return makeError(ErrorCode::kUsage,
+                     "--profile: expected mixamo, vrm, unity or unreal, found '" + profile + "'");
+  }
+  for (std::string& name : skeleton.jointNames) {
+    const std::optional<CanonicalJoint> joint = mixamo->find(name);
+    if (!joint) continue;
+    Result<std::string> renamed = profileJointName(profile, *joint);
+    if (renamed && !renamed->empty() && skeleton.findJoint(*renamed) < 0) name = *renamed;
+  }
+  return skeleton.validate();
+}
+
+Result<std::unique_ptr<AutoRigger>> makeRigger(const RigOptions& options) {
+  if (options.rigger == "native")
+    return std::unique_ptr<AutoRigger>(std::make_unique<NativeHumanoidRigger>());
+  if (options.config.empty()) {
+    return makeError(
+        ErrorCode::kUsage,
+        "--rigger " + options.rigger + ": expected --config FILE naming the external riggers, found none");
+  }
+  Result<std::vector<ExternalRiggerConfig>> riggers = readRiggerConfig(options.config);
+  if (!riggers) return riggers.error();
+  std::string known = "native";
+  for (const ExternalRiggerConfig& config : *riggers) {
+    if (config.name == options.rigger)
+      return std::unique_ptr<AutoRigger>(std::make_unique<ExternalRigger>(config));
+    known += ", " + config.name;
+  }
+  return makeError(ErrorCode::kUsage,
+                   "--rigger: expected one of " + known + ", found '" + options.rigger + "'", options.config);
+}
+
+nlohmann::json reportJson(const CharacterRig& rig) {
+  return {{"rigger", rig.report.rigger},
+          {"seconds", rig.report.seconds},
+          {"joints", rig.character.skeletons.front().jointNames},
+          {"preparation", rig.preparation},
+          {"detected", rig.report.detected},
+          {"assumptions", rig.report.assumptions},
+          {"warnings", rig.report.warnings},
+          {"toolStderr", rig.report.toolStderr}};
+}
+
+Status runRig(const RigOptions& options) {
+  CharacterRigOptions rigOptions;
+  if (!parseWeightsMethod(options.weights, rigOptions.rig.weights.method)) {
+    return makeError(ErrorCode::kUsage,
+                     "--weights: expected heat, voxel or nearest, found '" + options.weights + "'");
+  }
+  if (options.influences != 4 && options.influences != 8) {
+    return makeError(ErrorCode::kUsage,
+                     "--influences: expected 4 or 8, found " + std::to_string(options.influences));
+  }
+  rigOptions.rig.weights.influences = options.influences;
+  rigOptions.rig.profile = options.profile;
+  if (options.up == "y") {
+    rigOptions.prepare.frame.up = UpHint::kY;
+  } else if (options.up == "z") {
+    rigOptions.prepare.frame.up = UpHint::kZ;
+  } else if (options.up != "auto") {
+    return makeError(ErrorCode::kUsage, "--up: expected auto, y or z, found '" + options.up + "'");
+  }
+  if (options.profile != "mixamo" && findNameProfile(options.profile) == nullptr) {
+    return makeError(ErrorCode::kUsage,
+                     "--profile: expected mixamo, vrm, unity or unreal, found '" + options.profile + "'");
+  }
+  Result<std::unique_ptr<AutoRigger>> rigger = makeRigger(options);
+  if (!rigger) return rigger.error();
+
+  const ImportOptions import;
+  Result<Character> loaded = [&] {
+    ProgressLine progress("loading " + options.input);
+    return loadCharacter(options.input, import);
+  }();
+  if (!loaded) return loaded.error();
+  Result<CharacterRig> rigged = [&] {
+    ProgressLine progress("rigging " + options.input + " with " + (*rigger)->name());
+    return rigCharacter(*loaded, **rigger, rigOptions);
+  }();
+  if (!rigged) return rigged.error();
+  if (Status status = renameJoints(rigged->character.skeletons.front(), options.profile); !status)
+    return status;
+  {
+    ProgressLine progress("writing " + options.output);
+    if (Status status = saveCharacter(rigged->character, options.output); !status) return status;
+  }
+  if (!options.report.empty()) {
+    if (Status status = writeFileAtomically(options.report, reportJson(*rigged).dump(2) + "\n"); !status) {
+      return status;
+    }
+  }
+  for (const std::string& warning : rigged->report.warnings)
+    std::cerr << "rigforge: warning: " << warning << "\n";
+  std::cout << "rigged " << options.input << " with " << rigged->report.rigger << ": "
+            << rigged->character.skeletons.front().jointCount() << " joints, "
+            << rigged->character.meshes.size() << " meshes, " << rigged->report.seconds << " s\n";
+  std::cout << "wrote " << options.output << "\n";
+  return {};
+}
+
+}  // namespace
+
+VerbAction addRigVerb(CLI::App& app) {
+  auto options = std::make_shared<RigOptions>();
+  app.add_option("mesh", options->input, "Static mesh or scan to rig (OBJ, PLY, glTF, FBX, blend, …)")
+      ->required();
+  app.add_option("-o,--output", options->output, "Rigged character to write (.glb or .gltf)")->required();
+  app.add_option("--profile", options->profile, "Joint names: mixamo (default), vrm, unity or unreal");
+  app.add_option("--weights", options->weights, "Skin weights: heat (default), voxel or nearest");
+  app.add_option("--influences", options->influences, "Influences per vertex: 4 (default) or 8");
+  app.add_option("--rigger", options->rigger,
+                 "native (default) or the name of an external rigger in --config");
+  app.add_option("--config", options->config, "RigForge config file listing external riggers (JSON)");
+  app.add_option("--up", options->up, "Up axis of the mesh: auto (default), y or z");
+  app.add_option("--report", options->report, "Write what was detected, assumed and warned as JSON");
+  return [options] { return runRig(*options); };
+}
+
+}  // namespace rigforge::cli
