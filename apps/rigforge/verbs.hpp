@@ -19,7 +19,9 @@ VerbAction addIkVerb(CLI::App& app);
 VerbAction addBenchIkVerb(CLI::App& app);
 VerbAction addMatchVerb(CLI::App& app);
 VerbAction addRenderVerb(CLI::App& app);
+VerbAction addWeightsVerb(CLI::App& app);
 VerbAction addRetargetVerb(CLI::App& app);
+VerbAction addRigVerb(CLI::App& app);
 
 // Prints an error the way every verb does: `rigforge: <file>:<place>: <message>` on stderr.
 void printError(const Error& error);
