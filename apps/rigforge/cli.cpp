@@ -33,13 +33,9 @@ int run(int argc, char** argv) {
   add("bench-ik", "Compare every IK solver and orocos KDL on the same seeded chains and targets.",
       addBenchIkVerb);
   add("match", "Match the limbs of two skeletons and print or write the chain map.", addMatchVerb);
-  add("render", "Draw a contact sheet (PNG) of a character or motion: skeleton, mesh, weights, side by side.",
-      addRenderVerb);
   add("rig", "Rig a static human mesh or scan: fit a humanoid skeleton and compute skin weights.", addRigVerb);
   add("weights", "Recompute the skin weights of a character's meshes (heat, voxel or nearest bone).",
       addWeightsVerb);
-  add("retarget", "Put a motion on another character (automatic chain map, IK cleanup, foot contacts).",
-      addRetargetVerb);
 
   try {
     app.parse(argc, argv);
