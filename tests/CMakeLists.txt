@@ -17,6 +17,13 @@ target_compile_definitions(rigforge_test_support PRIVATE
   RIGFORGE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   RIGFORGE_VALIDATOR_DIR="${RIGFORGE_VALIDATOR_DIR}")
 
+# One precompiled header shared by every test executable (GoogleTest, Eigen, the standard containers): test
+# sources are small, so parsing these headers was most of their compile time.
+add_library(rigforge_test_pch OBJECT support/test_pch.cpp)
+target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock rigforge_options)
+target_precompile_headers(rigforge_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <string>
+                          <vector> <memory> <functional>)
+
 function(rigforge_add_tests layer)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   foreach(source IN LISTS test_sources)
@@ -26,6 +33,7 @@ function(rigforge_add_tests layer)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${ARGN} rigforge_test_support GTest::gtest_main GTest::gmock
                                             rigforge_options)
+    target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
   endforeach()
 endfunction()
