@@ -157,14 +157,9 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   for (size_t k = 0; k < nf; ++k) {
     const RetargetFoot& foot = feet_[k];
     for (size_t f = 0; f < frames; ++f) ankles[f] = context.sourceAnkles[f * nf + k];
-    FootContactTrack track;
-    if (options_.contacts.enabled) {
-      track = detectFootContacts(ankles, times, sourceUp, sourceAnalysis_.frame.height, options_.contacts);
-    } else {
-      track.contact.assign(frames, 0);
-      track.weight.assign(frames, 0.0f);
-      track.anchorFrame.assign(frames, -1);
-    }
+    // Contacts are detected even when they are not pinned, so that sliding can be reported either way.
+    FootContactTrack track =
+        detectFootContacts(ankles, times, sourceUp, sourceAnalysis_.frame.height, options_.contacts);
     const size_t c = static_cast<size_t>(foot.chain);
     for (size_t f = 0; f < frames; ++f) footGoals[f] = record.goals[f * nc + c];
     if (options_.contacts.enabled) pinFootTargets(track, footGoals);

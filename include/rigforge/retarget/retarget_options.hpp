@@ -45,7 +45,7 @@ struct IkCleanupOptions {
 
 // Step 6: foot contacts, detected on the source's ankles, pinned on the target's.
 struct ContactOptions {
-  bool enabled = true;
+  bool enabled = true;        // pin the target's feet (contacts are detected and reported either way)
   float heightOn = 0.03f;     // contact starts below this height above the foot's floor level, × body height
   float heightOff = 0.05f;    // and ends above this one (hysteresis)
   float speedOn = 0.30f;      // contact starts below this ankle speed, body heights per second

@@ -1,0 +1,110 @@
+#include "rigforge/eval/retarget_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rigforge/eval/motion_metrics.hpp"
+#include "rigforge/retarget/pose_world.hpp"
+
+namespace rigforge {
+
+namespace {
+
+std::vector<Vec3> column(std::span<const Vec3> values, size_t count, size_t index) {
+  std::vector<Vec3> out(count > 0 ? values.size() / count : 0);
+  for (size_t f = 0; f < out.size(); ++f) out[f] = values[f * count + index];
+  return out;
+}
+
+}  // namespace
+
+RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const RetargetRecord& record) {
+  RetargetMetrics metrics;
+  const size_t frames = static_cast<size_t>(record.frames);
+  const size_t nt = static_cast<size_t>(record.joints);
+  const size_t nc = static_cast<size_t>(record.chains);
+  metrics.frames = record.frames;
+  metrics.secondsPerFrame = frames > 0 ? record.seconds / static_cast<double>(frames) : 0.0;
+
+  double errorSum = 0.0;
+  for (size_t f = 0; f < frames; ++f) {
+    for (size_t c = 0; c < nc; ++c) {
+      const double error = (record.effectors[f * nc + c] - record.goals[f * nc + c]).norm();
+      errorSum += error;
+      metrics.effectorErrorMax = std::max(metrics.effectorErrorMax, error);
+      if (retargeter.chains()[c].foot >= 0) metrics.footErrorMax = std::max(metrics.footErrorMax, error);
+    }
+  }
+  if (frames * nc > 0) metrics.effectorErrorMean = errorSum / static_cast<double>(frames * nc);
+
+  // Rotation divergence of matched joints: baked against imitated model rotations.
+  const Skeleton& target = retargeter.target();
+  std::vector<Transform> imitated(nt);
+  std::vector<Transform> baked(nt);
+  double angleSum = 0.0;
+  size_t angles = 0;
+  for (size_t f = 0; f < frames; ++f) {
+    computeWorldTransforms(target.parents,
+                           std::span<const Transform>(record.imitatedLocal.data() + f * nt, nt), imitated);
+    computeWorldTransforms(target.parents, std::span<const Transform>(record.finalLocal.data() + f * nt, nt),
+                           baked);
+    for (size_t j = 0; j < nt; ++j) {
+      if (!retargeter.correspondences()[j].source.valid()) continue;
+      const double angle = imitated[j].rotation.angularDistance(baked[j].rotation);
+      angleSum += angle;
+      ++angles;
+      metrics.rotationDivergenceMax = std::max(metrics.rotationDivergenceMax, angle);
+    }
+  }
+  if (angles > 0) metrics.rotationDivergenceMean = angleSum / static_cast<double>(angles);
+
+  // Feet: sliding before/after, penetration.
+  std::vector<std::uint8_t> anyContact(frames, 0);
+  double before = 0.0;
+  double after = 0.0;
+  double sourceSliding = 0.0;
+  const size_t nf = retargeter.feet().size();
+  for (size_t k = 0; k < nf; ++k) {
+    const RetargetFoot& foot = retargeter.feet()[k];
+    const FootContactTrack& track = record.feet[k];
+    for (size_t f = 0; f < frames; ++f) anyContact[f] = anyContact[f] || track.contact[f];
+    before += footSlidingCm(column(record.freeTargets, nc, static_cast<size_t>(foot.chain)), track.contact,
+                            record.up);
+    after += footSlidingCm(column(record.finalPositions, nt, static_cast<size_t>(foot.targetAnkle)),
+                           track.contact, record.up);
+    sourceSliding += footSlidingCm(column(record.sourceAnkles, nf, k), track.contact, record.up);
+    const Penetration penetration = floorPenetration(record.finalPositions, record.joints, foot.targetJoints,
+                                                     record.up, record.floorHeight);
+    metrics.floorPenetrationMax = std::max(metrics.floorPenetrationMax, penetration.max);
+    metrics.floorPenetrationMean = std::max(metrics.floorPenetrationMean, penetration.mean);
+  }
+  if (nf > 0) {
+    metrics.footSlidingBeforeCm = before / static_cast<double>(nf);
+    metrics.footSlidingAfterCm = after / static_cast<double>(nf);
+    metrics.sourceFootSlidingCm = sourceSliding / static_cast<double>(nf);
+  }
+  metrics.contactFrames = static_cast<int>(std::count(anyContact.begin(), anyContact.end(), std::uint8_t{1}));
+  metrics.boneLengthChangeMax = maxBoneLengthChange(target, record.finalPositions, retargeter.targetPelvis());
+  metrics.jitter = meanAcceleration(record.finalPositions, record.joints, record.times);
+  return metrics;
+}
+
+nlohmann::json toJson(const RetargetMetrics& m) {
+  return {{"frames", m.frames},
+          {"contactFrames", m.contactFrames},
+          {"secondsPerFrame", m.secondsPerFrame},
+          {"effectorErrorMean", m.effectorErrorMean},
+          {"effectorErrorMax", m.effectorErrorMax},
+          {"footErrorMax", m.footErrorMax},
+          {"rotationDivergenceMean", m.rotationDivergenceMean},
+          {"rotationDivergenceMax", m.rotationDivergenceMax},
+          {"footSlidingBeforeCm", m.footSlidingBeforeCm},
+          {"footSlidingAfterCm", m.footSlidingAfterCm},
+          {"sourceFootSlidingCm", m.sourceFootSlidingCm},
+          {"floorPenetrationMax", m.floorPenetrationMax},
+          {"floorPenetrationMean", m.floorPenetrationMean},
+          {"boneLengthChangeMax", m.boneLengthChangeMax},
+          {"jitter", m.jitter}};
+}
+
+}  // namespace rigforge
