@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli.hpp"
+#include "rigforge/render/image.hpp"
+#include "support/test_paths.hpp"
+
+namespace rigforge {
+namespace {
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun runCli(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), "rigforge");
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  CliRun run;
+  run.exitCode = cli::run(static_cast<int>(argv.size()), argv.data());
+  run.out = ::testing::internal::GetCapturedStdout();
+  run.err = ::testing::internal::GetCapturedStderr();
+  return run;
+}
+
+TEST(RenderVerb, WritesASheetOfTheRequestedCellsAndCompareDoublesIt) {
+  const std::string dir = testing::outputDir("cli_render");
+  const std::string bvh = testing::modelPath("BVH/01_01.bvh");
+  const CliRun single = runCli(
+      {"render", bvh, "--frames", "0:400:100", "--size", "128x160", "--view", "persp", "-o", dir + "/a.png"});
+  ASSERT_EQ(single.exitCode, cli::kExitSuccess) << single.err;
+  EXPECT_NE(single.out.find("a.png"), std::string::npos);
+  Result<RgbaImage> a = readPng(dir + "/a.png");
+  ASSERT_TRUE(a.ok()) << a.error().toString();
+  EXPECT_EQ(a->width, 4 * 128);  // 5 frames in rows of 4
+  EXPECT_EQ(a->height, 2 * 160);
+
+  const CliRun compare =
+      runCli({"render", bvh, "--frames", "0:400:100", "--size", "128x160", "--view", "persp", "--compare",
+              testing::modelPath("BVH/01_03.bvh"), "-o", dir + "/b.png"});
+  ASSERT_EQ(compare.exitCode, cli::kExitSuccess) << compare.err;
+  Result<RgbaImage> b = readPng(dir + "/b.png");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(b->width, 2 * a->width);
+  EXPECT_EQ(b->height, a->height);
+}
+
+TEST(RenderVerb, WeightsOfAJointOnTheDemoCharacter) {
+  const std::string dir = testing::outputDir("cli_render_weights");
+  const CliRun demo = runCli({"demo", "-o", dir});
+  ASSERT_EQ(demo.exitCode, cli::kExitSuccess) << demo.err;
+  const CliRun run = runCli({"render", dir + "/01_01.glb", "--weights", "LeftArm", "--frames", "0", "--size",
+                             "192x192", "-o", dir + "/weights.png"});
+  ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
+  Result<RgbaImage> image = readPng(dir + "/weights.png");
+  ASSERT_TRUE(image.ok());
+  EXPECT_EQ(image->width, 192);
+}
+
+TEST(RenderVerb, BadInputsGiveOneClearErrorAndNoFile) {
+  const std::string dir = testing::outputDir("cli_render_errors");
+  const std::string bvh = testing::modelPath("BVH/01_01.bvh");
+  const std::string out = dir + "/sheet.png";
+  struct Case {
+    std::vector<std::string> arguments;
+    int exitCode;
+    std::string mentions;
+  };
+  const std::vector<Case> cases = {
+      {{"render", "/nonexistent/walk.bvh", "-o", out}, cli::kExitBadInput, "/nonexistent/walk.bvh"},
+      {{"render", bvh, "--frames", "10:5", "-o", out}, cli::kExitBadUsage, "10:5"},
+      {{"render", bvh, "--frames", "0:x", "-o", out}, cli::kExitBadUsage, "--frames"},
+      {{"render", bvh, "--weights", "Tail", "-o", out}, cli::kExitBadUsage, "\"Tail\""},
+      {{"render", bvh, "--clip", "walk", "-o", out}, cli::kExitBadUsage, "01_01.bvh"},
+      {{"render", bvh, "--view", "back", "-o", out}, cli::kExitBadUsage, "back"},
+      {{"render", bvh, "--size", "256", "-o", out}, cli::kExitBadUsage, "--size"},
+      {{"render", bvh, "-o", dir + "/sheet.jpg"}, cli::kExitBadUsage, ".png"},
+      {{"render", bvh, "--compare", "/nonexistent/other.bvh", "-o", out}, cli::kExitBadInput, "other.bvh"},
+  };
+  for (const Case& c : cases) {
+    const CliRun run = runCli(c.arguments);
+    EXPECT_EQ(run.exitCode, c.exitCode) << c.arguments[2] << ": " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_NE(run.err.find(c.mentions), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.arguments[2];
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace rigforge
