@@ -34,7 +34,14 @@ function(rigforge_add_tests layer)
     target_link_libraries(${target} PRIVATE ${ARGN} rigforge_test_support GTest::gtest_main GTest::gmock
                                             rigforge_options)
     target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+    # Mesa's llvmpipe leaks a few bytes per GL context from frames LeakSanitizer cannot symbolize, so tests
+    # that render run without leak detection (ASan and UBSan still apply).
+    if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target STREQUAL "test_apps_render"))
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer}
+                           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    else()
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+    endif()
   endforeach()
 endfunction()
 
