@@ -38,6 +38,8 @@ int run(int argc, char** argv) {
   add("rig", "Rig a static human mesh or scan: fit a humanoid skeleton and compute skin weights.", addRigVerb);
   add("weights", "Recompute the skin weights of a character's meshes (heat, voxel or nearest bone).",
       addWeightsVerb);
+  add("retarget", "Put a motion on another character (automatic chain map, IK cleanup, foot contacts).",
+      addRetargetVerb);
 
   try {
     app.parse(argc, argv);

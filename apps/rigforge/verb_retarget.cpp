@@ -1,0 +1,289 @@
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "cli.hpp"
+#include "import_flags.hpp"
+#include "rigforge/armature/armature_analysis.hpp"
+#include "rigforge/armature/chain_map_file.hpp"
+#include "rigforge/armature/skeleton_matching.hpp"
+#include "rigforge/eval/retarget_metrics.hpp"
+#include "rigforge/io/character_file.hpp"
+#include "rigforge/retarget/clip_bake.hpp"
+#include "rigforge/retarget/retargeter.hpp"
+#include "verbs.hpp"
+
+namespace rigforge::cli {
+
+namespace {
+
+struct RetargetVerbOptions {
+  std::vector<std::string> sources;
+  std::string clip;
+  std::string target;
+  std::string output;
+  std::string map;
+  std::string solver;
+  std::string indexing = "arc-length";
+  float limbScale = 1.0f;
+  float rootScale = 1.0f;
+  bool inPlace = false;
+  bool noContacts = false;
+  bool smooth = false;
+  float fps = 0.0f;
+  bool json = false;
+  int jobs = 0;
+  ImportFlags import;
+};
+
+// One source's outcome, printed in source order once every job is done.
+struct SourceOutcome {
+  std::string source;
+  std::string output;
+  std::string clip;
+  Status status;
+  RetargetMetrics metrics;
+  double seconds = 0.0;  // load + retarget + write, seconds
+};
+
+// Where the result of source `index` goes: OUT itself for one source; otherwise OUT with "{}" replaced by the
+// source's file stem, or OUT/<stem>.glb when OUT is a folder (a path without an extension).
+std::string outputPathFor(const RetargetVerbOptions& options, size_t index) {
+  if (options.sources.size() == 1) return options.output;
+  const std::string stem = std::filesystem::path(options.sources[index]).stem().string();
+  std::string pattern = options.output;
+  if (const size_t at = pattern.find("{}"); at != std::string::npos) return pattern.replace(at, 2, stem);
+  return (std::filesystem::path(options.output) / (stem + ".glb")).string();
+}
+
+Result<RetargetOptions> toRetargetOptions(const RetargetVerbOptions& options) {
+  RetargetOptions result;
+  if (!options.solver.empty()) {
+    const std::optional<SolverKind> kind = solverKindFromString(options.solver);
+    if (!kind)
+      return makeError(
+          ErrorCode::kUsage,
+          "--solver: expected a solver name (two-bone, fabrik, dls, ccd, …), found '" + options.solver + "'");
+    result.ik.solver = kind;
+  }
+  if (options.indexing == "index") {
+    result.indexing = JointIndexing::kByIndex;
+  } else if (options.indexing == "nearest") {
+    result.indexing = JointIndexing::kNearest;
+  } else if (options.indexing != "arc-length") {
+    return makeError(ErrorCode::kUsage,
+                     "--indexing: expected index, arc-length or nearest, found '" + options.indexing + "'");
+  }
+  for (const auto& [name, value] :
+       {std::pair{"--limb-scale", options.limbScale}, std::pair{"--root-scale", options.rootScale}}) {
+    if (!std::isfinite(value))
+      return makeError(ErrorCode::kUsage,
+                       std::string(name) + ": expected a finite number, found " + std::to_string(value));
+  }
+  result.limbScale = options.limbScale;
+  result.root.rootScale = options.rootScale;
+  result.root.inPlace = options.inPlace;
+  result.contacts.enabled = !options.noContacts;
+  result.smoothing.enabled = options.smooth;
+  result.bake.fps = options.fps;
+  return result;
+}
+
+struct PreparedTarget {
+  Character character;
+  int skeleton = 0;
+  ArmatureAnalysis analysis;
+};
+
+SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOptions& importOptions,
+                          const RetargetOptions& retargetOptions, const PreparedTarget& target,
+                          size_t index) {
+  const auto started = std::chrono::steady_clock::now();
+  SourceOutcome outcome;
+  outcome.source = options.sources[index];
+  outcome.output = outputPathFor(options, index);
+  const auto fail = [&](Error error) {
+    outcome.status = std::move(error);
+    return outcome;
+  };
+  Result<Character> source = loadCharacter(outcome.source, importOptions);
+  if (!source) return fail(source.error());
+  if (source->clips.empty())
+    return fail(makeError(ErrorCode::kUsage, "expected a file with a clip, found none", outcome.source));
+  int clipIndex = 0;
+  if (!options.clip.empty()) {
+    clipIndex = source->findClip(options.clip);
+    if (clipIndex < 0) {
+      std::string available;
+      for (const AnimationClip& each : source->clips)
+        available += (available.empty() ? "" : ", ") + each.name;
+      return fail(makeError(ErrorCode::kUsage,
+                            "--clip: expected one of [" + available + "], found '" + options.clip + "'",
+                            outcome.source));
+    }
+  }
+  const AnimationClip& clip = source->clips[static_cast<size_t>(clipIndex)];
+  outcome.clip = clip.name;
+  Result<ArmatureAnalysis> sourceAnalysis = analyzeArmature(*source, clip.skeleton);
+  if (!sourceAnalysis) return fail(sourceAnalysis.error());
+  ChainMap map;
+  if (options.map.empty()) {
+    map = matchSkeletons(*sourceAnalysis, target.analysis);
+  } else {
+    Result<ChainMap> loaded = loadChainMap(options.map);
+    if (!loaded) return fail(loaded.error());
+    map = std::move(*loaded);
+    if (Status status = resolveChainMap(map, *sourceAnalysis, target.analysis, options.map); !status)
+      return fail(status.error());
+  }
+  Result<Retargeter> retargeter =
+      Retargeter::create(source->skeletons[static_cast<size_t>(clip.skeleton)], *sourceAnalysis,
+                         target.character.skeletons[static_cast<size_t>(target.skeleton)], target.analysis,
+                         std::move(map), retargetOptions);
+  if (!retargeter) return fail(retargeter.error());
+  Result<RetargetResult> result = retargeter->run(clip, target.skeleton);
+  if (!result) return fail(result.error());
+  outcome.metrics = computeRetargetMetrics(*retargeter, result->record);
+  const Character output = withRetargetedClip(target.character, std::move(result->clip), false);
+  SaveOptions save;
+  save.bvh.fps = options.fps;
+  if (Status status = saveCharacter(output, outcome.output, save); !status) return fail(status.error());
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return outcome;
+}
+
+void printReport(const std::vector<SourceOutcome>& outcomes, bool json) {
+  if (json) {
+    nlohmann::json report = nlohmann::json::array();
+    for (const SourceOutcome& outcome : outcomes) {
+      nlohmann::json entry = {{"source", outcome.source},
+                              {"output", outcome.output},
+                              {"clip", outcome.clip},
+                              {"ok", outcome.status.ok()},
+                              {"seconds", outcome.seconds}};
+      if (outcome.status.ok()) {
+        entry["metrics"] = toJson(outcome.metrics);
+      } else {
+        entry["error"] = outcome.status.error().toString();
+      }
+      report.push_back(entry);
+    }
+    std::cout << report.dump(2) << "\n";
+    return;
+  }
+  for (const SourceOutcome& outcome : outcomes) {
+    if (!outcome.status.ok()) continue;
+    const RetargetMetrics& m = outcome.metrics;
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2);
+    line << outcome.source << " [" << outcome.clip << "] -> " << outcome.output << "\n"
+         << "  frames " << m.frames << ", " << std::setprecision(1) << 1e6 * m.secondsPerFrame
+         << " us/frame, " << std::setprecision(2) << outcome.seconds << " s in all\n"
+         << "  effector error mean " << 100.0 * m.effectorErrorMean << " cm, max "
+         << 100.0 * m.effectorErrorMax << " cm (feet max " << 100.0 * m.footErrorMax << " cm)\n"
+         << "  foot sliding " << m.footSlidingBeforeCm << " cm/contact frame before contacts, "
+         << m.footSlidingAfterCm << " after (" << m.contactFrames << " contact frames)\n"
+         << "  floor penetration max " << 100.0 * m.floorPenetrationMax << " cm, bone length change max "
+         << std::scientific << std::setprecision(1) << m.boneLengthChangeMax << " m\n";
+    std::cout << line.str();
+  }
+}
+
+Status runRetarget(const RetargetVerbOptions& options) {
+  Result<ImportOptions> importOptions = options.import.toOptions();
+  if (!importOptions) return importOptions.error();
+  Result<RetargetOptions> retargetOptions = toRetargetOptions(options);
+  if (!retargetOptions) return retargetOptions.error();
+  if (options.sources.size() > 1 && options.output.find("{}") == std::string::npos) {
+    std::error_code ignored;
+    std::filesystem::create_directories(options.output, ignored);
+  }
+
+  PreparedTarget target;
+  Result<Character> loaded = loadCharacter(options.target, *importOptions);
+  if (!loaded) return loaded.error();
+  target.character = std::move(*loaded);
+  target.skeleton = mainSkeletonIndex(target.character);
+  if (target.skeleton < 0)
+    return makeError(ErrorCode::kInvalidData, "expected a character with a skeleton, found none",
+                     options.target);
+  Result<ArmatureAnalysis> analysis = analyzeArmature(target.character, target.skeleton);
+  if (!analysis) return analysis.error();
+  target.analysis = std::move(*analysis);
+
+  // Sources run in parallel, one per core (or --jobs), each on its own thread with its own Retargeter run.
+  std::vector<SourceOutcome> outcomes(options.sources.size());
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const size_t workers =
+      std::min(options.sources.size(),
+               static_cast<size_t>(options.jobs > 0 ? static_cast<unsigned>(options.jobs) : cores));
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i = next++; i < options.sources.size(); i = next++)
+      outcomes[i] = retargetOne(options, *importOptions, *retargetOptions, target, i);
+  };
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
+  for (std::thread& thread : threads) thread.join();
+
+  printReport(outcomes, options.json);
+  for (const SourceOutcome& outcome : outcomes) {
+    if (!outcome.status.ok()) return outcome.status;
+  }
+  return {};
+}
+
+}  // namespace
+
+VerbAction addRetargetVerb(CLI::App& app) {
+  auto options = std::make_shared<RetargetVerbOptions>();
+  app.add_option("--source", options->sources,
+                 "Motion file (BVH, glTF, FBX, …); repeat for several, run in parallel")
+      ->required()
+      ->type_name("MOTION");
+  app.add_option("--clip", options->clip, "Clip of each source to use (default: the first)")
+      ->type_name("NAME");
+  app.add_option("--target", options->target, "Character to put the motion on")
+      ->required()
+      ->type_name("CHARACTER");
+  app.add_option(
+         "-o,--output", options->output,
+         "Output .glb/.gltf/.bvh; with several sources a folder (one <stem>.glb each) or a pattern with {} "
+         "for the source's stem (out/{}.bvh)")
+      ->required()
+      ->type_name("OUT");
+  app.add_option("--map", options->map, "Chain map JSON (from `rigforge match -o`); default: automatic")
+      ->type_name("FILE");
+  app.add_option("--solver", options->solver,
+                 "IK solver for every chain (default: two-bone for arms and legs, fabrik otherwise)")
+      ->type_name("NAME");
+  app.add_option("--indexing", options->indexing, "Joint indexing: index, arc-length (default) or nearest")
+      ->type_name("MODE");
+  app.add_option("--limb-scale", options->limbScale,
+                 "Effector targets: 0 source lengths, 1 rescaled to the target (default)")
+      ->type_name("X");
+  app.add_option("--root-scale", options->rootScale,
+                 "Root translation: 0 source metres, 1 scaled by hip height (default)")
+      ->type_name("X");
+  app.add_flag("--in-place", options->inPlace, "Remove the horizontal root motion");
+  app.add_flag("--no-contacts", options->noContacts, "Do not pin planted feet");
+  app.add_flag("--smooth", options->smooth, "Smooth the IK corrections over time");
+  app.add_option("--fps", options->fps,
+                 "Resample the output at this frame rate (default: the source's frames)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--jobs", options->jobs, "Sources retargeted at once (default: one per core)")
+      ->type_name("N");
+  app.add_flag("--json", options->json, "Print the report as JSON");
+  options->import.addTo(app);
+  return [options] { return runRetarget(*options); };
+}
+
+}  // namespace rigforge::cli
