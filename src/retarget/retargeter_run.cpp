@@ -30,6 +30,7 @@ struct RunContext {
   std::vector<float> clearance;     // frames × feet: ankle height over the foot's lowest joint, metres
   std::vector<float> sourceLowest;  // per frame: lowest source foot joint along the source's up
   std::vector<Vec3> sourceAnkles;   // frames × feet, source model space
+  std::vector<Vec3> chainRoots;     // frames × chains: target chain root positions after imitation
   IkCleanup ik;
 };
 
@@ -61,6 +62,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   context.clearance.resize(frames * nf);
   context.sourceLowest.resize(frames, 0.0f);
   context.sourceAnkles.resize(frames * nf);
+  context.chainRoots.resize(frames * nc);
   std::vector<IkCleanup::ChainSpec> specs;
   for (const RetargetChain& chain : chains_) specs.push_back({chain.targetJoints, kindOf(chain.label)});
   if (Status status = context.ik.bind(target_, specs, options_.ik); !status) return status.error();
@@ -125,6 +127,8 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
           alignment_ * (context.sourceWorld[static_cast<size_t>(chain.sourceEffector)].translation -
                         context.sourceWorld[static_cast<size_t>(chain.sourceRoot)].translation);
       context.sourceVectors[f * nc + c] = vector;
+      context.chainRoots[f * nc + c] =
+          context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation;
       record.freeTargets[f * nc + c] = rescaleEffectorTarget(
           context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation, vector,
           chain.sourceLength, chain.targetLength, options_.limbScale);
@@ -166,6 +170,13 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     for (size_t f = 0; f < frames; ++f) {
       if (options_.contacts.enabled && options_.contacts.clampToFloor)
         clampAboveFloor(footGoals[f], targetUp, record.floorHeight, context.clearance[f * nf + k]);
+      // A pin the leg cannot reach (the body moved on while the source foot stayed down) gives way along
+      // the line to the hip instead of leaving the foot short of its goal.
+      const Vec3& hip = context.chainRoots[f * nc + c];
+      const float reach =
+          std::max(0.999f * chains_[c].targetLength, (record.freeTargets[f * nc + c] - hip).norm());
+      if (options_.contacts.enabled && track.weight[f] > 0.0f && (footGoals[f] - hip).norm() > reach)
+        footGoals[f] = hip + (footGoals[f] - hip).normalized() * reach;
       record.goals[f * nc + c] = footGoals[f];
     }
     record.feet.push_back(std::move(track));
