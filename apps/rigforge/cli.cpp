@@ -28,13 +28,13 @@ int run(int argc, char** argv) {
   add("convert", "Convert any supported file to glTF/GLB or BVH.", addConvertVerb);
   add("demo", "Run the main job on built-in defaults (CMU 01_01.bvh to an animated, skinned glTF).",
       addDemoVerb);
-  add("render", "Draw a contact sheet (PNG) of a character or motion: skeleton, mesh, weights, side by side.",
-      addRenderVerb);
   add("ik", "Solve IK for one pose (chains towards target positions) and write the posed character.",
       addIkVerb);
   add("bench-ik", "Compare every IK solver and orocos KDL on the same seeded chains and targets.",
       addBenchIkVerb);
   add("match", "Match the limbs of two skeletons and print or write the chain map.", addMatchVerb);
+  add("render", "Draw a contact sheet (PNG) of a character or motion: skeleton, mesh, weights, side by side.",
+      addRenderVerb);
   add("rig", "Rig a static human mesh or scan: fit a humanoid skeleton and compute skin weights.", addRigVerb);
   add("weights", "Recompute the skin weights of a character's meshes (heat, voxel or nearest bone).",
       addWeightsVerb);
