@@ -3,10 +3,9 @@
 # Warning and sanitizer flags shared by every target of the project.
 add_library(rigforge_options INTERFACE)
 target_compile_options(rigforge_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
-# GCC 12 reports false -Wrestrict overlaps and -Wstringop-overflow bounds inside libstdc++'s std::string
-# (GCC bugs 105329 and 105651).
+# GCC 12 reports false -Wrestrict overlaps inside libstdc++'s std::string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(rigforge_options INTERFACE -Wno-restrict -Wno-stringop-overflow)
+  target_compile_options(rigforge_options INTERFACE -Wno-restrict)
 endif()
 if(RIGFORGE_WERROR)
   target_compile_options(rigforge_options INTERFACE -Werror)
