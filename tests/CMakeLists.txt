@@ -19,8 +19,15 @@ target_compile_definitions(rigforge_test_support PRIVATE
 
 # One precompiled header shared by every test executable (GoogleTest, Eigen, the standard containers): test
 # sources are small, so parsing these headers was most of their compile time.
+# GCC 12 reports false -Wstringop-overflow bounds inside libstdc++'s std::string in some test sources (GCC bug
+# 105651); the flag is on every test target and the precompiled header alike, so the header stays usable.
+add_library(rigforge_test_options INTERFACE)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(rigforge_test_options INTERFACE -Wno-stringop-overflow)
+endif()
 add_library(rigforge_test_pch OBJECT support/test_pch.cpp)
-target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock rigforge_options)
+target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock rigforge_options
+                                                rigforge_test_options)
 target_precompile_headers(rigforge_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <string>
                           <vector> <memory> <functional>)
 
@@ -32,7 +39,7 @@ function(rigforge_add_tests layer)
     set(target test_${layer}_${stem})
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${ARGN} rigforge_test_support GTest::gtest_main GTest::gmock
-                                            rigforge_options)
+                                            rigforge_options rigforge_test_options)
     target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
     # Mesa's llvmpipe leaks a few bytes per GL context from frames LeakSanitizer cannot symbolize, so tests
     # that render run without leak detection (ASan and UBSan still apply).
