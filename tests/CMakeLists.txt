@@ -19,11 +19,11 @@ target_compile_definitions(rigforge_test_support PRIVATE
 
 # One precompiled header shared by every test executable (GoogleTest, Eigen, the standard containers): test
 # sources are small, so parsing these headers was most of their compile time.
-# GCC 12 reports false -Wstringop-overflow bounds inside libstdc++'s std::string in some test sources (GCC bug
+# GCC 12 reports false -Wstringop-overflow and -Warray-bounds inside libstdc++'s std::string in test sources (GCC bug
 # 105651); the flag is on every test target and the precompiled header alike, so the header stays usable.
 add_library(rigforge_test_options INTERFACE)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(rigforge_test_options INTERFACE -Wno-stringop-overflow)
+  target_compile_options(rigforge_test_options INTERFACE -Wno-stringop-overflow -Wno-array-bounds)
 endif()
 add_library(rigforge_test_pch OBJECT support/test_pch.cpp)
 target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock rigforge_options
