@@ -40,7 +40,8 @@ std::string coordinates(const Vec3& v) {
   return text;
 }
 
-// The CMU file's left hand at rest, moved 10 cm forward and 5 cm down: reachable for the arm.
+// The CMU file's left hand at rest, moved 15 cm towards the body, 10 cm forward and 5 cm down: reachable
+// for the arm, which is straight at rest (a target beside a straight arm's hand would be out of reach).
 struct CmuCase {
   std::string file = testing::modelPath("BVH/01_01.bvh");
   Character character;
@@ -52,14 +53,18 @@ CmuCase cmuCase() {
   c.character = loadCharacter(c.file).value();
   const Skeleton& skeleton = c.character.skeletons[0];
   const std::vector<Vec3> rest = computeJointPositions(skeleton, Pose::rest(skeleton));
-  c.target = rest[skeleton.findJoint("LeftHand")] + Vec3(0.0f, -0.05f, 0.1f);
+  const Vec3 inwards =
+      (rest[skeleton.findJoint("LeftArm")] - rest[skeleton.findJoint("LeftHand")]).normalized();
+  c.target = rest[skeleton.findJoint("LeftHand")] + 0.15f * inwards + Vec3(0.0f, -0.05f, 0.1f);
   return c;
 }
 
 Vec3 solvedJoint(const std::string& path, const char* joint) {
   const Character solved = loadCharacter(path).value();
   EXPECT_EQ(solved.clips.size(), 1u);
-  EXPECT_EQ(solved.clips[0].name, "ik");
+  if (path.ends_with(".glb")) {
+    EXPECT_EQ(solved.clips[0].name, "ik") << "BVH files carry no clip name";
+  }
   const Skeleton& skeleton = solved.skeletons[solved.clips[0].skeleton];
   const Pose pose = samplePose(skeleton, solved.clips[0], 0.0f);
   return computeJointPositions(skeleton, pose)[skeleton.findJoint(joint)];
@@ -71,7 +76,7 @@ TEST(IkVerb, SolvesTheCmuLeftArmAndWritesAOneFrameClip) {
   const CliRun run = runCli({"ik", c.file, "--chain", "LeftArm:LeftHand", "--target", coordinates(c.target),
                              "--solver", "dls", "--param", "damping=0.02", "-o", out});
   ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
-  EXPECT_NE(run.out.find("converged"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(": converged"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("LeftArm:LeftHand"), std::string::npos) << run.out;
   EXPECT_LT((solvedJoint(out, "LeftHand") - c.target).norm(), 1e-3f);
   EXPECT_TRUE(testing::passesGltfValidator(out));
