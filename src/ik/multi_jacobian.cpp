@@ -55,7 +55,8 @@ class JacobianMode final : public MultiModeSolver {
     multipliers_ = VectorXd::Zero(6 * chains);
     secondary_ = VectorXd::Zero(columns);
     step_ = VectorXd::Zero(columns);
-    factor_ = Eigen::LDLT<MatrixXd>(6 * chains);
+    // Sized by one factorization here (assigning a size-constructed LDLT reads its uninitialized info flag).
+    factor_.compute(MatrixXd::Identity(6 * chains, 6 * chains));
     reach_.assign(chains, 0.0);
     reference_.assign(tree_.nodeCount(), Quaterniond::Identity());
     setReferencePose(Pose::rest(skeleton));
