@@ -25,6 +25,11 @@ add_library(rigforge_test_options INTERFACE)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(rigforge_test_options INTERFACE -Wno-stringop-overflow -Wno-array-bounds)
 endif()
+# orocos KDL is built without AddressSanitizer: under ASan, Eigen aligns heap memory by hand and KDL's own
+# destructors free it with plain free(), so tests that run KDL skip themselves in that build.
+if(RIGFORGE_SANITIZE)
+  target_compile_definitions(rigforge_test_options INTERFACE RIGFORGE_SANITIZER_BUILD=1)
+endif()
 add_library(rigforge_test_pch OBJECT support/test_pch.cpp)
 target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock rigforge_options
                                                 rigforge_test_options)

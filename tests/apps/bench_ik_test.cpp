@@ -18,6 +18,10 @@ std::string runCapturing(std::vector<std::string> arguments, int& exitCode) {
 }
 
 TEST(BenchIkVerb, QuickJsonListsEverySolverAndKdl) {
+#ifdef RIGFORGE_SANITIZER_BUILD
+  GTEST_SKIP()
+      << "orocos KDL frees Eigen memory that the ASan build aligns by hand (see tests/CMakeLists.txt)";
+#endif
   int exitCode = -1;
   const std::string out = runCapturing({"bench-ik", "--quick", "--json", "--cases", "3"}, exitCode);
   ASSERT_EQ(exitCode, cli::kExitSuccess);

@@ -67,6 +67,10 @@ TEST(IkComparisonHarness, SuccessIsCountedAgainstTheTolerance) {
 }
 
 TEST(IkComparisonHarness, KdlSolvesReachableTargets) {
+#ifdef RIGFORGE_SANITIZER_BUILD
+  GTEST_SKIP()
+      << "orocos KDL frees Eigen memory that the ASan build aligns by hand (see tests/CMakeLists.txt)";
+#endif
   const IkBenchChain chain = makeBenchChain(5, 11);
   const std::vector<IkBenchCase> cases = makeBenchCases(chain, IkTargetSet::kReachable, 20, 5);
   IkMeasureOptions options;
@@ -81,6 +85,10 @@ TEST(IkComparisonHarness, KdlSolvesReachableTargets) {
 }
 
 TEST(IkComparisonHarness, KdlStartsFromTheSamePoseAsOurSolvers) {
+#ifdef RIGFORGE_SANITIZER_BUILD
+  GTEST_SKIP()
+      << "orocos KDL frees Eigen memory that the ASan build aligns by hand (see tests/CMakeLists.txt)";
+#endif
   // With no iteration allowed to matter (target = start effector), KDL's first FK must agree with ours.
   const IkBenchChain chain = makeBenchChain(10, 4);
   std::vector<IkBenchCase> cases = makeBenchCases(chain, IkTargetSet::kReachable, 3, 2);
@@ -94,6 +102,10 @@ TEST(IkComparisonHarness, KdlStartsFromTheSamePoseAsOurSolvers) {
 }
 
 TEST(IkComparisonReport, JsonAndTableHaveEveryRow) {
+#ifdef RIGFORGE_SANITIZER_BUILD
+  GTEST_SKIP()
+      << "orocos KDL frees Eigen memory that the ASan build aligns by hand (see tests/CMakeLists.txt)";
+#endif
   IkComparisonOptions options = IkComparisonOptions::quick();
   options.chainLengths = {3};
   options.casesPerSet = 5;
