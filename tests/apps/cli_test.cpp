@@ -1,11 +1,12 @@
 #include "cli.hpp"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "apps/cli_run.hpp"
 #include "rigforge/io/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "support/gltf_validator.hpp"
@@ -14,26 +15,12 @@
 namespace rigforge {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
+using testing::CliRun;
+using testing::runCli;
 
-CliRun runCli(std::vector<std::string> arguments) {
-  arguments.insert(arguments.begin(), "rigforge");
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  CliRun run;
-  run.exitCode = cli::run(static_cast<int>(argv.size()), argv.data());
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
+int lineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
-
-int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(runCli({}).exitCode, cli::kExitBadUsage);
@@ -101,7 +88,8 @@ TEST(Cli, ConvertBvhToGlbAndBackPassesTheValidator) {
 TEST(Cli, ConvertScaleAndUnitOverride) {
   const std::string dir = testing::outputDir("cli_scale");
   const std::string glb = dir + "/big.glb";
-  const CliRun run = runCli({"convert", testing::modelPath("BVH/01_01.bvh"), glb, "--unit", "cm", "--scale", "2"});
+  const CliRun run =
+      runCli({"convert", testing::modelPath("BVH/01_01.bvh"), glb, "--unit", "cm", "--scale", "2"});
   ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
   const CliRun info = runCli({"info", "--json", glb});
   ASSERT_EQ(info.exitCode, cli::kExitSuccess) << info.err;
@@ -132,7 +120,8 @@ TEST(Cli, FailedConvertLeavesExistingOutputUntouched) {
   EXPECT_EQ(run.exitCode, cli::kExitBadUsage);
 
   EXPECT_EQ(*readFileText(output), "precious");
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()),
+            2);
 }
 
 TEST(Cli, DemoWritesAValidSkinnedAnimatedGlb) {

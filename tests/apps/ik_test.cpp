@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "apps/cli_run.hpp"
 #include "cli.hpp"
 #include "rigforge/ik/armature_file.hpp"
 #include "rigforge/io/character_file.hpp"
@@ -15,24 +16,8 @@
 namespace rigforge {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun runCli(std::vector<std::string> arguments) {
-  arguments.insert(arguments.begin(), "rigforge");
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  CliRun run;
-  run.exitCode = cli::run(static_cast<int>(argv.size()), argv.data());
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
-}
+using testing::CliRun;
+using testing::runCli;
 
 std::string coordinates(const Vec3& v) {
   char text[96];

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "apps/cli_run.hpp"
 #include "cli.hpp"
 #include "rigforge/armature/chain_map_file.hpp"
 #include "support/test_paths.hpp"
@@ -10,24 +11,8 @@
 namespace rigforge {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun runCli(std::vector<std::string> arguments) {
-  arguments.insert(arguments.begin(), "rigforge");
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  CliRun run;
-  run.exitCode = cli::run(static_cast<int>(argv.size()), argv.data());
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
-}
+using testing::CliRun;
+using testing::runCli;
 
 TEST(MatchVerb, PrintsTheTableAndWritesTheMap) {
   const std::string map = testing::outputDir("match_verb") + "/map.json";

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "apps/cli_run.hpp"
 #include "cli.hpp"
 #include "rigforge/render/image.hpp"
 #include "support/test_paths.hpp"
@@ -9,24 +10,8 @@
 namespace rigforge {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun runCli(std::vector<std::string> arguments) {
-  arguments.insert(arguments.begin(), "rigforge");
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  CliRun run;
-  run.exitCode = cli::run(static_cast<int>(argv.size()), argv.data());
-  run.out = ::testing::internal::GetCapturedStdout();
-  run.err = ::testing::internal::GetCapturedStderr();
-  return run;
-}
+using testing::CliRun;
+using testing::runCli;
 
 TEST(RenderVerb, WritesASheetOfTheRequestedCellsAndCompareDoublesIt) {
   const std::string dir = testing::outputDir("cli_render");
