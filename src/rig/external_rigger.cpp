@@ -20,12 +20,15 @@ namespace {
 constexpr int kConfigVersion = 1;
 constexpr size_t kStderrKept = 16 * 1024;  // bytes of a tool's stderr kept in reports and errors
 
-// A scratch folder under the system temporary folder, removed with everything in it when this goes away.
+// A scratch folder under a given root (the system temporary folder when empty), removed with everything in
+// it when this goes away.
 class ScratchFolder {
  public:
-  static Result<ScratchFolder> create() {
+  static Result<ScratchFolder> create(const std::string& root) {
     std::error_code ec;
-    std::string pattern = (std::filesystem::temp_directory_path(ec) / "rigforge-rig-XXXXXX").string();
+    const std::filesystem::path base =
+        root.empty() ? std::filesystem::temp_directory_path(ec) : std::filesystem::path(root);
+    std::string pattern = (base / "rigforge-rig-XXXXXX").string();
     if (ec || mkdtemp(pattern.data()) == nullptr) {
       return makeError(ErrorCode::kIo, "could not create a scratch folder for the external rigger", pattern);
     }
@@ -152,6 +155,7 @@ Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& pa
     config.name = reader.require<std::string>("name");
     config.command = reader.require<std::vector<std::string>>("command");
     config.workingDirectory = reader.get<std::string>("workingDirectory", {});
+    config.scratchRoot = reader.get<std::string>("scratchRoot", {});
     config.timeoutSeconds = reader.get<double>("timeoutSeconds", config.timeoutSeconds);
     config.format = reader.get<std::string>("format", config.format);
     if (!reader.status()) return reader.status().error();
@@ -172,10 +176,11 @@ Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& pa
                        where + "/format");
     }
     if (const std::vector<std::string> unknown = reader.unknownKeys(); !unknown.empty()) {
-      return makeError(ErrorCode::kInvalidData,
-                       "expected one of name, command, workingDirectory, timeoutSeconds, format, found an "
-                       "unknown key",
-                       path, unknown.front());
+      return makeError(
+          ErrorCode::kInvalidData,
+          "expected one of name, command, workingDirectory, scratchRoot, timeoutSeconds, format, "
+          "found an unknown key",
+          path, unknown.front());
     }
     for (const ExternalRiggerConfig& earlier : riggers) {
       if (earlier.name == config.name) {
@@ -198,7 +203,7 @@ Result<RigResult> ExternalRigger::rig(const RigMesh& mesh, const AutoRigOptions&
     return makeError(ErrorCode::kUsage, "expected 4 or 8 influences per vertex, found " +
                                             std::to_string(options.weights.influences));
   }
-  Result<ScratchFolder> scratch = ScratchFolder::create();
+  Result<ScratchFolder> scratch = ScratchFolder::create(config_.scratchRoot);
   if (!scratch) return scratch.error();
   const std::string meshPath = scratch->file("mesh.obj");
   const std::string outputPath = scratch->file("mesh_rig.txt");

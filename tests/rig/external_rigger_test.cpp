@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "rigforge/io/atomic_file.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
@@ -29,8 +30,20 @@ BoxMesh box() {
   return mesh;
 }
 
+// A scratch root of the running test's own (emptied on the test's first call), so that tests running in
+// parallel do not see each other's scratch folders.
+std::string scratchRoot() {
+  static std::map<std::string, std::string> roots;  // test name → its scratch root
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  auto found = roots.find(test);
+  if (found == roots.end())
+    found = roots.emplace(test, testing::outputDir("external_rigger_scratch_" + test)).first;
+  return found->second;
+}
+
 ExternalRiggerConfig scriptRigger(const std::string& script, std::vector<std::string> extra = {}) {
   ExternalRiggerConfig config;
+  config.scratchRoot = scratchRoot();
   config.name = script;
   config.command = {"python3", testing::sourcePath("tests/data/riggers/" + script), "{mesh}", "{output}"};
   config.command.insert(config.command.end(), extra.begin(), extra.end());
@@ -40,7 +53,7 @@ ExternalRiggerConfig scriptRigger(const std::string& script, std::vector<std::st
 
 int scratchFolders() {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::temp_directory_path())) {
+  for (const auto& entry : std::filesystem::directory_iterator(scratchRoot())) {
     if (entry.path().filename().string().rfind("rigforge-rig-", 0) == 0) ++count;
   }
   return count;
@@ -48,11 +61,10 @@ int scratchFolders() {
 
 TEST(ExternalRigger, RunsTheToolAndBuildsASkeletonWithWeights) {
   const BoxMesh mesh = box();
-  const int before = scratchFolders();
   ExternalRigger rigger(scriptRigger("fake_rignet.py"));
   Result<RigResult> result = rigger.rig(mesh.view(), {});
   ASSERT_TRUE(result) << result.error().toString();
-  EXPECT_EQ(scratchFolders(), before) << "the scratch folder is removed";
+  EXPECT_EQ(scratchFolders(), 0) << "the scratch folder is removed";
   const Skeleton& skeleton = result->skeleton;
   ASSERT_EQ(skeleton.jointCount(), 3);
   EXPECT_TRUE(skeleton.validate());
@@ -90,25 +102,23 @@ TEST(ExternalRigger, VerticesWithoutWeightsTakeTheirNearestJointAndAreReported) 
 }
 
 TEST(ExternalRigger, MalformedOutputIsAParseErrorWithTheLine) {
-  const int before = scratchFolders();
   ExternalRigger rigger(scriptRigger("malformed_rignet.py"));
   Result<RigResult> result = rigger.rig(box().view(), {});
   ASSERT_FALSE(result);
   EXPECT_EQ(result.error().code, ErrorCode::kParse);
   EXPECT_EQ(result.error().location, "2");
   EXPECT_NE(result.error().message.find("joints NAME x y z"), std::string::npos);
-  EXPECT_EQ(scratchFolders(), before);
+  EXPECT_EQ(scratchFolders(), 0);
 }
 
 TEST(ExternalRigger, AToolThatNeverExitsIsKilledAtTheTimeLimit) {
-  const int before = scratchFolders();
   ExternalRiggerConfig config = scriptRigger("hanging_rigger.py");
   config.timeoutSeconds = 0.5;
   ExternalRigger rigger(config);
   Result<RigResult> result = rigger.rig(box().view(), {});
   ASSERT_FALSE(result);
   EXPECT_NE(result.error().message.find("still running: killed"), std::string::npos);
-  EXPECT_EQ(scratchFolders(), before);
+  EXPECT_EQ(scratchFolders(), 0);
 }
 
 TEST(ExternalRigger, AFailingToolReportsItsStatusAndStderr) {
@@ -145,12 +155,13 @@ TEST(RiggerConfig, ReadsRiggersAndRejectsBadEntriesWithTheirPath) {
   const std::string good = folder + "/good.json";
   ASSERT_TRUE(writeFileAtomically(good, R"({"rigforge": "config", "version": 1, "riggers": [
     {"name": "rignet", "command": ["conda", "run", "-n", "rignet", "python", "quick_start.py", "{mesh}"],
-     "workingDirectory": "/opt/RigNet", "timeoutSeconds": 900}]})"));
+     "workingDirectory": "/opt/RigNet", "scratchRoot": "/scratch", "timeoutSeconds": 900}]})"));
   Result<std::vector<ExternalRiggerConfig>> riggers = readRiggerConfig(good);
   ASSERT_TRUE(riggers) << riggers.error().toString();
   ASSERT_EQ(riggers->size(), 1u);
   EXPECT_EQ((*riggers)[0].command.size(), 7u);
   EXPECT_EQ((*riggers)[0].workingDirectory, "/opt/RigNet");
+  EXPECT_EQ((*riggers)[0].scratchRoot, "/scratch");
   EXPECT_DOUBLE_EQ((*riggers)[0].timeoutSeconds, 900.0);
 
   const std::string bad = folder + "/bad.json";

@@ -16,13 +16,15 @@ struct ExternalRiggerConfig {
   std::string name;                  // how the user selects it: `rigforge rig --rigger NAME`
   std::vector<std::string> command;  // e.g. ["conda", "run", "-n", "rignet", "python", "quick_start.py", …]
   std::string workingDirectory;      // empty: the scratch folder
+  std::string scratchRoot;           // where the scratch folder is made; empty: the system temporary folder
   double timeoutSeconds = 600.0;     // > 0
   std::string format = "rignet";     // rig file format; only "rignet" is read today
 };
 
 // Reads the riggers of a RigForge config file (kind "config", version 1):
 // {"rigforge": "config", "version": 1, "riggers": [{"name", "command", "workingDirectory", "timeoutSeconds",
-// "format"}]}. Errors carry the JSON path ("/riggers/0/command: expected a non-empty array of strings").
+// "format", "scratchRoot"}]}. Errors carry the JSON path ("/riggers/0/command: expected a non-empty array of
+// strings").
 Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& path);
 
 // Runs an external tool as an AutoRigger: writes the mesh as OBJ into a scratch folder, runs the command
