@@ -1,4 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
+# -O2 rather than CMake's -O3 (set before project() so that it is the cached default): about 30 % less compile
+# time.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the compiler for Release builds")
 project(RigForge VERSION 0.1.0 DESCRIPTION "Auto-rigging, IK and motion retargeting for humanoid characters"
         LANGUAGES CXX)
 
@@ -16,6 +19,12 @@ option(RIGFORGE_BUILD_APPS "Build the rigforge command-line tool" ON)
 option(RIGFORGE_BUILD_TESTS "Build the GoogleTest suite (needs the apps)" ON)
 option(RIGFORGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RIGFORGE_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RIGFORGE_UNITY_BUILD "Compile each target's sources in batches of 8 (full builds about 2x faster)" ON)
+
+if(RIGFORGE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RigForgeTargets)

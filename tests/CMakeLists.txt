@@ -1,5 +1,5 @@
-# Every tests/<layer>/<name>_test.cpp becomes its own GoogleTest executable (test_<layer>_<name>), linked to
-# the layer it tests and to the shared test support (paths to real data, the glTF-Validator check).
+# The GoogleTest suite: one executable per layer (test_<layer>) from tests/<layer>/*_test.cpp, linked to the
+# layer it tests and to the shared test support (paths to real data, the glTF-Validator and Blender checks).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -36,25 +36,37 @@ target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest
 target_precompile_headers(rigforge_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <string>
                           <vector> <memory> <functional>)
 
+# rigforge_add_tests(LAYER <libraries...> [OWN_EXECUTABLE <stems...>]) builds every tests/LAYER/*_test.cpp
+# into one executable, test_LAYER (one link per layer instead of one per file), and registers each test case
+# with CTest, labelled LAYER. A stem listed after OWN_EXECUTABLE gets an executable of its own
+# (test_LAYER_STEM), for tests that need a different environment.
+# Mesa's llvmpipe leaks a few bytes per GL context from frames LeakSanitizer cannot symbolize, so executables
+# that render run without leak detection (ASan and UBSan still apply): the render layer and OWN_EXECUTABLE
+# stems named "render".
+function(rigforge_add_test_executable target layer)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} rigforge_test_support GTest::gtest_main GTest::gmock
+                                          rigforge_options rigforge_test_options)
+  target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
+  if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_render$"))
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer}
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer})
+  endif()
+endfunction()
+
 function(rigforge_add_tests layer)
+  cmake_parse_arguments(ARG "" "" "OWN_EXECUTABLE" ${ARGN})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
-  foreach(source IN LISTS test_sources)
-    get_filename_component(stem ${source} NAME_WE)
-    string(REGEX REPLACE "_test$" "" stem ${stem})
-    set(target test_${layer}_${stem})
-    add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE ${ARGN} rigforge_test_support GTest::gtest_main GTest::gmock
-                                            rigforge_options rigforge_test_options)
-    target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
-    # Mesa's llvmpipe leaks a few bytes per GL context from frames LeakSanitizer cannot symbolize, so tests
-    # that render run without leak detection (ASan and UBSan still apply).
-    if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target STREQUAL "test_apps_render"))
-      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer}
-                           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-    else()
-      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
-    endif()
+  foreach(stem IN LISTS ARG_OWN_EXECUTABLE)
+    set(source ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/${stem}_test.cpp)
+    list(REMOVE_ITEM test_sources ${source})
+    rigforge_add_test_executable(test_${layer}_${stem} ${layer} SOURCES ${source}
+                                 LIBRARIES ${ARG_UNPARSED_ARGUMENTS})
   endforeach()
+  rigforge_add_test_executable(test_${layer} ${layer} SOURCES ${test_sources} LIBRARIES ${ARG_UNPARSED_ARGUMENTS})
 endfunction()
 
 rigforge_add_tests(core rigforge::core)
@@ -66,4 +78,4 @@ rigforge_add_tests(retarget rigforge::retarget rigforge::io)
 rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
-rigforge_add_tests(apps rigforge_cli)
+rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render)

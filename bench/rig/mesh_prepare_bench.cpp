@@ -82,7 +82,7 @@ BENCHMARK(BM_Decimate500k)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_BodyFrame50k(benchmark::State& state) {
   const Primitive& m = mesh(false);
-  for (auto _ : state) benchmark::DoNotOptimize(detectBodyFrame(m.positions, m.indices));
+  for (auto _ : state) benchmark::DoNotOptimize(detectMeshBodyFrame(m.positions, m.indices));
 }
 BENCHMARK(BM_BodyFrame50k)->Unit(benchmark::kMillisecond);
 

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "joint_index.hpp"
+
 namespace rigforge {
 
 namespace {
 
-size_t at(int i) { return static_cast<size_t>(i); }
+using armature_detail::at;
 
 // Shape and size of the subtree of limbs below (and including) each limb.
 struct SubtreeStats {

@@ -4,11 +4,13 @@
 #include <array>
 #include <cmath>
 
+#include "joint_index.hpp"
+
 namespace rigforge {
 
 namespace {
 
-size_t at(int i) { return static_cast<size_t>(i); }
+using armature_detail::at;
 
 constexpr float kCentred = 0.05f;  // body heights: |lateral offset| below this is on the midline
 

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "joint_index.hpp"
 #include "rigforge/armature/hungarian.hpp"
 
 namespace rigforge {
 
 namespace {
 
-size_t at(int i) { return static_cast<size_t>(i); }
+using armature_detail::at;
 
 // A limb's ends and size in normalized body space.
 struct ChainGeometry {

@@ -18,7 +18,7 @@ using heuristic::limitedTurn;
 // How often a stalled solve on a reachable target bends the chain out of a straight, aligned dead end (the
 // local minimum of a CCD sweep whose joints all see the effector and the target in one direction), and by
 // how much, radians per joint.
-constexpr int kMaxKicks = 2;
+constexpr int kMaxCcdKicks = 2;
 constexpr double kKickAngle = 0.35;
 
 // Cyclic coordinate descent (Wang & Chen; Kenwright 2012): each sweep turns one joint at a time so that the
@@ -74,7 +74,7 @@ class CcdSolver final : public ChainSolver {
       if (heuristic::targetMet(state_, target, parameters)) break;
       const double error = state_.weightedError(target);
       if (previous - error < parameters.minProgress) {
-        if (!reachable || kicks == kMaxKicks) break;
+        if (!reachable || kicks == kMaxCcdKicks) break;
         if (kicks == 0 || error < best) save(error, best);
         kick(target.position.cast<double>(), ++kicks);
         previous = std::numeric_limits<double>::infinity();

@@ -14,7 +14,7 @@ using Eigen::Vector3d;
 // How often a stalled solve on a reachable target bends the chain's points out of a dead end (a chain lying
 // straight along the root–target line, where reaching passes only slide the joints along it), and by how
 // much, as a fraction of each bone's length.
-constexpr int kMaxKicks = 2;
+constexpr int kMaxFabrikKicks = 2;
 constexpr double kKickSize = 0.3;
 // Rounds of "iterate on positions, then turn the joints" at most: more than one only when the frames do
 // not follow the points exactly (non-uniform scales), each round starting again from the real joints.
@@ -145,7 +145,7 @@ class FabrikSolver final : public ChainSolver {
       const double error = (points_[n - 1] - goal).norm();
       if (error <= parameters.tolerance) break;
       if (previous - error < parameters.minProgress) {
-        if (kicks == kMaxKicks) break;
+        if (kicks == kMaxFabrikKicks) break;
         if (kicks == 0 || error < best) save(error, best);
         kick(goal, ++kicks);
         previous = std::numeric_limits<double>::infinity();

@@ -3,26 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rotation_vector.hpp"
+
 namespace rigforge {
 namespace {
 
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
-
-// The rotation by the rotation vector `v` (axis × angle, radians).
-Quaterniond fromRotationVector(const Vector3d& v) {
-  const double angle = v.norm();
-  if (angle < 1e-15) return Quaterniond::Identity();
-  return Quaterniond(Eigen::AngleAxisd(angle, v / angle));
-}
-
-// The rotation vector (axis × angle, angle in [0, π]) of the unit quaternion `q`.
-Vector3d toRotationVector(Quaterniond q) {
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double s = q.vec().norm();
-  if (s < 1e-15) return 2.0 * q.vec();
-  return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
-}
+using ik_detail::fromRotationVector;
+using ik_detail::toRotationVector;
 
 bool isUniform(const Vec3& scale) {
   const float tolerance = 1e-6f * scale.cwiseAbs().maxCoeff();

@@ -9,7 +9,7 @@ namespace {
 
 constexpr unsigned kSvdOptions = Eigen::ComputeThinU | Eigen::ComputeThinV;
 // Below this, a quantity that should be divided by is treated as zero (the step is then zero).
-constexpr double kTiny = 1e-30;
+constexpr double kTinySingularValue = 1e-30;
 // Adaptive damping: full λ above this fraction of the reach as position error, and never below this
 // fraction of λ.
 constexpr double kAdaptiveErrorFraction = 0.1;
@@ -81,7 +81,7 @@ void JacobianStep::transpose(const JacobianMatrix& jacobian, const TaskVector& e
     jjte += step[c] * column;
   }
   const double denominator = jjte.squaredNorm();
-  if (denominator < kTiny) {
+  if (denominator < kTinySingularValue) {
     step.setZero();
     return;
   }
@@ -121,7 +121,7 @@ void JacobianStep::pseudoInverse(const JacobianMatrix& jacobian, int rows, const
   const auto& u = svd.matrixU();
   const auto& v = svd.matrixV();
   step.setZero();
-  if (sigma.size() == 0 || sigma[0] < kTiny) return;
+  if (sigma.size() == 0 || sigma[0] < kTinySingularValue) return;
   const double floor = cutoff * sigma[0];
   for (int i = 0; i < sigma.size(); ++i) {
     if (sigma[i] <= floor) break;  // singular values come sorted, largest first
@@ -137,7 +137,7 @@ void JacobianStep::selectivelyDamped(const JacobianMatrix& jacobian, int rows, c
   const auto& u = svd.matrixU();
   const auto& v = svd.matrixV();
   step.setZero();
-  if (sigma.size() == 0 || sigma[0] < kTiny) return;
+  if (sigma.size() == 0 || sigma[0] < kTinySingularValue) return;
   // ρ_j: how far the effector's position and orientation move per radian of column j.
   for (int c = 0; c < jacobian.cols(); ++c) {
     columnNorms_[c] = jacobian.col(c).head<3>().norm() + (rows == 6 ? jacobian.col(c).tail<3>().norm() : 0.0);

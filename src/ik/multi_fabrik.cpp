@@ -13,7 +13,7 @@ using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-constexpr double kTiny = 1e-12;
+constexpr double kTinyLength = 1e-12;
 
 // FABRIK with several end effectors on the tree of an armature's chains (Aristidou, Chrysanthou & Lasenby
 // 2016). The forward stage walks from the effectors to the tree roots: each joint's new position is the
@@ -91,11 +91,11 @@ class MultiFabrikMode final : public MultiModeSolver {
         if (weight_[child] <= 0.0) continue;
         Vector3d towards = tree_.position(node) - proposed_[child];
         double length = towards.norm();
-        if (length < kTiny) {
+        if (length < kTinyLength) {
           towards = tree_.position(node) - tree_.position(child);
           length = towards.norm();
         }
-        const Vector3d direction = length < kTiny ? Vector3d::Zero() : Vector3d(towards / length);
+        const Vector3d direction = length < kTinyLength ? Vector3d::Zero() : Vector3d(towards / length);
         sum += weight_[child] * (proposed_[child] + tree_.boneLength(child) * direction);
         total += weight_[child];
       }
@@ -124,10 +124,10 @@ class MultiFabrikMode final : public MultiModeSolver {
     Vector3d wantedSum = Vector3d::Zero();
     int voters = 0;
     for (const int child : tree_.children(node)) {
-      if (weight_[child] <= 0.0 || tree_.boneLength(child) < kTiny) continue;
+      if (weight_[child] <= 0.0 || tree_.boneLength(child) < kTinyLength) continue;
       const Vector3d current = tree_.childOffset(child);
       const Vector3d towards = proposed_[child] - tree_.position(node);
-      if (current.norm() < kTiny || towards.norm() < kTiny) continue;
+      if (current.norm() < kTinyLength || towards.norm() < kTinyLength) continue;
       const Vector3d wanted = towards.normalized() * current.norm();
       correlation += weight_[child] * current * wanted.transpose();
       currentSum += weight_[child] * current;
@@ -143,7 +143,7 @@ class MultiFabrikMode final : public MultiModeSolver {
         return Quaterniond(Matrix3d(svd.matrixV() * fix * svd.matrixU().transpose())).normalized();
       }
     }
-    if (currentSum.norm() < kTiny || wantedSum.norm() < kTiny) return std::nullopt;
+    if (currentSum.norm() < kTinyLength || wantedSum.norm() < kTinyLength) return std::nullopt;
     return Quaterniond::FromTwoVectors(currentSum, wantedSum);
   }
 

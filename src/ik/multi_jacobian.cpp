@@ -5,6 +5,7 @@
 
 #include "multi_mode.hpp"
 #include "multi_tree.hpp"
+#include "rotation_vector.hpp"
 
 namespace rigforge {
 namespace {
@@ -14,20 +15,8 @@ using Eigen::MatrixXd;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
-
-// The rotation vector (axis × angle, shortest way) of a unit quaternion.
-Vector3d rotationVector(Quaterniond q) {
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double s = q.vec().norm();
-  if (s < 1e-12) return 2.0 * q.vec();
-  return q.vec() * (2.0 * std::atan2(s, q.w()) / s);
-}
-
-Quaterniond fromRotationVector(const Vector3d& v) {
-  const double angle = v.norm();
-  if (angle < 1e-12) return Quaterniond::Identity();
-  return Quaterniond(AngleAxisd(angle, v / angle));
-}
+using ik_detail::fromRotationVector;
+using ik_detail::toRotationVector;
 
 constexpr double kProjectorRegularisation = 1e-9;  // metres², against a rank-deficient J·Jᵀ
 constexpr int kStallSteps = 3;                     // steps without progress before the solve stops
@@ -117,7 +106,7 @@ class JacobianMode final : public MultiModeSolver {
       error_.segment<3>(row) = positionScale * positionError;
       if (target.orientation) {
         Vector3d turn =
-            rotationVector(target.orientation->cast<double>() * tree_.worldRotation(effector).conjugate());
+            toRotationVector(target.orientation->cast<double>() * tree_.worldRotation(effector).conjugate());
         if (turn.norm() > settings_.maxStepAngle) turn *= settings_.maxStepAngle / turn.norm();
         error_.segment<3>(row + 3) = orientationScale * turn;
       }
@@ -137,7 +126,7 @@ class JacobianMode final : public MultiModeSolver {
         const Quaterniond& above = tree_.parentWorldRotation(node);
         const Quaterniond towards =
             above * reference_[node] * tree_.localRotation(node).conjugate() * above.conjugate();
-        secondary_.segment<3>(3 * node) = settings_.nullSpaceGain * rotationVector(towards);
+        secondary_.segment<3>(3 * node) = settings_.nullSpaceGain * toRotationVector(towards);
       }
     }
     normal_.noalias() = jacobian_ * jacobian_.transpose();

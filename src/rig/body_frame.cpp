@@ -87,7 +87,7 @@ struct Unit {
 
 }  // namespace
 
-Transform BodyFrame::toCanonical() const {
+Transform MeshBodyFrame::toCanonical() const {
   Mat3 rotation;
   rotation.row(0) = left;
   rotation.row(1) = up;
@@ -99,8 +99,9 @@ Transform BodyFrame::toCanonical() const {
   return change;
 }
 
-Result<BodyFrame> detectBodyFrame(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
-                                  const BodyFrameOptions& options) {
+Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
+                                          std::span<const std::uint32_t> indices,
+                                          const MeshBodyFrameOptions& options) {
   if (indices.size() < 3 || indices.size() % 3 != 0) {
     return makeError(ErrorCode::kInvalidData,
                      "expected at least one triangle (a multiple of 3 indices), found " +
@@ -153,7 +154,7 @@ Result<BodyFrame> detectBodyFrame(std::span<const Vec3> positions, std::span<con
       sampleSurface(positions, indices, cumulative, options.samples, options.seed);
   const PointGrid targets(
       sampleSurface(positions, indices, cumulative, 4 * options.samples, options.seed + 1));
-  BodyFrame frame;
+  MeshBodyFrame frame;
   Vec3 up, left, facing;
   float axisConfidence = 1.0f;
   if (options.up == UpHint::kAuto) {

@@ -156,7 +156,7 @@ Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<cons
     }
     v = remap[v];
   }
-  Result<BodyFrame> frame = detectBodyFrame(bodyPositions, body, options.frame);
+  Result<MeshBodyFrame> frame = detectMeshBodyFrame(bodyPositions, body, options.frame);
   if (!frame) return frame.error();
   prepared.frame = std::move(*frame);
   char line[256];

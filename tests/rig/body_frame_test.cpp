@@ -62,7 +62,7 @@ class BodyFrameCases : public ::testing::TestWithParam<FrameCase> {};
 TEST_P(BodyFrameCases, MatchesTheTruth) {
   const FrameCase& c = GetParam();
   const Placed placed = place(c.params, c.rotation, c.scale, Vec3(0.3f, -0.2f, 0.5f) * c.scale);
-  Result<BodyFrame> frame = detectBodyFrame(placed.positions, placed.indices);
+  Result<MeshBodyFrame> frame = detectMeshBodyFrame(placed.positions, placed.indices);
   ASSERT_TRUE(frame.ok()) << frame.error().toString();
   EXPECT_LT(angleDegrees(frame->up, c.rotation * Vec3::UnitY()), 3.0f) << "up " << frame->up.transpose();
   EXPECT_LT(angleDegrees(frame->facing, c.rotation * Vec3::UnitZ()), 3.0f)
@@ -104,12 +104,12 @@ INSTANTIATE_TEST_SUITE_P(
                                 Quat(Eigen::AngleAxisf(3.0f, Vec3::UnitX())), 1000.0f, "mm"}),
     [](const ::testing::TestParamInfo<FrameCase>& testInfo) { return std::string(testInfo.param.name); });
 
-TEST(BodyFrame, RandomHumanoidsAreOrientedCorrectly) {
+TEST(MeshBodyFrame, RandomHumanoidsAreOrientedCorrectly) {
   for (std::uint32_t seed = 1; seed <= 8; ++seed) {
     const Quat rotation(Eigen::AngleAxisf(
         0.7f * float(seed), Vec3(std::sin(float(seed)), 1.0f, std::cos(2.0f * seed)).normalized()));
     const Placed placed = place(randomHumanoidParams(seed, 0.015f), rotation, 1.0f, Vec3::Zero());
-    Result<BodyFrame> frame = detectBodyFrame(placed.positions, placed.indices);
+    Result<MeshBodyFrame> frame = detectMeshBodyFrame(placed.positions, placed.indices);
     ASSERT_TRUE(frame.ok());
     EXPECT_LT(angleDegrees(frame->up, rotation * Vec3::UnitY()), 3.0f) << "seed " << seed;
     EXPECT_LT(angleDegrees(frame->facing, rotation * Vec3::UnitZ()), 3.0f) << "seed " << seed;
@@ -117,39 +117,39 @@ TEST(BodyFrame, RandomHumanoidsAreOrientedCorrectly) {
   }
 }
 
-TEST(BodyFrame, UpHintFixesUpAndStillFindsFacing) {
+TEST(MeshBodyFrame, UpHintFixesUpAndStillFindsFacing) {
   const Placed placed = place(coarse(tPose()), zUpFacingMinusX(), 1.0f, Vec3::Zero());
-  BodyFrameOptions options;
+  MeshBodyFrameOptions options;
   options.up = UpHint::kZ;
-  Result<BodyFrame> frame = detectBodyFrame(placed.positions, placed.indices, options);
+  Result<MeshBodyFrame> frame = detectMeshBodyFrame(placed.positions, placed.indices, options);
   ASSERT_TRUE(frame.ok());
   EXPECT_EQ(frame->up, Vec3::UnitZ());
   EXPECT_LT(angleDegrees(frame->facing, -Vec3::UnitX()), 3.0f);
   EXPECT_NEAR(frame->heightMetres(), placed.height, 0.01f * placed.height);
 }
 
-TEST(BodyFrame, RescalesAHeightNoUnitExplains) {
+TEST(MeshBodyFrame, RescalesAHeightNoUnitExplains) {
   const Placed placed = place(coarse(aPose()), kIdentity, 0.6f, Vec3::Zero());
-  Result<BodyFrame> frame = detectBodyFrame(placed.positions, placed.indices);
+  Result<MeshBodyFrame> frame = detectMeshBodyFrame(placed.positions, placed.indices);
   ASSERT_TRUE(frame.ok());
   EXPECT_EQ(frame->unit, "rescaled");
   EXPECT_NEAR(frame->heightMetres(), 1.75f, 1e-3f);
   EXPECT_NE(frame->notes.back().find("Rescaled"), std::string::npos);
 }
 
-TEST(BodyFrame, DegenerateInputGivesClearErrors) {
+TEST(MeshBodyFrame, DegenerateInputGivesClearErrors) {
   const std::vector<Vec3> points{Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()};
-  EXPECT_FALSE(detectBodyFrame(points, std::vector<std::uint32_t>{}).ok());
-  Result<BodyFrame> outOfRange = detectBodyFrame(points, std::vector<std::uint32_t>{0, 1, 3});
+  EXPECT_FALSE(detectMeshBodyFrame(points, std::vector<std::uint32_t>{}).ok());
+  Result<MeshBodyFrame> outOfRange = detectMeshBodyFrame(points, std::vector<std::uint32_t>{0, 1, 3});
   ASSERT_FALSE(outOfRange.ok());
   EXPECT_EQ(outOfRange.error().location, "indices[2]");
   const std::vector<Vec3> flat{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-  Result<BodyFrame> zeroArea = detectBodyFrame(flat, std::vector<std::uint32_t>{0, 1, 2});
+  Result<MeshBodyFrame> zeroArea = detectMeshBodyFrame(flat, std::vector<std::uint32_t>{0, 1, 2});
   ASSERT_FALSE(zeroArea.ok());
   EXPECT_NE(zeroArea.error().message.find("non-zero total area"), std::string::npos);
   const std::vector<Vec3> nan{Vec3::Zero(), Vec3::Constant(std::numeric_limits<float>::quiet_NaN()),
                               Vec3::UnitY()};
-  Result<BodyFrame> notFinite = detectBodyFrame(nan, std::vector<std::uint32_t>{0, 1, 2});
+  Result<MeshBodyFrame> notFinite = detectMeshBodyFrame(nan, std::vector<std::uint32_t>{0, 1, 2});
   ASSERT_FALSE(notFinite.ok());
   EXPECT_EQ(notFinite.error().location, "positions[1]");
 }

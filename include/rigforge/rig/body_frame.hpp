@@ -13,7 +13,7 @@ namespace rigforge {
 // Which way is up, when the caller knows (`--up auto|y|z`).
 enum class UpHint { kAuto, kY, kZ };
 
-struct BodyFrameOptions {
+struct MeshBodyFrameOptions {
   UpHint up = UpHint::kAuto;
   std::uint32_t seed = 1;  // for the surface samples of the mirror and slab tests
   int samples = 6000;      // area-weighted surface samples
@@ -23,7 +23,7 @@ struct BodyFrameOptions {
 // any scan to RigForge's frame (metres, +Y up, facing +Z, left = +X, feet on y = 0). `toCanonical()` is that
 // change. Confidences are in [0, 1]: near 0 means the rule that picked the axis or its sign was close to a
 // tie, and the notes say which cue decided.
-struct BodyFrame {
+struct MeshBodyFrame {
   Vec3 up = Vec3::UnitY();         // unit, mesh space
   Vec3 facing = Vec3::UnitZ();     // unit, mesh space, the direction the character looks
   Vec3 left = Vec3::UnitX();       // unit, up × facing (the character's left)
@@ -55,7 +55,8 @@ struct BodyFrame {
 //    rescale to 1.75 m, with a note.
 // With an UpHint, up is +Y or +Z of the mesh and only steps 2, 4 and 5 run. Errors: no triangle, non-finite
 // positions, an index out of range, or zero total area.
-Result<BodyFrame> detectBodyFrame(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
-                                  const BodyFrameOptions& options = {});
+Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
+                                          std::span<const std::uint32_t> indices,
+                                          const MeshBodyFrameOptions& options = {});
 
 }  // namespace rigforge

@@ -18,7 +18,7 @@ namespace rigforge {
 struct MeshPrepareOptions {
   WeldOptions weld;
   float mainComponentFraction = 0.05f;  // share of the largest component's area that makes a piece body
-  BodyFrameOptions frame;
+  MeshBodyFrameOptions frame;
   int decimateAbove = 200000;  // welded triangle count above which analysis uses a decimated copy
   DecimationOptions decimation;
 };
@@ -33,7 +33,7 @@ struct PreparedMesh {
   std::vector<std::uint32_t> indices;     // 3 × #T welded triangles (collapsed and repeated ones removed)
   WeldMap weld;                           // input vertex ↔ welded vertex
   MeshComponents components;              // over the welded triangles
-  BodyFrame frame;                        // detected on the body components
+  MeshBodyFrame frame;                    // detected on the body components
   std::optional<DecimatedMesh> analysis;  // decimated copy of the welded mesh, when it was large
   int collapsedTriangles = 0;             // input triangles removed because welding collapsed them
   int repeatedTriangles = 0;        // input triangles removed as repeats of another (same three vertices)
