@@ -49,6 +49,8 @@ function(rigforge_add_test_executable target layer)
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} rigforge_test_support GTest::gtest_main GTest::gmock
                                           rigforge_options rigforge_test_options)
   target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
+  # Test files are compiled one by one: each keeps its small helpers (expectNear, aboutZ, …) to itself.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
   if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_render$"))
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer}
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
