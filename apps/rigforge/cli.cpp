@@ -26,7 +26,8 @@ int run(int argc, char** argv) {
   };
   add("info", "Describe a character or motion file: meshes, skins, joints, clips, size, units.", addInfoVerb);
   add("convert", "Convert any supported file to glTF/GLB or BVH.", addConvertVerb);
-  add("demo", "Run the main job on built-in defaults (CMU 01_01.bvh to an animated, skinned glTF).",
+  add("demo",
+      "Run the main job on built-in defaults: rig HUMAN.blend, retarget CMU 01_01.bvh onto it, draw both.",
       addDemoVerb);
   add("ik", "Solve IK for one pose (chains towards target positions) and write the posed character.",
       addIkVerb);
@@ -35,7 +36,8 @@ int run(int argc, char** argv) {
   add("match", "Match the limbs of two skeletons and print or write the chain map.", addMatchVerb);
   add("render", "Draw a contact sheet (PNG) of a character or motion: skeleton, mesh, weights, side by side.",
       addRenderVerb);
-  add("rig", "Rig a static human mesh or scan: fit a humanoid skeleton and compute skin weights.", addRigVerb);
+  add("rig", "Rig a static human mesh or scan: fit a humanoid skeleton and compute skin weights.",
+      addRigVerb);
   add("weights", "Recompute the skin weights of a character's meshes (heat, voxel or nearest bone).",
       addWeightsVerb);
   add("retarget", "Put a motion on another character (automatic chain map, IK cleanup, foot contacts).",
