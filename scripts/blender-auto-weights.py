@@ -6,9 +6,9 @@
 # parents before children), one bone per joint from it to its first child (a leaf gets half its parent's
 # bone length, as RigForge's leaf segments). Then parents the mesh to the armature with
 # bpy.ops.object.parent_set(type='ARMATURE_AUTO'), times that call alone, and prints one JSON line prefixed
-# with "RIGFORGE_BLENDER ": seconds, whether Blender reported "Bone Heat Weighting: failed to find solution
-# for one or more bones" (read from its stdout while the call runs), bones whose vertex group is missing or
-# empty, and vertices left with no weight at all.
+# with "RIGFORGE_BLENDER ": wall and CPU seconds, whether Blender reported "Bone Heat Weighting: failed to
+# find solution for one or more bones" (read from its stdout while the call runs), bones whose vertex group
+# is missing or empty, and vertices left with no weight at all.
 # Usage: blender -b --factory-startup -t 1 --python scripts/blender-auto-weights.py -- MESH.ply SKELETON.json
 import json
 import os
@@ -89,7 +89,8 @@ def make_armature_object(joints):
 
 
 def parent_with_automatic_weights(mesh_obj, armature_obj):
-    """Runs ARMATURE_AUTO with Blender's C-level stdout sent to a file; returns seconds and that output."""
+    """Runs ARMATURE_AUTO with Blender's C-level stdout sent to a file; returns wall and CPU seconds (all
+    threads), the operator's result and that output."""
     bpy.ops.object.select_all(action="DESELECT")
     mesh_obj.select_set(True)
     armature_obj.select_set(True)
@@ -100,7 +101,9 @@ def parent_with_automatic_weights(mesh_obj, armature_obj):
         os.dup2(captured.fileno(), 1)
         try:
             start = time.perf_counter()
+            cpu_start = time.process_time()
             result = bpy.ops.object.parent_set(type="ARMATURE_AUTO")
+            cpu_seconds = time.process_time() - cpu_start
             seconds = time.perf_counter() - start
         finally:
             sys.stdout.flush()
@@ -109,7 +112,7 @@ def parent_with_automatic_weights(mesh_obj, armature_obj):
         captured.seek(0)
         output = captured.read().decode("utf-8", "replace")
     sys.stdout.write(output)
-    return seconds, sorted(result), output
+    return seconds, cpu_seconds, sorted(result), output
 
 
 def weight_census(mesh_obj, bone_names):
@@ -137,7 +140,7 @@ def main():
         joints = json.load(stream)["joints"]
     mesh_obj = make_mesh_object(vertices, triangles)
     armature_obj = make_armature_object(joints)
-    seconds, result, output = parent_with_automatic_weights(mesh_obj, armature_obj)
+    seconds, cpu_seconds, result, output = parent_with_automatic_weights(mesh_obj, armature_obj)
     empty, unweighted = weight_census(mesh_obj, [joint["name"] for joint in joints])
     report = {
         "mesh": mesh_path,
@@ -146,6 +149,7 @@ def main():
         "bones": len(joints),
         "result": result,
         "seconds": seconds,
+        "cpuSeconds": cpu_seconds,
         "heatFailed": HEAT_FAILURE in output,
         "emptyBones": empty,
         "unweightedVertices": unweighted,

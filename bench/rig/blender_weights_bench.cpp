@@ -3,13 +3,15 @@
 // mesh (every original vertex, in RigForge's frame) goes to a binary PLY and the fitted skeleton to a JSON
 // file; then `blender -b --factory-startup -t 1 --python scripts/blender-auto-weights.py` builds an armature
 // from that skeleton and parents the mesh with ARMATURE_AUTO (bone heat), timing that call alone. Counters:
-// RigForge's total and weights seconds, Blender's seconds, the ratios, and where Blender failed (its
-// "Bone Heat Weighting: failed to find solution" warning, bones left with empty vertex groups, vertices left
-// with no weight) next to RigForge's own fallbacks. Environment: RIGFORGE_BLENDER (executable, default
-// "blender"), RIGFORGE_BLENDER_SCRIPT (default: scripts/ beside this source), RIGFORGE_BLENDER_WORKDIR
-// (keep the PLY, JSON and Blender's output there; default: a temporary folder removed afterwards).
+// RigForge's total (wall and CPU) and weights seconds, Blender's (wall and CPU), the ratios, and where
+// Blender failed (its "Bone Heat Weighting: failed to find solution" warning, bones left with empty vertex
+// groups, vertices left with no weight) next to RigForge's own fallbacks and joints no vertex is weighted to.
+// Environment: RIGFORGE_BLENDER (executable, default "blender"), RIGFORGE_BLENDER_SCRIPT (default: scripts/
+// beside this source), RIGFORGE_BLENDER_WORKDIR (keep the PLY, JSON and Blender's output there; default: a
+// temporary folder removed afterwards).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -67,6 +69,21 @@ bool writeSkeletonJson(const Skeleton& skeleton, const fs::path& path) {
   return static_cast<bool>(out);
 }
 
+// Joints of the rigged character's skeleton that no vertex of any of its meshes is weighted to (influences
+// index the one skin's joint list).
+int emptyJointCount(const Character& character) {
+  const Skin& skin = character.skins.front();
+  std::vector<bool> used(character.skeletons.front().jointCount(), false);
+  for (const Mesh& mesh : character.meshes) {
+    for (const Primitive& primitive : mesh.primitives) {
+      for (size_t i = 0; i < primitive.influences.weights.size(); ++i) {
+        if (primitive.influences.weights[i] > 0.0f) used[skin.joints[primitive.influences.joints[i]]] = true;
+      }
+    }
+  }
+  return static_cast<int>(std::count(used.begin(), used.end(), false));
+}
+
 // The "RIGFORGE_BLENDER {...}" line of Blender's output, or a null json.
 nlohmann::json readBlenderReport(const fs::path& stdoutPath) {
   std::ifstream in(stdoutPath);
@@ -121,9 +138,11 @@ void BM_RigForgeVsBlender(benchmark::State& state) {
                                      .string());
   for (auto _ : state) {
     StageTimedRigger rigger;
+    const double cpuStart = processCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
     Result<CharacterRig> rigged = rigCharacter(*input, rigger);
     const double rigSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rigCpuSeconds = processCpuSeconds() - cpuStart;
     if (!rigged) {
       state.SkipWithError(rigged.error().toString().c_str());
       return;
@@ -165,14 +184,19 @@ void BM_RigForgeVsBlender(benchmark::State& state) {
       return;
     }
     const double blenderSeconds = report.value("seconds", 0.0);
+    const double blenderCpuSeconds = report.value("cpuSeconds", 0.0);
     state.counters["vertices"] = static_cast<double>(mesh.positions.size());
     state.counters["triangles"] = static_cast<double>(mesh.indices.size() / 3);
     state.counters["rf_total_s"] = rigSeconds;
+    state.counters["rf_total_cpu_s"] = rigCpuSeconds;
     state.counters["rf_weights_s"] = rigger.seconds().weights;
     state.counters["rf_fallbacks"] = rigger.fallbacks();
+    state.counters["rf_empty_joints"] = emptyJointCount(rigged->character);
     state.counters["bl_s"] = blenderSeconds;
+    state.counters["bl_cpu_s"] = blenderCpuSeconds;
     state.counters["bl_process_s"] = outcome->seconds;
     state.counters["ratio_total"] = rigSeconds > 0.0 ? blenderSeconds / rigSeconds : 0.0;
+    state.counters["ratio_cpu"] = rigCpuSeconds > 0.0 ? blenderCpuSeconds / rigCpuSeconds : 0.0;
     state.counters["ratio_weights"] =
         rigger.seconds().weights > 0.0 ? blenderSeconds / rigger.seconds().weights : 0.0;
     state.counters["bl_heat_failed"] = report.value("heatFailed", false) ? 1.0 : 0.0;
@@ -183,10 +207,7 @@ void BM_RigForgeVsBlender(benchmark::State& state) {
 }
 BENCHMARK(BM_RigForgeVsBlender)
     ->ArgName("case")
-    ->Arg(static_cast<int>(RigCase::kHumanoid50k))
-    ->Arg(static_cast<int>(RigCase::kLooseScan50k))
-    ->Arg(static_cast<int>(RigCase::kHumanBlend))
-    ->Arg(static_cast<int>(RigCase::kScan500k))
+    ->DenseRange(static_cast<int>(RigCase::kHumanoid50k), static_cast<int>(RigCase::kFins50k))
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

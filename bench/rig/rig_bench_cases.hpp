@@ -1,6 +1,6 @@
-// The meshes the end-to-end rigging benchmarks run on (a ~50k-vertex synthetic humanoid, a damaged scan with
-// loose pieces at the same size, a ~500k-triangle damaged scan, Assimp's BLEND/HUMAN.blend), a rigger that
-// times its stages, and peak-memory probes. Shared by rig_end_to_end_bench.cpp and blender_weights_bench.cpp
+// The meshes the end-to-end rigging benchmarks run on (synthetic humanoids of ~50k vertices, clean or with
+// scan damage, ~540k-triangle scans, Assimp's BLEND/HUMAN.blend), a rigger that times its stages, and
+// peak-memory and CPU-time probes. Shared by rig_end_to_end_bench.cpp and blender_weights_bench.cpp
 // so that both measure the same inputs.
 #pragma once
 
@@ -21,19 +21,42 @@
 
 namespace rigforge::bench {
 
-// The benchmark inputs, by what they stand for.
-enum class RigCase { kHumanoid50k, kLooseScan50k, kScan500k, kHumanBlend };
+// The benchmark inputs, by what they stand for: a clean synthetic humanoid of about 50k vertices (A-pose),
+// the same with all the scan damage at once or with one kind of damage alone (to see which one breaks
+// Blender's bone heat), a ~540k-triangle scan (the 1.2 cm humanoid subdivided twice) damaged or with noise
+// only, and Assimp's BLEND/HUMAN.blend.
+enum class RigCase {
+  kHumanoid50k,
+  kDamaged50k,  // holes, loose pieces, 10% duplicated faces, fins, noise
+  kHumanBlend,
+  kScan500k,       // holes, loose pieces, 30% duplicated faces, noise
+  kCleanScan500k,  // noise only: watertight and welded
+  kHoles50k,
+  kLoosePieces50k,
+  kDuplicates50k,
+  kFins50k,
+};
 
 inline const char* rigCaseName(RigCase which) {
   switch (which) {
     case RigCase::kHumanoid50k:
       return "humanoid_50k";
-    case RigCase::kLooseScan50k:
-      return "loose_scan_50k";
-    case RigCase::kScan500k:
-      return "scan_500k";
+    case RigCase::kDamaged50k:
+      return "damaged_scan_50k";
     case RigCase::kHumanBlend:
       return "HUMAN.blend";
+    case RigCase::kScan500k:
+      return "damaged_scan_500k";
+    case RigCase::kCleanScan500k:
+      return "clean_scan_500k";
+    case RigCase::kHoles50k:
+      return "holes_50k";
+    case RigCase::kLoosePieces50k:
+      return "loose_pieces_50k";
+    case RigCase::kDuplicates50k:
+      return "duplicates_50k";
+    case RigCase::kFins50k:
+      return "fins_50k";
   }
   return "?";
 }
@@ -47,27 +70,57 @@ inline Character characterOfPrimitive(Primitive mesh, const std::string& name) {
   return character;
 }
 
+// The scan damage of each synthetic case (seed 5; nothing for the clean humanoid).
+inline ScanDamage rigCaseDamage(RigCase which) {
+  ScanDamage damage;
+  damage.seed = 5;
+  switch (which) {
+    case RigCase::kDamaged50k:
+      damage.noiseSigma = 0.0005f;
+      damage.holes = 6;
+      damage.loosePieces = 8;
+      damage.duplicateFraction = 0.1f;
+      damage.fins = 20;  // non-manifold edges, as scans have
+      break;
+    case RigCase::kScan500k:
+      damage.subdivisions = 2;  // 36k triangles at 1.2 cm → about 550k
+      damage.noiseSigma = 0.0005f;
+      damage.holes = 6;
+      damage.loosePieces = 8;
+      damage.duplicateFraction = 0.3f;
+      break;
+    case RigCase::kCleanScan500k:
+      damage.subdivisions = 2;
+      damage.noiseSigma = 0.0005f;
+      break;
+    case RigCase::kHoles50k:
+      damage.holes = 6;
+      break;
+    case RigCase::kLoosePieces50k:
+      damage.loosePieces = 8;
+      break;
+    case RigCase::kDuplicates50k:
+      damage.duplicateFraction = 0.1f;
+      break;
+    case RigCase::kFins50k:
+      damage.fins = 20;
+      break;
+    default:
+      break;
+  }
+  return damage;
+}
+
 // Builds one input. The synthetic ones use fixed seeds; HUMAN.blend is read from `modelsDir`.
 inline Result<Character> makeRigCase(RigCase which, const std::string& modelsDir) {
   if (which == RigCase::kHumanBlend) return loadCharacter(modelsDir + "/BLEND/HUMAN.blend");
+  const bool large = which == RigCase::kScan500k || which == RigCase::kCleanScan500k;
   SyntheticHumanoidParams params = aPose();
-  params.voxelSize = which == RigCase::kScan500k ? 0.012f : 0.007f;  // 0.007: about 50k vertices
+  params.voxelSize = large ? 0.012f : 0.007f;  // 0.007: about 50k vertices
   Result<SyntheticHumanoid> body = generateHumanoid(params);
   if (!body) return body.error();
   if (which == RigCase::kHumanoid50k) return characterOfPrimitive(std::move(body->mesh), rigCaseName(which));
-  ScanDamage damage;
-  damage.seed = 5;
-  damage.noiseSigma = 0.0005f;
-  damage.holes = 6;
-  damage.loosePieces = 8;
-  damage.duplicateFraction = 0.1f;
-  if (which == RigCase::kScan500k) {
-    damage.subdivisions = 2;  // 36k triangles at 1.2 cm → about 540k
-    damage.duplicateFraction = 0.3f;
-  } else {
-    damage.fins = 20;  // non-manifold edges, as scans have
-  }
-  return characterOfPrimitive(applyScanDamage(body->mesh, damage), rigCaseName(which));
+  return characterOfPrimitive(applyScanDamage(body->mesh, rigCaseDamage(which)), rigCaseName(which));
 }
 
 // Wall-clock seconds of each stage of one rig.

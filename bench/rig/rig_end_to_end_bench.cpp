@@ -1,10 +1,11 @@
 // The whole rig of a mesh, as `rigforge rig` runs it (rigCharacter: gather, mesh preparation, skeleton fit,
 // heat weights, transfer back to every original vertex), single thread, on a ~50k-vertex synthetic humanoid,
-// the same with scan damage (holes, loose pieces, duplicated vertices, fins), a ~540k-triangle damaged scan
-// (analysed on its decimated copy) and Assimp's BLEND/HUMAN.blend. Targets (issue 5): 50k vertices ≤ 3 s,
-// 500k triangles ≤ 30 s within 4 GB. Counters: the stage split in seconds (prep_s = everything but fit and
-// weights: gather, weld, components, frame, decimation, transfer back), the peak resident memory of the
-// process during the rig (input included), and CPU time over wall time (1.0 = one thread busy).
+// the same with scan damage (holes, loose pieces, duplicated vertices, fins), Assimp's BLEND/HUMAN.blend and
+// ~550k-triangle scans, damaged or with noise only (analysed on their decimated copies). Targets (issue 5):
+// 50k vertices ≤ 3 s, 500k triangles ≤ 30 s within 4 GB. Counters: the stage split in seconds (prep_s =
+// everything but fit and weights: gather, weld, components, frame, decimation, transfer back), the peak
+// resident memory of the process during the rig (input included), and CPU time over wall time (1.0 = one
+// thread busy).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -77,13 +78,14 @@ void BM_RigEndToEnd(benchmark::State& state) {
 BENCHMARK(BM_RigEndToEnd)
     ->ArgName("case")
     ->Arg(static_cast<int>(RigCase::kHumanoid50k))
-    ->Arg(static_cast<int>(RigCase::kLooseScan50k))
+    ->Arg(static_cast<int>(RigCase::kDamaged50k))
     ->Arg(static_cast<int>(RigCase::kHumanBlend))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 BENCHMARK(BM_RigEndToEnd)
     ->ArgName("case")
     ->Arg(static_cast<int>(RigCase::kScan500k))
+    ->Arg(static_cast<int>(RigCase::kCleanScan500k))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
