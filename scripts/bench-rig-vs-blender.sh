@@ -32,32 +32,34 @@ def count(value):
     return f"{value / 1000:.0f}k" if value >= 10000 else f"{value:.0f}"
 
 
-print("RigForge end to end, single thread (mean of the iterations; wall clock, CPU in brackets):\n")
-print("| mesh | vertices / triangles | analysed vertices | prepare | fit | heat weights | total wall (CPU) "
-      "| peak RSS | heat fallbacks |")
+print("RigForge end to end, single thread (mean of the iterations); CPU seconds, wall in brackets:\n")
+print("| mesh | vertices / triangles | analysed vertices | prepare + transfer (wall) | fit | heat weights "
+      "| total | peak RSS | heat fallbacks |")
 print("|---|---|---|---|---|---|---|---|---|")
 for b in rig:
     if "error_message" in b:
         print(f"| {b.get('label', b['name'])} | failed: {b['error_message']} |")
         continue
     print(f"| {b['label']} | {count(b['vertices'])} / {count(b['triangles'])} | {count(b['analysis_vertices'])} "
-          f"| {b['prep_s']:.2f} s | {b['fit_s']:.2f} s | {b['weights_s']:.2f} s "
-          f"| {b['real_time'] / 1000:.2f} s ({b['cpu_time'] / 1000:.2f} s) | {b['peak_MiB']:.0f} MiB "
+          f"| ({b['prep_s']:.2f} s) | {b['fit_cpu_s']:.2f} s ({b['fit_s']:.2f} s) "
+          f"| {b['weights_cpu_s']:.2f} s ({b['weights_s']:.2f} s) "
+          f"| {b['cpu_time'] / 1000:.2f} s ({b['real_time'] / 1000:.2f} s) | {b['peak_MiB']:.0f} MiB "
           f"| {b['fallbacks']:.0f} |")
 
-print("\nBlender 3.4 automatic weights (ARMATURE_AUTO, -t 1) on the same mesh and RigForge's skeleton:\n")
-print("| mesh | vertices | RigForge rig wall (CPU) | RigForge heat weights | Blender wall (CPU) "
-      "| ratio wall (CPU) | Blender heat failure | Blender empty bones / unweighted vertices "
-      "| RigForge fallbacks / empty joints |")
+print("\nBlender 3.4 automatic weights (ARMATURE_AUTO, -t 1) on the same mesh and RigForge's fitted skeleton; "
+      "CPU seconds, wall in brackets:\n")
+print("| mesh | vertices / triangles | RigForge heat weights | RigForge whole rig | Blender automatic weights "
+      "| ratio, weights | ratio, whole rig | Blender | RigForge |")
 print("|---|---|---|---|---|---|---|---|---|")
 for b in blender:
     if "error_message" in b:
         print(f"| {b.get('label', b['name'])} | failed: {b['error_message']} |")
         continue
-    failed = "yes" if b["bl_heat_failed"] else "no"
-    print(f"| {b['label']} | {count(b['vertices'])} | {b['rf_total_s']:.2f} s ({b['rf_total_cpu_s']:.2f} s) "
-          f"| {b['rf_weights_s']:.2f} s | {b['bl_s']:.2f} s ({b['bl_cpu_s']:.2f} s) "
-          f"| {b['ratio_total']:.1f}× ({b['ratio_cpu']:.1f}×) | {failed} "
-          f"| {b['bl_empty_bones']:.0f} / {b['bl_unweighted']:.0f} "
-          f"| {b['rf_fallbacks']:.0f} / {b['rf_empty_joints']:.0f} |")
+    blender_outcome = "bone-heat failure reported" if b["bl_heat_failed"] else "no warning"
+    blender_outcome += f"; {b['bl_empty_bones']:.0f} empty bones, {count(b['bl_unweighted'])} unweighted vertices"
+    rigforge_outcome = f"{b['rf_fallbacks']:.0f} components fell back; {b['rf_empty_joints']:.0f} joints unweighted"
+    print(f"| {b['label']} | {count(b['vertices'])} / {count(b['triangles'])} "
+          f"| {b['rf_weights_cpu_s']:.2f} s ({b['rf_weights_s']:.2f} s) "
+          f"| {b['rf_total_cpu_s']:.2f} s ({b['rf_total_s']:.2f} s) | {b['bl_cpu_s']:.2f} s ({b['bl_s']:.2f} s) "
+          f"| {b['ratio_weights_cpu']:.1f}× | {b['ratio_cpu']:.1f}× | {blender_outcome} | {rigforge_outcome} |")
 EOF

@@ -2,7 +2,8 @@
 // (rig_bench_cases.hpp): RigForge rigs it end to end (rigCharacter, single thread, stages timed); the rigged
 // mesh (every original vertex, in RigForge's frame) goes to a binary PLY and the fitted skeleton to a JSON
 // file; then `blender -b --factory-startup -t 1 --python scripts/blender-auto-weights.py` builds an armature
-// from that skeleton and parents the mesh with ARMATURE_AUTO (bone heat), timing that call alone. Counters:
+// from that skeleton and parents the mesh with ARMATURE_AUTO (bone heat), timing that call alone (RigForge is
+// timed on its second rig, Blender in a process that has built the mesh: both warm). Counters:
 // RigForge's total (wall and CPU) and weights seconds, Blender's (wall and CPU), the ratios, and where
 // Blender failed (its "Bone Heat Weighting: failed to find solution" warning, bones left with empty vertex
 // groups, vertices left with no weight) next to RigForge's own fallbacks and joints no vertex is weighted to.
@@ -137,6 +138,8 @@ void BM_RigForgeVsBlender(benchmark::State& state) {
                                      .lexically_normal()
                                      .string());
   for (auto _ : state) {
+    StageTimedRigger warmUp;  // a first rig faults in the allocator's pages; Blender is timed warm too
+    benchmark::DoNotOptimize(rigCharacter(*input, warmUp));
     StageTimedRigger rigger;
     const double cpuStart = processCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
@@ -190,6 +193,7 @@ void BM_RigForgeVsBlender(benchmark::State& state) {
     state.counters["rf_total_s"] = rigSeconds;
     state.counters["rf_total_cpu_s"] = rigCpuSeconds;
     state.counters["rf_weights_s"] = rigger.seconds().weights;
+    state.counters["rf_weights_cpu_s"] = rigger.seconds().weightsCpu;
     state.counters["rf_fallbacks"] = rigger.fallbacks();
     state.counters["rf_empty_joints"] = emptyJointCount(rigged->character);
     state.counters["bl_s"] = blenderSeconds;
@@ -199,6 +203,8 @@ void BM_RigForgeVsBlender(benchmark::State& state) {
     state.counters["ratio_cpu"] = rigCpuSeconds > 0.0 ? blenderCpuSeconds / rigCpuSeconds : 0.0;
     state.counters["ratio_weights"] =
         rigger.seconds().weights > 0.0 ? blenderSeconds / rigger.seconds().weights : 0.0;
+    state.counters["ratio_weights_cpu"] =
+        rigger.seconds().weightsCpu > 0.0 ? blenderCpuSeconds / rigger.seconds().weightsCpu : 0.0;
     state.counters["bl_heat_failed"] = report.value("heatFailed", false) ? 1.0 : 0.0;
     state.counters["bl_empty_bones"] =
         static_cast<double>(report.value("emptyBones", nlohmann::json::array()).size());

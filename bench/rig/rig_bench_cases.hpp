@@ -123,10 +123,20 @@ inline Result<Character> makeRigCase(RigCase which, const std::string& modelsDir
   return characterOfPrimitive(applyScanDamage(body->mesh, rigCaseDamage(which)), rigCaseName(which));
 }
 
-// Wall-clock seconds of each stage of one rig.
+// CPU seconds used by this process so far (user + system, all threads).
+inline double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Wall-clock and CPU seconds of each stage of one rig.
 struct RigStageSeconds {
-  double fit = 0.0;      // fitHumanoid + humanoidSkeleton
-  double weights = 0.0;  // computeSkinWeights
+  double fit = 0.0;         // fitHumanoid + humanoidSkeleton, wall
+  double weights = 0.0;     // computeSkinWeights, wall
+  double fitCpu = 0.0;      // the same, CPU time of the process
+  double weightsCpu = 0.0;  // the same, CPU time of the process
 };
 
 // The native humanoid rigger's two calls (fitHumanoid then computeSkinWeights, as NativeHumanoidRigger
@@ -137,15 +147,19 @@ class StageTimedRigger : public AutoRigger {
   Result<RigResult> rig(const RigMesh& mesh, const AutoRigOptions& options) override {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
+    const double cpuStart = processCpuSeconds();
     Result<HumanoidFit> fit = fitHumanoid(mesh.positions, mesh.indices);
     if (!fit) return fit.error();
     Result<Skeleton> skeleton = humanoidSkeleton(fit->joints);
     if (!skeleton) return skeleton.error();
     const auto fitted = Clock::now();
+    const double cpuFitted = processCpuSeconds();
     Result<SkinWeights> weights =
         computeSkinWeights({mesh.positions, mesh.indices}, *skeleton, options.weights);
     if (!weights) return weights.error();
     const auto done = Clock::now();
+    seconds_.fitCpu = cpuFitted - cpuStart;
+    seconds_.weightsCpu = processCpuSeconds() - cpuFitted;
     seconds_.fit = std::chrono::duration<double>(fitted - start).count();
     seconds_.weights = std::chrono::duration<double>(done - fitted).count();
     analysisVertices_ = static_cast<int>(mesh.positions.size());
@@ -194,14 +208,6 @@ inline double lifetimeMaxRssMiB() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-// CPU seconds used by this process so far (user + system, all threads).
-inline double processCpuSeconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 }  // namespace rigforge::bench

@@ -60,6 +60,8 @@ void BM_RigEndToEnd(benchmark::State& state) {
     benchmark::DoNotOptimize(rigged->character.meshes.data());
     stages.fit += rigger.seconds().fit;
     stages.weights += rigger.seconds().weights;
+    stages.fitCpu += rigger.seconds().fitCpu;
+    stages.weightsCpu += rigger.seconds().weightsCpu;
     analysisVertices = rigger.analysisVertices();
     fallbacks = rigger.fallbacks();
   }
@@ -70,6 +72,8 @@ void BM_RigEndToEnd(benchmark::State& state) {
   state.counters["prep_s"] = (total - stages.fit - stages.weights) / runs;
   state.counters["fit_s"] = stages.fit / runs;
   state.counters["weights_s"] = stages.weights / runs;
+  state.counters["fit_cpu_s"] = stages.fitCpu / runs;
+  state.counters["weights_cpu_s"] = stages.weightsCpu / runs;
   state.counters["peak_MiB"] = peak;
   state.counters["maxrss_MiB"] = lifetimeMaxRssMiB();
   state.counters["cpu_per_wall"] = total > 0.0 ? cpu / total : 0.0;

@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "rigforge/rig/laplacian.hpp"
@@ -58,6 +59,46 @@ HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std
   return sources;
 }
 
+using HeatLdlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+using HeatColumns = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Solves P^T L D L^T P X = B for every column of `columns` (#V by #bones, row-major: one vertex's
+// right-hand sides side by side) with the factorization in `solver`: the same arithmetic as one
+// solver.solve per column, but one pass over L forward and one backward update a whole row of right-hand
+// sides each, instead of two passes over L per bone (L is read from memory twice, not 2 × #bones times).
+void solveHeatColumns(const HeatLdlt& solver, HeatColumns& columns) {
+  const Eigen::SparseMatrix<double>& lower = solver.matrixL().nestedExpression();
+  const Eigen::Index n = columns.rows();
+  const Eigen::Index width = columns.cols();
+  if (solver.permutationP().size() > 0) columns = solver.permutationP() * columns;
+  double* x = columns.data();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double* xj = x + j * width;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lower, j); it; ++it) {
+      if (it.index() <= j) continue;
+      double* xi = x + it.index() * width;
+      const double l = it.value();
+      for (Eigen::Index k = 0; k < width; ++k) xi[k] -= l * xj[k];
+    }
+  }
+  const Eigen::VectorXd& diagonal = solver.vectorD();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* xj = x + j * width;
+    const double inverse = 1.0 / diagonal[j];
+    for (Eigen::Index k = 0; k < width; ++k) xj[k] *= inverse;
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
+    double* xj = x + j * width;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lower, j); it; ++it) {
+      if (it.index() <= j) continue;
+      const double* xi = x + it.index() * width;
+      const double l = it.value();
+      for (Eigen::Index k = 0; k < width; ++k) xj[k] -= l * xi[k];
+    }
+  }
+  if (solver.permutationPinv().size() > 0) columns = solver.permutationPinv() * columns;
+}
+
 }  // namespace
 
 HeatResult computeHeatWeights(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
@@ -75,39 +116,49 @@ HeatResult computeHeatWeights(std::span<const Vec3> positions, std::span<const s
   }
   CotangentLaplacian laplacian = buildCotangentLaplacian(positions, indices, options.laplacian);
   result.degenerateTriangles = laplacian.degenerateTriangles;
-  Eigen::SparseMatrix<double> system = laplacian.stiffness;
+  Eigen::SparseMatrix<double> system = std::move(laplacian.stiffness);
   for (int v = 0; v < n; ++v) system.coeffRef(v, v) += laplacian.areas[v] * sources.ofVertex[v].heat;
 
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  const HeatLdlt solver(system);
   if (solver.info() != Eigen::Success) {
     result.outcome = HeatOutcome::kFactorizationFailed;
     result.detail = "expected a positive definite heat system, found the LDLT factorization failing";
     return result;
   }
-  std::vector<bool> heated(bones.boneCount(), false);
+  // Right-hand sides of the bones that heat at least one vertex, side by side.
+  std::vector<int> column(bones.boneCount(), -1);
+  std::vector<int> heatedBones;
   for (const HeatSource& source : sources.ofVertex) {
-    for (int k = 0; k < source.boneCount; ++k) heated[sources.bones[source.firstBone + k]] = true;
-  }
-  Eigen::VectorXd rhs(n);
-  for (int bone = 0; bone < bones.boneCount(); ++bone) {
-    if (!heated[bone]) continue;
-    rhs.setZero();
-    for (int v = 0; v < n; ++v) {
-      const HeatSource& source = sources.ofVertex[v];
-      for (int k = 0; k < source.boneCount; ++k) {
-        if (sources.bones[source.firstBone + k] == bone) {
-          rhs[v] = laplacian.areas[v] * source.heat / source.boneCount;
-        }
+    for (int k = 0; k < source.boneCount; ++k) {
+      const int bone = sources.bones[source.firstBone + k];
+      if (column[bone] < 0) {
+        column[bone] = static_cast<int>(heatedBones.size());
+        heatedBones.push_back(bone);
       }
     }
-    const Eigen::VectorXd w = solver.solve(rhs);
-    ++result.solves;
-    if (solver.info() != Eigen::Success || !w.allFinite()) {
+  }
+  HeatColumns w = HeatColumns::Zero(n, static_cast<Eigen::Index>(heatedBones.size()));
+  for (int v = 0; v < n; ++v) {
+    const HeatSource& source = sources.ofVertex[v];
+    for (int k = 0; k < source.boneCount; ++k) {
+      w(v, column[sources.bones[source.firstBone + k]]) = laplacian.areas[v] * source.heat / source.boneCount;
+    }
+  }
+  solveHeatColumns(solver, w);
+  result.solves = static_cast<int>(heatedBones.size());
+  for (std::size_t c = 0; c < heatedBones.size(); ++c) {
+    if (!w.col(static_cast<Eigen::Index>(c)).allFinite()) {
       result.outcome = HeatOutcome::kFactorizationFailed;
-      result.detail = "expected finite heat weights, found a failed solve for bone " + std::to_string(bone);
+      result.detail =
+          "expected finite heat weights, found a failed solve for bone " + std::to_string(heatedBones[c]);
       return result;
     }
-    for (int v = 0; v < n; ++v) table.row(v)[bone] = static_cast<float>(std::clamp(w[v], 0.0, 1.0));
+  }
+  for (int v = 0; v < n; ++v) {
+    float* row = table.row(v);
+    for (std::size_t c = 0; c < heatedBones.size(); ++c) {
+      row[heatedBones[c]] = static_cast<float>(std::clamp(w(v, static_cast<Eigen::Index>(c)), 0.0, 1.0));
+    }
   }
   return result;
 }

@@ -12,13 +12,16 @@ CotangentLaplacian buildCotangentLaplacian(std::span<const Vec3> positions,
   const int vertexCount = static_cast<int>(positions.size());
   CotangentLaplacian result;
   result.areas = Eigen::VectorXd::Zero(vertexCount);
+  // Off-diagonal entries as triplets; the diagonal (minus the row sums) accumulates apart and joins once per
+  // vertex, which halves what setFromTriplets sorts.
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(indices.size() * 4);
+  triplets.reserve(indices.size() * 2 + static_cast<std::size_t>(vertexCount));
+  std::vector<double> diagonal(static_cast<std::size_t>(vertexCount), 0.0);
   const auto addEdge = [&](int i, int j, double weight) {
     triplets.emplace_back(i, j, -weight);
     triplets.emplace_back(j, i, -weight);
-    triplets.emplace_back(i, i, weight);
-    triplets.emplace_back(j, j, weight);
+    diagonal[i] += weight;
+    diagonal[j] += weight;
   };
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const int v[3] = {static_cast<int>(indices[t]), static_cast<int>(indices[t + 1]),
@@ -54,6 +57,7 @@ CotangentLaplacian buildCotangentLaplacian(std::span<const Vec3> positions,
       for (int corner = 0; corner < 3; ++corner) result.areas[v[corner]] += third;
     }
   }
+  for (int i = 0; i < vertexCount; ++i) triplets.emplace_back(i, i, diagonal[i]);
   result.stiffness.resize(vertexCount, vertexCount);
   result.stiffness.setFromTriplets(triplets.begin(), triplets.end());
   const double meanArea = vertexCount > 0 ? result.areas.sum() / vertexCount : 0.0;
