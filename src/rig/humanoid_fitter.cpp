@@ -1,9 +1,11 @@
 #include "rigforge/rig/humanoid_fitter.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
+#include "rigforge/rig/humanoid_arm.hpp"
 #include "rigforge/rig/humanoid_landmarks.hpp"
 #include "rigforge/rig/skeleton_from_positions.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
@@ -24,68 +26,15 @@ struct TrunkFractions {
 };
 
 // Body proportions the placement uses, as fractions of the height.
-constexpr float kAnkleHeight = 0.045f;    // ankle joint above the floor
-constexpr float kHipBelowHips = 0.02f;    // hip joints below the pelvis joint
-constexpr float kToeFromTip = 0.058f;     // ball of the foot, along the foot from the toe tip
-constexpr float kWristFromTip = 0.1f;     // wrist, along the hand from the finger tip
-constexpr float kArmLength = 0.42f;       // shoulder joint to finger tip (anatomical tables: 0.44)
-constexpr float kArmLengthRange = 0.05f;  // how far the detected arm length may depart from kArmLength
-constexpr float kUpperArmLine[2] = {0.25f, 0.31f};  // arcs from the finger tip that fit the upper arm
-constexpr float kShoulderBelowNeck = 0.035f;        // shoulder joints below the neck joint
-constexpr float kTorsoDepthJump = 1.5f;  // depth × the arm's own depth where an arm path enters the torso
-constexpr float kEntryToJoint = 0.012f;  // shoulder joint beyond that entry along the arm
-constexpr float kUpperArmShare = 0.56f;  // upper arm's share of shoulder-to-wrist
-constexpr float kClavicleShare = 0.2f;   // clavicle start, from the neck towards the shoulder joint
-constexpr float kClavicleDrop = 0.02f;   // clavicle start below the neck joint
+constexpr float kAnkleHeight = 0.045f;        // ankle joint above the floor
+constexpr float kHipBelowHips = 0.02f;        // hip joints below the pelvis joint
+constexpr float kToeFromTip = 0.058f;         // ball of the foot, along the foot from the toe tip
+constexpr float kShoulderBelowNeck = 0.035f;  // shoulder joints below the neck joint
+constexpr float kClavicleShare = 0.2f;        // clavicle start, from the neck towards the shoulder joint
+constexpr float kClavicleDrop = 0.02f;        // clavicle start below the neck joint
+constexpr float kClavicleSide = 0.01f;        // clavicle start at least this far to its own side of the neck
 
 int idx(J joint) { return static_cast<int>(joint); }
-
-// Arc length from the finger tip at which an arm path enters the torso: where its depth first exceeds
-// kTorsoDepthJump × the arm's own median depth, plus kEntryToJoint. Clear for arms held out, blurred for arms
-// close to the body.
-float torsoEntryArc(const SolidField& field, const MedialPath& arm, float height) {
-  std::vector<float> depths;
-  for (size_t i = 0; i < arm.points.size(); ++i) {
-    if (arm.arcLength[i] > 0.12f * height && arm.arcLength[i] < 0.3f * height) {
-      depths.push_back(field.depthAt(arm.points[i]));
-    }
-  }
-  if (depths.empty()) return kArmLength * height;
-  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  const float armDepth = depths[depths.size() / 2];
-  for (size_t i = 0; i < arm.points.size(); ++i) {
-    if (arm.arcLength[i] > 0.12f * height && field.depthAt(arm.points[i]) > kTorsoDepthJump * armDepth) {
-      return arm.arcLength[i] + kEntryToJoint * height;
-    }
-  }
-  return kArmLength * height;
-}
-
-// The shoulder joint of an arm path from the finger tip. Where the arm hangs close to the body the medial
-// path cuts through the armpit into the torso, so the joint is taken on the straight upper-arm line (fitted
-// to the path just above the elbow) rather than on the path, at an arc length from two estimates blended by
-// the arm's slope: the shoulder's height below the neck (good for lowered or raised arms) and the path's
-// entry into the torso (good for arms held out), never further than kArmLengthRange from the usual arm
-// length. `arc` receives the arc length the joint corresponds to.
-Vec3 shoulderJointOf(const SolidField& field, const MedialPath& arm, float height, float shoulderY,
-                     float& arc) {
-  const float lowArc = kUpperArmLine[0] * height;
-  const Vec3 low = arm.at(lowArc);
-  Vec3 direction = arm.at(kUpperArmLine[1] * height) - low;
-  const float usual = kArmLength * height;
-  if (!(direction.norm() > 1e-6f)) {
-    arc = std::min(usual, arm.length());
-    return arm.at(arc);
-  }
-  direction.normalize();
-  const float slope = std::abs(direction.y());
-  const float byEntry = torsoEntryArc(field, arm, height);
-  const float byHeight = slope > 1e-3f ? lowArc + (shoulderY - low.y()) / direction.y() : byEntry;
-  const float w = std::clamp((slope - 0.3f) / 0.4f, 0.0f, 1.0f);
-  arc = std::clamp(w * byHeight + (1.0f - w) * byEntry, usual - kArmLengthRange * height,
-                   usual + kArmLengthRange * height);
-  return low + (arc - lowArc) * direction;
-}
 
 // Arc length from the outer end of `path` at which it first comes down to height `y`, walking from its inner
 // end; the outer end when it never does.
@@ -143,9 +92,21 @@ constexpr std::pair<J, J> kMirrorPairs[] = {
 
 Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
                                 const HumanoidFitOptions& options) {
+  // Closing holes also bridges narrow gaps between limbs (a hand hanging beside the thigh): when the
+  // extremities are not all found, the solid is built again with less closing.
   Result<SolidField> field = buildSolidField(positions, indices, options.resolution, options.closingRadius);
   if (!field) return field.error();
   Result<HumanoidLandmarks> found = findHumanoidLandmarks(*field);
+  int closing = options.closingRadius;
+  while (!found && closing > 0) {
+    --closing;
+    Result<SolidField> finer = buildSolidField(positions, indices, options.resolution, closing);
+    if (!finer) break;
+    Result<HumanoidLandmarks> retried = findHumanoidLandmarks(*finer);
+    if (!retried) continue;
+    field = std::move(finer);
+    found = std::move(retried);
+  }
   if (!found) return found.error();
   const HumanoidLandmarks& marks = *found;
   const float height = marks.height();
@@ -154,6 +115,11 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   HumanoidFit fit;
   fit.height = height;
   fit.detected = marks.notes;
+  if (closing != options.closingRadius) {
+    fit.assumptions.push_back("limbs touching after closing holes of " +
+                              std::to_string(options.closingRadius) + " voxels: the solid was closed by " +
+                              std::to_string(closing) + " instead");
+  }
   std::vector<Vec3>& joints = fit.joints;
   joints.assign(kHumanoidJointCount, Vec3::Zero());
 
@@ -168,13 +134,30 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   joints[idx(J::kHead)] = trunk.at(fractions.head * trunkLength);
   joints[idx(J::kHeadTop)] = Vec3(joints[idx(J::kHead)].x(), marks.topY, joints[idx(J::kHead)].z());
 
+  // Both arms; a body is symmetric, so when one hand was found flat and the other not, the other takes its
+  // hand length.
+  const Vec3& neck = joints[idx(J::kNeck)];
+  const float shoulderY = neck.y() - kShoulderBelowNeck * height;
+  std::array<ArmFit, 2> arms;
+  for (int side = 0; side < 2; ++side) {
+    arms[side] = fitHumanoidArm(
+        *field, marks.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm], height,
+        shoulderY, neck.x());
+  }
+  for (int side = 0; side < 2; ++side) {
+    const ArmFit& other = arms[1 - side];
+    if (arms[side].flatHand || !other.flatHand) continue;
+    arms[side] = fitHumanoidArm(
+        *field, marks.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm], height,
+        shoulderY, neck.x(), other.handLength);
+  }
+  for (const ArmFit& each : arms) fit.detected.push_back(each.note);
+
   for (int side = 0; side < 2; ++side) {
     const int arm = side == 0 ? 0 : idx(J::kRightShoulder) - idx(J::kLeftShoulder);
     const int leg = side == 0 ? 0 : idx(J::kRightUpLeg) - idx(J::kLeftUpLeg);
     const MedialPath& legPath =
         marks.paths[side == 0 ? HumanoidLandmarks::kLeftLeg : HumanoidLandmarks::kRightLeg];
-    const MedialPath& armPath =
-        marks.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm];
 
     const float hipY = joints[idx(J::kHips)].y() - kHipBelowHips * height;
     const Vec3 thigh = legPath.at(arcWhereDescendsTo(legPath, hipY - 0.05f * height));
@@ -186,16 +169,17 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
     joints[idx(J::kLeftFoot) + leg] = legPath.at(ankleArc);
     joints[idx(J::kLeftToeBase) + leg] = legPath.at(kToeFromTip * height);
 
-    float shoulderArc = 0.0f;
-    const Vec3 shoulderJoint = shoulderJointOf(
-        *field, armPath, height, joints[idx(J::kNeck)].y() - kShoulderBelowNeck * height, shoulderArc);
-    const float wristArc = std::min(kWristFromTip * height, shoulderArc);
-    joints[idx(J::kLeftArm) + arm] = shoulderJoint;
-    joints[idx(J::kLeftForeArm) + arm] = armPath.at(shoulderArc - kUpperArmShare * (shoulderArc - wristArc));
-    joints[idx(J::kLeftHand) + arm] = armPath.at(wristArc);
-    const Vec3& neck = joints[idx(J::kNeck)];
-    joints[idx(J::kLeftShoulder) + arm] =
-        neck + kClavicleShare * (shoulderJoint - neck) - Vec3(0.0f, kClavicleDrop * height, 0.0f);
+    const ArmFit& armFit = arms[side];
+    joints[idx(J::kLeftArm) + arm] = armFit.shoulder;
+    joints[idx(J::kLeftForeArm) + arm] = armFit.elbow;
+    joints[idx(J::kLeftHand) + arm] = armFit.wrist;
+    // The clavicle starts near the top of the sternum, on its own side of the neck.
+    const float sideSign = side == 0 ? 1.0f : -1.0f;
+    Vec3 clavicle =
+        neck + kClavicleShare * (armFit.shoulder - neck) - Vec3(0.0f, kClavicleDrop * height, 0.0f);
+    if (sideSign * (clavicle.x() - neck.x()) < kClavicleSide * height)
+      clavicle.x() = neck.x() + sideSign * kClavicleSide * height;
+    joints[idx(J::kLeftShoulder) + arm] = clavicle;
   }
 
   int movedInside = 0;

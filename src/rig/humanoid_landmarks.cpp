@@ -12,7 +12,7 @@ namespace {
 
 // Where an upright humanoid's extremities are, as fractions of its height.
 constexpr float kFeetBand = 0.25f;         // feet: below this height
-constexpr float kHandsOutside = 0.12f;     // hands: at least this far to the side of the torso centre
+constexpr float kHandsOutside = 0.05f;     // hands: at least this far to the side of the torso centre
 constexpr float kHeadBand = 0.75f;         // head: above this height
 constexpr float kHeadHalfWidth = 0.1f;     // head: within this distance of the torso centre line
 constexpr float kMinimumReach = 0.2f;      // an extremity is at least this far (geodesically) from the torso
@@ -148,57 +148,6 @@ Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
   // Five extremities: the geodesically farthest points from the torso in the regions where an upright body
   // has them (legs and arms may touch each other, so one region per extremity rather than one search).
   const VoxelDistances geodesic = voxelShortestPaths(field, seed);
-  // Candidates are local maxima of the geodesic distance (no cell within kPeakRadius voxels is farther), so a
-  // region's boundary cutting through a limb (a thigh entering the hands' region) does not count.
-  const Eigen::Vector3i& dims = field.grid.dims;
-  const auto isPeak = [&](int cell) {
-    const int x = cell % dims.x(), y = (cell / dims.x()) % dims.y(), z = cell / (dims.x() * dims.y());
-    for (int oz = std::max(0, z - kPeakRadius); oz <= std::min(dims.z() - 1, z + kPeakRadius); ++oz) {
-      for (int oy = std::max(0, y - kPeakRadius); oy <= std::min(dims.y() - 1, y + kPeakRadius); ++oy) {
-        for (int ox = std::max(0, x - kPeakRadius); ox <= std::min(dims.x() - 1, x + kPeakRadius); ++ox) {
-          const int other = field.grid.index(ox, oy, oz);
-          if (std::isfinite(geodesic.distance[other]) && geodesic.distance[other] > geodesic.distance[cell]) {
-            return false;
-          }
-        }
-      }
-    }
-    return true;
-  };
-  const auto farthestIn = [&](auto&& inRegion) {
-    int best = -1;
-    for (int cell = 0; cell < cells; ++cell) {
-      if (!std::isfinite(geodesic.distance[cell])) continue;
-      if (best >= 0 && geodesic.distance[cell] <= geodesic.distance[best]) continue;
-      if (!inRegion(centreOf(field, cell)) || !isPeak(cell)) continue;
-      best = cell;
-    }
-    return best;
-  };
-  const float centreX = marks.seed.x();
-  const float lowBand = marks.floorY + kFeetBand * height;
-  const int leftFoot = farthestIn([&](const Vec3& p) { return p.y() < lowBand && p.x() > centreX; });
-  const int rightFoot = farthestIn([&](const Vec3& p) { return p.y() < lowBand && p.x() <= centreX; });
-  const int leftHand =
-      farthestIn([&](const Vec3& p) { return p.y() >= lowBand && p.x() > centreX + kHandsOutside * height; });
-  const int rightHand =
-      farthestIn([&](const Vec3& p) { return p.y() >= lowBand && p.x() < centreX - kHandsOutside * height; });
-  const int head = farthestIn([&](const Vec3& p) {
-    return p.y() > marks.floorY + kHeadBand * height && std::abs(p.x() - centreX) < kHeadHalfWidth * height;
-  });
-  const std::pair<int, const char*> found[] = {
-      {leftFoot, "a left foot (x > the torso's, in the lowest quarter)"},
-      {rightFoot, "a right foot (x < the torso's, in the lowest quarter)"},
-      {leftHand, "a left hand (an extremity well to the +X side)"},
-      {rightHand, "a right hand (an extremity well to the -X side)"},
-      {head, "a head (an extremity at the top, above the torso)"}};
-  for (const auto& [cell, what] : found) {
-    if (cell < 0 || geodesic.distance[cell] < kMinimumReach * height) {
-      return makeError(ErrorCode::kInvalidData, std::string("expected ") + what +
-                                                    ", found none; is the body upright (+Y), facing +Z?");
-    }
-  }
-
   // Medial paths: shortest paths where a step through deep cells is cheap.
   std::vector<float> weight(cells, 1.0f);
   for (int cell = 0; cell < cells; ++cell) {
@@ -207,6 +156,62 @@ Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
     weight[cell] = std::min(1000.0f, 1.0f / (relative * relative));
   }
   const VoxelDistances medial = voxelShortestPaths(field, seed, weight);
+  // Candidates are local maxima of a distance (no cell within kPeakRadius voxels is farther), so a region's
+  // boundary cutting through a limb (a thigh entering the hands' region) does not count.
+  const Eigen::Vector3i& dims = field.grid.dims;
+  const auto isPeak = [&](const std::vector<float>& distance, int cell) {
+    const int x = cell % dims.x(), y = (cell / dims.x()) % dims.y(), z = cell / (dims.x() * dims.y());
+    for (int oz = std::max(0, z - kPeakRadius); oz <= std::min(dims.z() - 1, z + kPeakRadius); ++oz) {
+      for (int oy = std::max(0, y - kPeakRadius); oy <= std::min(dims.y() - 1, y + kPeakRadius); ++oy) {
+        for (int ox = std::max(0, x - kPeakRadius); ox <= std::min(dims.x() - 1, x + kPeakRadius); ++ox) {
+          const int other = field.grid.index(ox, oy, oz);
+          if (std::isfinite(distance[other]) && distance[other] > distance[cell]) return false;
+        }
+      }
+    }
+    return true;
+  };
+  const auto farthestIn = [&](const std::vector<float>& distance, auto&& inRegion) {
+    int best = -1;
+    for (int cell = 0; cell < cells; ++cell) {
+      if (!std::isfinite(distance[cell])) continue;
+      if (best >= 0 && distance[cell] <= distance[best]) continue;
+      if (!inRegion(centreOf(field, cell)) || !isPeak(distance, cell)) continue;
+      best = cell;
+    }
+    return best;
+  };
+  const float centreX = marks.seed.x();
+  const float lowBand = marks.floorY + kFeetBand * height;
+  const int leftFoot =
+      farthestIn(geodesic.distance, [&](const Vec3& p) { return p.y() < lowBand && p.x() > centreX; });
+  const int rightFoot =
+      farthestIn(geodesic.distance, [&](const Vec3& p) { return p.y() < lowBand && p.x() <= centreX; });
+  const auto inHeadRegion = [&](const Vec3& p) {
+    return p.y() > marks.floorY + kHeadBand * height && std::abs(p.x() - centreX) < kHeadHalfWidth * height;
+  };
+  // Hands anywhere from hanging beside the thighs to raised: the farthest extremity off the mid-plane that
+  // is not a foot or the head.
+  const int leftHand = farthestIn(geodesic.distance, [&](const Vec3& p) {
+    return p.y() >= lowBand && p.x() > centreX + kHandsOutside * height && !inHeadRegion(p);
+  });
+  const int rightHand = farthestIn(geodesic.distance, [&](const Vec3& p) {
+    return p.y() >= lowBand && p.x() < centreX - kHandsOutside * height && !inHeadRegion(p);
+  });
+  const int head = farthestIn(geodesic.distance, inHeadRegion);
+  const std::pair<int, const char*> found[] = {
+      {leftFoot, "a left foot (x > the torso's, in the lowest quarter)"},
+      {rightFoot, "a right foot (x < the torso's, in the lowest quarter)"},
+      {leftHand, "a left hand (an extremity to the +X side)"},
+      {rightHand, "a right hand (an extremity to the -X side)"},
+      {head, "a head (an extremity at the top, above the torso)"}};
+  for (const auto& [cell, what] : found) {
+    if (cell < 0 || geodesic.distance[cell] < kMinimumReach * height) {
+      return makeError(ErrorCode::kInvalidData, std::string("expected ") + what +
+                                                    ", found none; is the body upright (+Y), facing +Z?");
+    }
+  }
+
   const std::vector<int> headCells = tracePath(medial, head);
   const std::vector<int> leftLegCells = tracePath(medial, leftFoot);
   const std::vector<int> rightLegCells = tracePath(medial, rightFoot);
