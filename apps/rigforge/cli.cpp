@@ -42,6 +42,8 @@ int run(int argc, char** argv) {
       addWeightsVerb);
   add("retarget", "Put a motion on another character (automatic chain map, IK cleanup, foot contacts).",
       addRetargetVerb);
+  add("eval-rig", "Measure the native rigger on synthetic humanoids and real meshes against the targets.",
+      addEvalRigVerb);
 
   try {
     app.parse(argc, argv);

@@ -22,6 +22,7 @@ VerbAction addRenderVerb(CLI::App& app);
 VerbAction addWeightsVerb(CLI::App& app);
 VerbAction addRetargetVerb(CLI::App& app);
 VerbAction addRigVerb(CLI::App& app);
+VerbAction addEvalRigVerb(CLI::App& app);
 
 // Prints an error the way every verb does: `rigforge: <file>:<place>: <message>` on stderr.
 void printError(const Error& error);
