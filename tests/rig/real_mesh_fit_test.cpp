@@ -149,8 +149,12 @@ TEST(RealMeshFit, HumanBlendHeatWeightsStayOnTheirOwnSide) {
     const std::string& name = skeleton.jointNames[j];
     if (total[j] <= 0.0) continue;
     const float x = weighted[j].x() / static_cast<float>(total[j]);
-    if (name.rfind("Left", 0) == 0) EXPECT_GT(x, 0.0f) << name << "'s weights lean to the right";
-    if (name.rfind("Right", 0) == 0) EXPECT_LT(x, 0.0f) << name << "'s weights lean to the left";
+    if (name.rfind("Left", 0) == 0) {
+      EXPECT_GT(x, 0.0f) << name << "'s weights lean to the right";
+    }
+    if (name.rfind("Right", 0) == 0) {
+      EXPECT_LT(x, 0.0f) << name << "'s weights lean to the left";
+    }
   }
 }
 
