@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "rigforge/rig/humanoid_arm.hpp"
 #include "rigforge/rig/humanoid_landmarks.hpp"
 #include "rigforge/rig/skeleton_from_positions.hpp"
+#include "rigforge/rig/surface_seams.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
 
 namespace rigforge {
@@ -34,7 +37,18 @@ constexpr float kClavicleShare = 0.2f;        // clavicle start, from the neck t
 constexpr float kClavicleDrop = 0.02f;        // clavicle start below the neck joint
 constexpr float kClavicleSide = 0.01f;        // clavicle start at least this far to its own side of the neck
 
+constexpr float kSeamJump = 0.15f;        // surfaces this far apart along the surface are cut apart
+constexpr float kArmsAgreeRatio = 0.75f;  // the shorter arm path at least this share of the longer
+
 int idx(J joint) { return static_cast<int>(joint); }
+
+// Whether the two arms' medial paths have about the same length (one did not end in the other's elbow or a
+// thigh).
+bool humanoidArmsAgree(const HumanoidLandmarks& marks) {
+  const float left = marks.paths[HumanoidLandmarks::kLeftArm].length();
+  const float right = marks.paths[HumanoidLandmarks::kRightArm].length();
+  return std::min(left, right) >= kArmsAgreeRatio * std::max(left, right);
+}
 
 // Arc length from the outer end of `path` at which it first comes down to height `y`, walking from its inner
 // end; the outer end when it never does.
@@ -107,8 +121,53 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
     field = std::move(finer);
     found = std::move(retried);
   }
+  // An arm resting on the body (a forearm on the hip) merges with it in the voxels, so the path to its
+  // hand runs through the hip and the hand found is an elbow or a thigh: its path is then much shorter
+  // than the other arm's. The solid is cut where surfaces far apart along the surface meet, and searched
+  // again, from the closing reached so far down.
+  // The arms are fitted in the cut solid, the trunk and legs in the uncut one when it gave them (cutting
+  // also parts thighs pressed together, which moves the leg paths off the hip joints).
+  int seamCells = 0;
+  std::optional<SolidField> armField;
+  std::optional<HumanoidLandmarks> armMarks;
+  if (!found || !humanoidArmsAgree(*found)) {
+    float lowY = std::numeric_limits<float>::infinity(), highY = -lowY;
+    for (const Vec3& p : positions) {
+      lowY = std::min(lowY, p.y());
+      highY = std::max(highY, p.y());
+    }
+    const float meshHeight = highY - lowY;
+    for (int radius = closing; radius >= 0; --radius) {
+      Result<SolidField> closed = buildSolidField(positions, indices, options.resolution, radius);
+      if (!closed) break;
+      SeamCut cut = cutSurfaceSeams(*closed, positions, indices, kSeamJump * meshHeight);
+      if (cut.cutCells == 0) continue;
+      Result<HumanoidLandmarks> retried = findHumanoidLandmarks(cut.field);
+      if (!retried || !humanoidArmsAgree(*retried)) continue;
+      seamCells = cut.cutCells;
+      armField = std::move(cut.field);
+      armMarks = std::move(*retried);
+      if (!found) {
+        field = std::move(closed);
+        found = Result<HumanoidLandmarks>(*armMarks);
+        closing = radius;
+      }
+      break;
+    }
+  }
   if (!found) return found.error();
   const HumanoidLandmarks& marks = *found;
+  // Per side (left, right), the solid and path an arm is fitted on: the cut ones for an arm whose uncut
+  // path was the shorter.
+  const float leftLength = marks.paths[HumanoidLandmarks::kLeftArm].length();
+  const float rightLength = marks.paths[HumanoidLandmarks::kRightArm].length();
+  const std::array<bool, 2> cutSide = {armMarks.has_value() && leftLength < rightLength,
+                                       armMarks.has_value() && rightLength < leftLength};
+  const auto armPath = [&](int side) -> const MedialPath& {
+    const HumanoidLandmarks& source = cutSide[side] ? *armMarks : marks;
+    return source.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm];
+  };
+  const auto armSolid = [&](int side) -> const SolidField& { return cutSide[side] ? *armField : *field; };
   const float height = marks.height();
   const float floorY = marks.floorY;
 
@@ -119,6 +178,10 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
     fit.assumptions.push_back("limbs touching after closing holes of " +
                               std::to_string(options.closingRadius) + " voxels: the solid was closed by " +
                               std::to_string(closing) + " instead");
+  }
+  if (seamCells > 0) {
+    fit.detected.push_back("an arm touching the body: " + std::to_string(seamCells) +
+                           " voxels cut where surfaces far apart along the surface meet");
   }
   std::vector<Vec3>& joints = fit.joints;
   joints.assign(kHumanoidJointCount, Vec3::Zero());
@@ -140,16 +203,12 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   const float shoulderY = neck.y() - kShoulderBelowNeck * height;
   std::array<ArmFit, 2> arms;
   for (int side = 0; side < 2; ++side) {
-    arms[side] = fitHumanoidArm(
-        *field, marks.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm], height,
-        shoulderY, neck.x());
+    arms[side] = fitHumanoidArm(armSolid(side), armPath(side), height, shoulderY, neck.x());
   }
   for (int side = 0; side < 2; ++side) {
     const ArmFit& other = arms[1 - side];
     if (arms[side].flatHand || !other.flatHand) continue;
-    arms[side] = fitHumanoidArm(
-        *field, marks.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm], height,
-        shoulderY, neck.x(), other.handLength);
+    arms[side] = fitHumanoidArm(armSolid(side), armPath(side), height, shoulderY, neck.x(), other.handLength);
   }
   for (const ArmFit& each : arms) fit.detected.push_back(each.note);
 

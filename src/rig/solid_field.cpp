@@ -95,8 +95,12 @@ Result<SolidField> buildSolidField(std::span<const Vec3> positions, std::span<co
                                    int resolution, int closingRadius) {
   Result<VoxelGrid> grid = voxelizeSolid(positions, indices, resolution, closingRadius);
   if (!grid) return grid.error();
+  return solidFieldOf(std::move(*grid));
+}
+
+SolidField solidFieldOf(VoxelGrid grid) {
   SolidField field;
-  field.grid = std::move(*grid);
+  field.grid = std::move(grid);
   const Eigen::Vector3i dims = field.grid.dims;
   field.depth.assign(field.grid.cellCount(), 0.0f);
   for (int cell = 0; cell < field.grid.cellCount(); ++cell)

@@ -1,6 +1,7 @@
-// The native rigger on a real static mesh, BLEND/HUMAN.blend (a mannequin with arms hanging about 30° from
-// the body and stumps for hands): joints where an animator would put them, and heat weights on their own
-// side. Checked after rigCharacter, in metres, in RigForge's frame (+Y up, facing +Z, left = +X).
+// The native rigger on real meshes: BLEND/HUMAN.blend (a mannequin with arms hanging about 30° from the body
+// and stumps for hands) and the mesh of X/BCN_Epileptic.X (arms hanging, the left hand's fingers resting on
+// the thigh, so the voxels merge them): joints where an animator would put them, and heat weights on their
+// own side. Checked after rigCharacter, in metres, in RigForge's frame (+Y up, facing +Z, left = +X).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,8 @@
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/character_rigging.hpp"
+#include "rigforge/rig/mesh_gather.hpp"
+#include "rigforge/rig/mesh_prepare.hpp"
 #include "rigforge/rig/native_rigger.hpp"
 #include "rigforge/rig/solid_field.hpp"
 #include "support/test_paths.hpp"
@@ -125,9 +128,8 @@ TEST(RealMeshFit, HumanBlendArmChainsReachTheirExtremitiesOnTheirOwnSide) {
   }
 }
 
-TEST(RealMeshFit, HumanBlendHeatWeightsStayOnTheirOwnSide) {
-  const RiggedHuman& rigged = riggedHuman();
-  ASSERT_TRUE(rigged.error.empty()) << rigged.error;
+// Every Left* joint's weighted vertices average on +X, every Right* joint's on -X.
+void expectWeightsOnTheirOwnSide(const RiggedHuman& rigged) {
   const Skeleton& skeleton = rigged.character.skeletons.front();
   const Skin& skin = rigged.character.skins.front();
   std::vector<Vec3> weighted(skeleton.jointCount(), Vec3::Zero());
@@ -156,6 +158,124 @@ TEST(RealMeshFit, HumanBlendHeatWeightsStayOnTheirOwnSide) {
       EXPECT_LT(x, 0.0f) << name << "'s weights lean to the left";
     }
   }
+}
+
+TEST(RealMeshFit, HumanBlendHeatWeightsStayOnTheirOwnSide) {
+  const RiggedHuman& rigged = riggedHuman();
+  ASSERT_TRUE(rigged.error.empty()) << rigged.error;
+  expectWeightsOnTheirOwnSide(rigged);
+}
+
+// One rig of BCN_Epileptic's mesh, with the file's own joints (its bind pose) in the same frame.
+struct RiggedBcn {
+  RiggedHuman rigged;
+  std::vector<std::pair<std::string, Vec3>> reference;  // file joint name, RigForge's frame, metres
+};
+
+const RiggedBcn& riggedBcn() {
+  static const RiggedBcn out = [] {
+    RiggedBcn bcn;
+    Result<Character> loaded = loadCharacter(testing::modelPath("X/BCN_Epileptic.X"));
+    if (!loaded) {
+      bcn.rigged.error = loaded.error().toString();
+      return bcn;
+    }
+    const GatheredMesh gathered = gatherCharacterMesh(*loaded);
+    Result<PreparedMesh> prepared = prepareMesh(gathered.positions, gathered.indices);
+    if (!prepared) {
+      bcn.rigged.error = prepared.error().toString();
+      return bcn;
+    }
+    const Transform toRig = prepared->frame.toCanonical();
+    for (const Skin& skin : loaded->skins) {
+      const Skeleton& skeleton = loaded->skeletons[skin.skeleton];
+      for (size_t i = 0; i < skin.joints.size(); ++i) {
+        const Mat4 bind = skin.inverseBindMatrices[i].inverse();
+        bcn.reference.push_back(
+            {skeleton.jointNames[skin.joints[i]], toRig.apply(Vec3(bind.topRightCorner<3, 1>()))});
+      }
+    }
+    NativeHumanoidRigger rigger;
+    Result<CharacterRig> rig = rigCharacter(*loaded, rigger);
+    if (!rig) {
+      bcn.rigged.error = rig.error().toString();
+      return bcn;
+    }
+    RiggedHuman& r = bcn.rigged;
+    r.character = std::move(rig->character);
+    const Skeleton& skeleton = r.character.skeletons.front();
+    r.joints = computeJointPositions(skeleton, Pose::rest(skeleton));
+    float low = INFINITY, high = -INFINITY;
+    for (const Mesh& mesh : r.character.meshes) {
+      for (const Primitive& primitive : mesh.primitives) {
+        for (const Vec3& p : primitive.positions) {
+          r.positions.push_back(p);
+          low = std::min(low, p.y());
+          high = std::max(high, p.y());
+        }
+      }
+    }
+    r.height = high - low;
+    return bcn;
+  }();
+  return out;
+}
+
+TEST(RealMeshFit, BcnEpilepticGetsAHumanoidWithEveryJointInside) {
+  const RiggedBcn& bcn = riggedBcn();
+  ASSERT_TRUE(bcn.rigged.error.empty()) << bcn.rigged.error;
+  const Skeleton& skeleton = bcn.rigged.character.skeletons.front();
+  EXPECT_EQ(skeleton.jointCount(), 23);
+  std::vector<std::uint32_t> indices;
+  std::uint32_t base = 0;
+  for (const Mesh& mesh : bcn.rigged.character.meshes) {
+    for (const Primitive& primitive : mesh.primitives) {
+      for (const std::uint32_t i : primitive.indices) indices.push_back(base + i);
+      base += static_cast<std::uint32_t>(primitive.positions.size());
+    }
+  }
+  Result<SolidField> field = buildSolidField(bcn.rigged.positions, indices, 128, 0);
+  ASSERT_TRUE(field) << field.error().toString();
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    EXPECT_GT(field->depthAt(bcn.rigged.joints[j]), 0.0f)
+        << skeleton.jointNames[j] << " lies outside the mesh";
+  }
+}
+
+// Each joint within 4% of the height (7 cm) of the file's own: joints placed by different riggers differ by
+// a few centimetres, while a joint on the wrong segment is a bone length away (the left hand found at the
+// elbow, before the seam cut, was 31 cm from B_Hand_Left).
+TEST(RealMeshFit, BcnEpilepticJointsNearTheFilesOwnRig) {
+  const RiggedBcn& bcn = riggedBcn();
+  ASSERT_TRUE(bcn.rigged.error.empty()) << bcn.rigged.error;
+  const auto reference = [&](const std::string& name) {
+    for (const auto& [file, p] : bcn.reference) {
+      if (file == name) return p;
+    }
+    ADD_FAILURE() << "no " << name << " in the file";
+    return Vec3(Vec3::Zero());
+  };
+  const std::pair<const char*, const char*> pairs[] = {{"LeftHand", "B_Hand_Left"},
+                                                       {"RightHand", "B_Hand_Right"},
+                                                       {"LeftForeArm", "B_ForeArm_Left"},
+                                                       {"RightForeArm", "B_ForeArm_Right"},
+                                                       {"LeftArm", "B_UpperArm_Left"},
+                                                       {"RightArm", "B_UpperArm_Right"},
+                                                       {"LeftLeg", "B_Knee_Left"},
+                                                       {"RightLeg", "B_Knee_Right"},
+                                                       {"LeftFoot", "B_Ankle_Left"},
+                                                       {"RightFoot", "B_Ankle_Right"},
+                                                       {"Neck", "B_Neck"}};
+  for (const auto& [ours, theirs] : pairs) {
+    const float distance = (joint(bcn.rigged, ours) - reference(theirs)).norm();
+    EXPECT_LT(distance, 0.04f * bcn.rigged.height) << ours << " " << distance << " m from " << theirs;
+  }
+}
+
+TEST(RealMeshFit, BcnEpilepticHeatWeightsStayOnTheirOwnSide) {
+  const RiggedBcn& bcn = riggedBcn();
+  ASSERT_TRUE(bcn.rigged.error.empty()) << bcn.rigged.error;
+  expectWeightsOnTheirOwnSide(bcn.rigged);
 }
 
 }  // namespace

@@ -31,4 +31,7 @@ struct SolidField {
 Result<SolidField> buildSolidField(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
                                    int resolution, int closingRadius);
 
+// The depths and components of an already voxelized solid (one whose cells were edited, e.g. cut apart).
+SolidField solidFieldOf(VoxelGrid grid);
+
 }  // namespace rigforge
