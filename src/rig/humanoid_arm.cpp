@@ -25,10 +25,11 @@ constexpr float kEntryBend = 0.05f;        // arc before a torso entry where the
 constexpr float kEntryToJoint = 0.012f;    // shoulder joint beyond the torso entry (arms held out)
 constexpr float kMaxOutlineOffset = 2.0f;  // × the upper arm's depth: farthest joint from the outline
 constexpr float kUpperArmShare = 0.56f;    // upper arm's share of shoulder-to-wrist
-constexpr float kHandSearch = 0.16f;       // a flat hand is looked for this far from the extremity
-constexpr float kHandStartsBy = 0.05f;     // a hand is flat from its extremity to at least this far
-constexpr float kFlatAspect = 1.45f;       // cross-section width / thickness of a hand
-constexpr float kRoundAspect = 1.3f;       // … and of a wrist
+constexpr float kOutlineSearchBack = 0.05f;      // the shoulder's outline is looked for this far inwards
+constexpr float kHandSearch = 0.16f;             // a flat hand is looked for this far from the extremity
+constexpr float kHandStartsBy = 0.05f;           // a hand is flat from its extremity to at least this far
+constexpr float kFlatAspect = 1.45f;             // cross-section width / thickness of a hand
+constexpr float kRoundAspect = 1.3f;             // … and of a wrist
 constexpr float kHandShare[2] = {0.19f, 0.28f};  // a hand's share of the arm (anatomical tables: 0.245)
 constexpr float kStumpWrist = 0.035f;            // wrist from the extremity of an arm without a hand
 
@@ -171,8 +172,10 @@ float middleZ(const SolidField& field, float x, float y, float fallback) {
 }
 
 // How far the solid reaches from `from` along x towards `side` (±1) at the height and depth of `from`,
-// counting a cell as solid when any cell within two voxels in z is; `from` itself when it is outside.
-float outlineX(const SolidField& field, const Vec3& from, float side) {
+// counting a cell as solid when any cell within two voxels in z is. From a point outside (an upper arm's
+// line that runs up past the shoulder's side), the first solid met walking back towards the mid-plane, up
+// to `maxBack` metres; `from` itself when there is none.
+float outlineX(const SolidField& field, const Vec3& from, float side, float maxBack) {
   const VoxelGrid& grid = field.grid;
   const Eigen::Vector3i c = grid.cellOf(from);
   const auto solidAround = [&](int x) {
@@ -181,9 +184,17 @@ float outlineX(const SolidField& field, const Vec3& from, float side) {
     }
     return false;
   };
-  if (!solidAround(c.x())) return from.x();
   int x = c.x();
   const int direction = side > 0.0f ? 1 : -1;
+  if (!solidAround(x)) {
+    const int limit = static_cast<int>(maxBack / grid.voxelSize);
+    int back = 0;
+    while (back < limit && x - direction >= 0 && x - direction < grid.dims.x() && !solidAround(x)) {
+      x -= direction;
+      ++back;
+    }
+    if (!solidAround(x)) return from.x();
+  }
   while (x + direction >= 0 && x + direction < grid.dims.x() && solidAround(x + direction)) x += direction;
   return grid.centre(x, c.y(), c.z()).x() + 0.5f * side * grid.voxelSize;
 }
@@ -215,7 +226,7 @@ ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, float heig
   Vec3 byHeight = leavePoint;
   if (slope > 1e-3f) byHeight = leavePoint + ((shoulderY - leavePoint.y()) / up.y()) * up;
   byHeight.y() = shoulderY;
-  const float outline = outlineX(field, byHeight, side);
+  const float outline = outlineX(field, byHeight, side, kOutlineSearchBack * height);
   const float inset = std::min(upperDepth / std::max(slope, 1e-3f), kMaxOutlineOffset * upperDepth);
   if (outline != byHeight.x()) byHeight.x() = outline - side * inset;
   byHeight.z() = middleZ(field, byHeight.x(), byHeight.y(), leavePoint.z());
