@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Quick start (1): installs what is needed, builds RigForge and runs its demo on built-in defaults: CMU's
-# 01_01.bvh becomes a skinned, animated stick figure in build/demo/01_01.glb.
+# Quick start (1): installs what is needed, builds RigForge and runs its demo on built-in defaults: the static
+# HUMAN.blend mesh is rigged, CMU's 01_01.bvh walk is retargeted onto it, and both are drawn (build/demo/).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/scripts/setup.sh"

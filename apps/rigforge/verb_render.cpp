@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli.hpp"
+#include "foot_contact_markers.hpp"
 #include "import_flags.hpp"
 #include "progress_line.hpp"
 #include "rigforge/io/character_file.hpp"
@@ -23,6 +24,7 @@ struct RenderOptions {
   std::string compare;
   std::string compareClip;
   std::string weights;
+  bool contacts = false;
   std::string size = "256x256";
   int columns = 4;
   std::string output;
@@ -83,10 +85,17 @@ Status runRender(const RenderOptions& options) {
     return error;
   }
   std::vector<SheetSubject> subjects;
-  subjects.push_back({&*character, options.clip, std::filesystem::path(options.file).stem().string()});
+  subjects.push_back({&*character, options.clip, std::filesystem::path(options.file).stem().string(), {}});
   if (other) {
     subjects.push_back(
-        {&**other, options.compareClip, std::filesystem::path(options.compare).stem().string()});
+        {&**other, options.compareClip, std::filesystem::path(options.compare).stem().string(), {}});
+  }
+  if (options.contacts) {
+    for (SheetSubject& subject : subjects) {
+      Result<std::vector<JointMarkerSpan>> markers = footContactMarkers(*subject.character, subject.clip);
+      if (!markers) return markers.error();
+      subject.markers = std::move(*markers);
+    }
   }
   Result<RgbaImage> image = [&] {
     ProgressLine progress("rendering " + options.output);
@@ -97,7 +106,8 @@ Status runRender(const RenderOptions& options) {
   std::cout << "render: " << options.file << (other ? " beside " + options.compare : std::string()) << " → "
             << options.output << " (" << image->width << "×" << image->height << " px, "
             << toString(sheet.view) << " view"
-            << (options.weights.empty() ? std::string() : ", weights of " + options.weights) << ")\n";
+            << (options.weights.empty() ? std::string() : ", weights of " + options.weights)
+            << (options.contacts ? ", planted feet marked" : "") << ")\n";
   return {};
 }
 
@@ -120,6 +130,8 @@ VerbAction addRenderVerb(CLI::App& app) {
   app.add_option("--weights", options->weights,
                  "Show this joint's skin weights as a heat map (blue 0, red 1)")
       ->type_name("JOINT");
+  app.add_flag("--contacts", options->contacts,
+               "Mark planted feet (left magenta, right green), detected as the retargeter does");
   app.add_option("--size", options->size, "Cell size in pixels (default: 256x256)")->type_name("WxH");
   app.add_option("--columns", options->columns, "Frames per row (default: 4)")->type_name("N");
   app.add_option("-o,--output", options->output, "Contact sheet to write (.png)")

@@ -12,6 +12,11 @@ namespace {
 
 using armature_detail::at;
 
+// Forward extent of the legs' last two segments, × skeleton extent, above which the toes decide the facing
+// over the names (clear), and above which they decide it when there are no names (faint).
+constexpr float kClearToes = 0.03f;
+constexpr float kFaintToes = 0.01f;
+
 // Shape and size of the subtree of limbs below (and including) each limb.
 struct SubtreeStats {
   std::vector<int> limbCount;   // limbs in the subtree
@@ -226,17 +231,20 @@ BodyFrame detectBodyFrame(const Skeleton& skeleton, const std::vector<Vec3>& pos
       }
     }
   }
+  // Names: the joints called left should be on the +left side.
+  float named = 0.0f;
+  for (int j = 0; j < skeleton.jointCount() && at(j) < leftHint.size(); ++j) {
+    named += static_cast<float>(leftHint[at(j)]) * up.cross(forward).dot(positions[at(j)] - frame.origin);
+  }
+  const float namedSign = std::abs(named) > 1e-6f * extent ? (named > 0.0f ? 1.0f : -1.0f) : 0.0f;
+  // Clear toes decide; faint ones (a fitted rig on a mesh without feet, shins leaning back) only when the
+  // names say nothing.
   float sign = 0.0f;
-  if (std::abs(toes) > 0.01f * extent) {
+  if (std::abs(toes) > kClearToes * extent || (namedSign == 0.0f && std::abs(toes) > kFaintToes * extent)) {
     sign = toes > 0.0f ? 1.0f : -1.0f;
     frame.forwardDetected = true;
-  } else if (!leftHint.empty()) {
-    // Names: the joints called left should be on the +left side.
-    float named = 0.0f;
-    for (int j = 0; j < skeleton.jointCount() && at(j) < leftHint.size(); ++j) {
-      named += static_cast<float>(leftHint[at(j)]) * up.cross(forward).dot(positions[at(j)] - frame.origin);
-    }
-    if (std::abs(named) > 1e-6f * extent) sign = named > 0.0f ? 1.0f : -1.0f;
+  } else {
+    sign = namedSign;
   }
   if (sign == 0.0f) sign = forward.z() >= 0.0f ? 1.0f : -1.0f;
   frame.up = up;

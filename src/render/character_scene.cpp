@@ -74,6 +74,28 @@ std::vector<Vec3> faceNormals(const std::vector<Vec3>& positions, const std::vec
   return normals;
 }
 
+// Per joint of skeleton `skeletonIndex`: 1 for a joint that no skin uses and that has no skinned ancestor (a
+// helper above the deforming hierarchy); all 0 when no skin uses the skeleton.
+std::vector<std::uint8_t> jointsAboveTheSkin(const Character& character, int skeletonIndex) {
+  const Skeleton& skeleton = character.skeletons[skeletonIndex];
+  std::vector<std::uint8_t> skinned(skeleton.jointCount(), 0);
+  bool anySkin = false;
+  for (const Skin& skin : character.skins) {
+    if (skin.skeleton != skeletonIndex) continue;
+    anySkin = true;
+    for (int joint : skin.joints) skinned[joint] = 1;
+  }
+  std::vector<std::uint8_t> hidden(skeleton.jointCount(), 0);
+  if (!anySkin) return hidden;
+  std::vector<std::uint8_t> belowSkinned(skeleton.jointCount(), 0);
+  for (int joint = 0; joint < skeleton.jointCount(); ++joint) {
+    const int parent = skeleton.parents[joint];
+    belowSkinned[joint] = skinned[joint] || (parent != kNoParent && belowSkinned[parent]);
+    hidden[joint] = belowSkinned[joint] ? 0 : 1;
+  }
+  return hidden;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<CharacterPoser>> CharacterPoser::create(const Character& character,
@@ -96,6 +118,9 @@ Result<std::unique_ptr<CharacterPoser>> CharacterPoser::create(const Character& 
   for (const MeshInstance& instance : character.instances) placed[instance.mesh] = true;
   for (int mesh = 0; mesh < static_cast<int>(character.meshes.size()); ++mesh) {
     if (!placed[mesh]) poser->unplacedMeshes_.push_back(mesh);
+  }
+  for (int s = 0; s < static_cast<int>(character.skeletons.size()); ++s) {
+    poser->hiddenJoints_.push_back(jointsAboveTheSkin(character, s));
   }
   if (options.weightsJoint.empty()) return poser;
 
@@ -149,6 +174,7 @@ Scene CharacterPoser::pose(float timeSeconds) {
     for (size_t s = 0; s < character.skeletons.size(); ++s) {
       SceneSkeleton& drawn = scene.skeletons.emplace_back();
       drawn.parents = character.skeletons[s].parents;
+      drawn.hidden = hiddenJoints_[s];
       drawn.boneColor = options_.boneColor;
       drawn.thickness = options_.boneThickness > 0.0f ? options_.boneThickness
                         : character.meshes.empty()    ? 1.0f

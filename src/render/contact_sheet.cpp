@@ -87,9 +87,24 @@ void extend(Eigen::AlignedBox3f& box, const Scene& scene) {
     }
   }
   for (const SceneSkeleton& skeleton : scene.skeletons) {
-    for (const Vec3& p : skeleton.jointPositions) {
-      if (p.allFinite()) box.extend(p);
+    for (size_t joint = 0; joint < skeleton.jointPositions.size(); ++joint) {
+      const bool hidden = joint < skeleton.hidden.size() && skeleton.hidden[joint] != 0;
+      if (!hidden && skeleton.jointPositions[joint].allFinite()) box.extend(skeleton.jointPositions[joint]);
     }
+  }
+}
+
+// Adds a ball for every marker span of `subject` that covers `timeSeconds`, on its joint of skeleton 0.
+void addMarkers(const SheetSubject& subject, float timeSeconds, Scene& scene) {
+  if (scene.skeletons.empty()) return;
+  const std::vector<Vec3>& joints = scene.skeletons.front().jointPositions;
+  for (const JointMarkerSpan& span : subject.markers) {
+    if (timeSeconds < span.start || timeSeconds > span.end) continue;
+    if (span.joint < 0 || static_cast<size_t>(span.joint) >= joints.size()) continue;
+    SceneMarker& marker = scene.markers.emplace_back();
+    marker.position = joints[span.joint];
+    marker.radius = span.radius;
+    marker.color = span.color;
   }
 }
 
@@ -217,6 +232,7 @@ Result<RgbaImage> renderContactSheet(std::span<const SheetSubject> subjects,
     const int column = static_cast<int>(i) % columns;
     for (int s = 0; s < subjectCount; ++s) {
       Scene scene = posers[s]->pose(timeOf(s, frames[i]));
+      addMarkers(subjects[s], timeOf(s, frames[i]), scene);
       scene.grid = grid;
       (*target)->bind();
       (*renderer)->draw(scene, camera, options.cellWidth, options.cellHeight);

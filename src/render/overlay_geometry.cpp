@@ -125,9 +125,12 @@ void appendSkeleton(const SceneSkeleton& skeleton, TriangleBatch& batch) {
     radius = std::max(0.012f * box.sizes().maxCoeff(), 1e-4f);
   }
   radius *= std::max(skeleton.thickness, 0.01f);
+  const auto isHidden = [&](int joint) {
+    return static_cast<size_t>(joint) < skeleton.hidden.size() && skeleton.hidden[joint] != 0;
+  };
   for (int joint = 0; joint < count; ++joint) {
     const int parent = skeleton.parents[joint];
-    if (parent == kNoParent || parent < 0 || parent >= count) continue;
+    if (parent == kNoParent || parent < 0 || parent >= count || isHidden(joint) || isHidden(parent)) continue;
     const Vec3& from = skeleton.jointPositions[parent];
     const Vec3& to = skeleton.jointPositions[joint];
     const float length = (to - from).norm();
@@ -136,7 +139,7 @@ void appendSkeleton(const SceneSkeleton& skeleton, TriangleBatch& batch) {
                batch);
   }
   for (int joint = 0; joint < count; ++joint) {
-    appendBall(skeleton.jointPositions[joint], radius, skeleton.jointColor, batch);
+    if (!isHidden(joint)) appendBall(skeleton.jointPositions[joint], radius, skeleton.jointColor, batch);
   }
 }
 

@@ -20,13 +20,14 @@ int runCli(std::vector<std::string> arguments) {
   return code;
 }
 
-// Blender 3.4 is the real client: the demo's GLB must come in with its armature, every vertex weighted to it
-// through an Armature modifier, and the whole clip as an action.
+// Blender 3.4 is the real client: the demo's animated GLB (HUMAN.blend rigged, CMU 01_01 on it) must come in
+// with its armature, every vertex weighted to it through an Armature modifier, and the whole clip as an
+// action.
 TEST(BlenderImport, DemoKeepsArmatureWeightsAndAction) {
   if (!testing::blenderAvailable()) GTEST_SKIP() << "Blender is not installed (scripts/setup.sh installs it)";
   const std::string dir = testing::outputDir("blender_demo");
   ASSERT_EQ(runCli({"demo", "-o", dir}), cli::kExitSuccess);
-  const std::string glb = dir + "/01_01.glb";
+  const std::string glb = dir + "/HUMAN_01_01.glb";
   Result<Character> character = loadCharacter(glb);
   ASSERT_TRUE(character.ok());
 
@@ -37,14 +38,14 @@ TEST(BlenderImport, DemoKeepsArmatureWeightsAndAction) {
   ASSERT_EQ(report["meshes"].size(), 1u);
   const nlohmann::json& mesh = report["meshes"][0];
   EXPECT_EQ(mesh["weightedVertices"], mesh["vertices"]);
-  EXPECT_GT(mesh["vertexGroups"].get<int>(), 20);
+  EXPECT_GE(mesh["vertexGroups"].get<int>(), 20);
   const auto modifiers = mesh["modifiers"].get<std::vector<std::string>>();
   EXPECT_NE(std::find(modifiers.begin(), modifiers.end(), "ARMATURE"), modifiers.end());
   ASSERT_EQ(report["actions"].size(), 1u);
   // 2752 frames at 120 fps last 22.93 s: 550 frames at Blender's default 24 fps.
   const double lastFrame = report["actions"][0]["frameRange"][1].get<double>();
   EXPECT_NEAR(lastFrame, character->clips[0].duration() * 24.0, 2.0);
-  EXPECT_GE(report["actions"][0]["bones"].get<int>(), 25);
+  EXPECT_GE(report["actions"][0]["bones"].get<int>(), 20);
 }
 
 // A real skinned glTF exported by RigForge imports in Blender like the original does.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <utility>
 
 #include "apps/cli_run.hpp"
 #include "cli.hpp"
@@ -35,16 +36,36 @@ TEST(RenderVerb, WritesASheetOfTheRequestedCellsAndCompareDoublesIt) {
   EXPECT_EQ(b->height, a->height);
 }
 
-TEST(RenderVerb, WeightsOfAJointOnTheDemoCharacter) {
+// Hot pixels (heat-map red, not the yellow of the bones) in the left and right halves of an image, above its
+// bottom eighth (where the floor's red X axis runs).
+std::pair<int, int> hotPixelsLeftAndRight(RgbaImage& image) {
+  int left = 0;
+  int right = 0;
+  for (int y = 0; y < image.height * 7 / 8; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* rgba = image.at(x, y);
+      if (rgba[0] > 180 && rgba[1] < 140 && rgba[2] < 100) ++(x < image.width / 2 ? left : right);
+    }
+  }
+  return {left, right};
+}
+
+// The front view looks at the character's face, so its left arm is on the right of the picture: the heat
+// map of LeftForeArm's weights is hot there and nowhere on the other side.
+TEST(RenderVerb, WeightsOfAJointAreDrawnOnTheirSideOfTheRiggedHuman) {
   const std::string dir = testing::outputDir("cli_render_weights");
-  const CliRun demo = runCli({"demo", "-o", dir});
-  ASSERT_EQ(demo.exitCode, cli::kExitSuccess) << demo.err;
-  const CliRun run = runCli({"render", dir + "/01_01.glb", "--weights", "LeftArm", "--frames", "0", "--size",
-                             "192x192", "-o", dir + "/weights.png"});
+  const std::string rigged = dir + "/human.glb";
+  const CliRun rig = runCli({"rig", testing::modelPath("BLEND/HUMAN.blend"), "-o", rigged});
+  ASSERT_EQ(rig.exitCode, cli::kExitSuccess) << rig.err;
+  const CliRun run =
+      runCli({"render", rigged, "--weights", "LeftForeArm", "--size", "256x384", "-o", dir + "/weights.png"});
   ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
   Result<RgbaImage> image = readPng(dir + "/weights.png");
   ASSERT_TRUE(image.ok());
-  EXPECT_EQ(image->width, 192);
+  EXPECT_EQ(image->width, 256);
+  const auto [left, right] = hotPixelsLeftAndRight(*image);
+  EXPECT_GT(right, 20);
+  EXPECT_EQ(left, 0);
 }
 
 TEST(RenderVerb, BadInputsGiveOneClearErrorAndNoFile) {

@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_run.hpp"
 #include "cli.hpp"
+#include "rigforge/io/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
+#include "rigforge/kinematics/clip_sampler.hpp"
 #include "support/gltf_validator.hpp"
 #include "support/test_paths.hpp"
 
@@ -50,6 +53,70 @@ TEST(RetargetVerb, SeveralSourcesGoToAFolderAsBvh) {
     EXPECT_NE(run.out.find(stem), std::string::npos) << run.out;
   }
   EXPECT_NE(run.out.find("foot sliding"), std::string::npos);
+}
+
+// The largest angle (radians) between joint `name`'s sampled local rotation and its rest rotation over the
+// clip's first 400 frames at 120 fps.
+float largestTurnFromRest(const Character& character, const std::string& name) {
+  const Skeleton& skeleton = character.skeletons.at(0);
+  const int joint = skeleton.findJoint(name);
+  EXPECT_GE(joint, 0) << name;
+  if (joint < 0) return -1.0f;
+  float largest = 0.0f;
+  for (int frame = 0; frame < 400; frame += 10) {
+    const Pose pose = samplePose(skeleton, character.clips.at(0), static_cast<float>(frame) / 120.0f);
+    largest =
+        std::max(largest, pose.local[joint].rotation.angularDistance(skeleton.restPose[joint].rotation));
+  }
+  return largest;
+}
+
+// A user edits the map `rigforge match` wrote (here: drops the left arm) and passes it back with --map: the
+// retarget follows it, so the left arm keeps its rest pose while the right arm swings.
+TEST(RetargetVerb, AnEditedMapFromMatchIsFollowed) {
+  const std::string dir = testing::outputDir("cli_retarget_map");
+  const std::string bvh = testing::modelPath("BVH/01_01.bvh");
+  const std::string bcn = testing::modelPath("X/BCN_Epileptic.X");
+  ASSERT_EQ(runCli({"match", bvh, bcn, "-o", dir + "/map.json"}).exitCode, cli::kExitSuccess);
+  Result<std::string> text = readFileText(dir + "/map.json");
+  ASSERT_TRUE(text.ok());
+  nlohmann::json map = nlohmann::json::parse(*text);
+  nlohmann::json& chains = map["chains"];
+  const size_t before = chains.size();
+  chains.erase(std::remove_if(chains.begin(), chains.end(),
+                              [](const nlohmann::json& chain) { return chain["label"] == "arm.L"; }),
+               chains.end());
+  ASSERT_EQ(chains.size(), before - 1);
+  ASSERT_TRUE(writeFileAtomically(dir + "/edited.json", map.dump(2)));
+
+  const std::string out = dir + "/walk.glb";
+  const CliRun run =
+      runCli({"retarget", "--source", bvh, "--target", bcn, "--map", dir + "/edited.json", "-o", out});
+  ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
+  Result<Character> walking = loadCharacter(out);
+  ASSERT_TRUE(walking.ok()) << walking.error().toString();
+  EXPECT_LT(largestTurnFromRest(*walking, "B_UpperArm_Left"), 1e-3f);
+  EXPECT_LT(largestTurnFromRest(*walking, "B_ForeArm_Left"), 1e-3f);
+  EXPECT_GT(largestTurnFromRest(*walking, "B_UpperArm_Right"), 0.1f);
+}
+
+TEST(RetargetVerb, AMapNamingAMissingJointIsRejectedWithItsPlace) {
+  const std::string dir = testing::outputDir("cli_retarget_bad_map");
+  const std::string bvh = testing::modelPath("BVH/01_01.bvh");
+  const std::string bcn = testing::modelPath("X/BCN_Epileptic.X");
+  ASSERT_EQ(runCli({"match", bvh, bcn, "-o", dir + "/map.json"}).exitCode, cli::kExitSuccess);
+  Result<std::string> text = readFileText(dir + "/map.json");
+  ASSERT_TRUE(text.ok());
+  nlohmann::json map = nlohmann::json::parse(*text);
+  map["chains"][0]["target"]["root"] = "B_Tail_Of_A_Dragon";
+  ASSERT_TRUE(writeFileAtomically(dir + "/bad.json", map.dump(2)));
+  const std::string out = dir + "/walk.glb";
+  const CliRun run =
+      runCli({"retarget", "--source", bvh, "--target", bcn, "--map", dir + "/bad.json", "-o", out});
+  EXPECT_EQ(run.exitCode, cli::kExitBadInput);
+  EXPECT_NE(run.err.find("bad.json"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("B_Tail_Of_A_Dragon"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(RetargetVerb, BadOptionsAreUsageErrors) {

@@ -105,6 +105,28 @@ TEST(LimbLabels, SidesComeFromTheBodyNotFromSwappedNames) {
   expectStandardLabels(analyze(mirrored), true);
 }
 
+// A rig fitted to a mesh without feet: the toe joints sit just above the ankles, a touch behind them, and the
+// shins lean back. Such faint toes must not turn the body round; the names decide.
+TEST(LimbLabels, FaintToesLeaveTheFacingToTheNames) {
+  HumanoidSpec spec;
+  spec.seed = 10;
+  spec.endSites = false;
+  Skeleton skeleton = makeHumanoid(spec);
+  for (const char* side : {"Left", "Right"}) {
+    const int toe = skeleton.findJoint("mixamorig:" + std::string(side) + "ToeBase");
+    const int foot = skeleton.findJoint("mixamorig:" + std::string(side) + "Foot");
+    ASSERT_GE(toe, 0);
+    ASSERT_GE(foot, 0);
+    skeleton.restPose[toe].translation = Vec3(0.0f, 0.03f, 0.003f);
+    skeleton.restPose[foot].translation += Vec3(0.0f, 0.0f, -0.013f);
+  }
+  Result<ArmatureAnalysis> analysis = analyzeSkeleton(skeleton);
+  ASSERT_TRUE(analysis.ok());
+  EXPECT_GT(analysis->frame.forward.dot(Vec3::UnitZ()), 0.99f) << testing::describe(*analysis);
+  EXPECT_FALSE(analysis->frame.forwardDetected);
+  expectStandardLabels(*analysis);
+}
+
 TEST(LimbLabels, MeaninglessNamesAreLabelledByGeometry) {
   for (unsigned seed : {7u, 8u, 9u}) {
     HumanoidSpec spec;

@@ -91,6 +91,23 @@ TEST(AssimpErrors, GarbageWithAKnownExtensionIsRejected) {
   expectCleanError(writeBytes(dir, "notes.xyz123", "hello, this is not a model\n"));
 }
 
+// Assimp would allocate the 353 535 235 358 vertices this OFF header declares (minutes, gigabytes): the
+// precheck refuses counts that the file's 309 bytes cannot hold, naming the header line.
+TEST(AssimpErrors, AnOffHeaderDeclaringMoreThanTheFileHoldsIsRefused) {
+  const std::string path = testing::modelPath("invalid/OutOfMemory.off");
+  Result<Character> result = readWithAssimp(path);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error().code, ErrorCode::kParse);
+  EXPECT_EQ(result.error().file, path);
+  EXPECT_EQ(result.error().location, "2");
+  EXPECT_NE(result.error().message.find("found 353535235358 vertices"), std::string::npos)
+      << result.error().message;
+  for (const char* valid : {"OFF/Cube.off", "OFF/Wuson.off"}) {
+    Result<Character> cube = readWithAssimp(testing::modelPath(valid));
+    ASSERT_TRUE(cube.ok()) << valid << ": " << cube.error().toString();
+  }
+}
+
 TEST(AssimpErrors, InvalidTestModelsNeverCrash) {
   int errors = 0;
   for (const fs::directory_entry& entry : fs::directory_iterator(testing::modelPath("invalid"))) {

@@ -40,6 +40,34 @@ TEST(CharacterPoser, BvhGivesABareSkeletonThatMoves) {
   EXPECT_GT(moved, 0.1f);
 }
 
+// BCN_Epileptic's skins hang below Assimp's "$dummy_root": that helper gets no ball and no bone to the
+// pelvis, every joint a skin uses stays visible; a bare BVH skeleton hides nothing.
+TEST(CharacterPoser, JointsAboveTheSkinAreHidden) {
+  Result<Character> bcn = loadCharacter(testing::modelPath("X/BCN_Epileptic.X"));
+  ASSERT_TRUE(bcn.ok()) << bcn.error().toString();
+  Result<std::unique_ptr<CharacterPoser>> poser = CharacterPoser::create(*bcn, {});
+  ASSERT_TRUE(poser.ok()) << poser.error().toString();
+  const Scene scene = (*poser)->pose(0.0f);
+  ASSERT_FALSE(scene.skeletons.empty());
+  const SceneSkeleton& drawn = scene.skeletons[0];
+  const Skeleton& skeleton = bcn->skeletons[0];
+  ASSERT_EQ(drawn.hidden.size(), static_cast<size_t>(skeleton.jointCount()));
+  const int dummy = skeleton.findJoint("$dummy_root");
+  ASSERT_GE(dummy, 0);
+  EXPECT_EQ(drawn.hidden[dummy], 1);
+  for (const Skin& skin : bcn->skins) {
+    if (skin.skeleton != 0) continue;
+    for (int joint : skin.joints) EXPECT_EQ(drawn.hidden[joint], 0) << skeleton.jointNames[joint];
+  }
+
+  Result<Character> bvh = loadCharacter(testing::modelPath("BVH/01_01.bvh"));
+  ASSERT_TRUE(bvh.ok());
+  Result<std::unique_ptr<CharacterPoser>> bare = CharacterPoser::create(*bvh, {});
+  ASSERT_TRUE(bare.ok());
+  const Scene bareScene = (*bare)->pose(0.0f);
+  for (std::uint8_t hidden : bareScene.skeletons.at(0).hidden) EXPECT_EQ(hidden, 0);
+}
+
 TEST(CharacterPoser, SkinsTheMeshWithTheClip) {
   const Character figure = testing::syntheticFigure();
   CharacterSceneOptions options;

@@ -39,7 +39,7 @@ class ContactSheetTest : public ::testing::Test {
 Character* ContactSheetTest::cmu_ = nullptr;
 
 TEST_F(ContactSheetTest, CmuSheetHasTwelveCellsWithTheFigureInsideEach) {
-  const SheetSubject subject{cmu_, "", "01_01"};
+  const SheetSubject subject{cmu_, "", "01_01", {}};
   Result<RgbaImage> sheet = renderContactSheet({&subject, 1}, ContactSheetOptions{});
   ASSERT_TRUE(sheet.ok()) << sheet.error().toString();
   ASSERT_TRUE(writePng(*sheet, testing::outputDir("sheet_cmu") + "/01_01.png").ok());
@@ -79,7 +79,7 @@ TEST_F(ContactSheetTest, CmuSheetHasTwelveCellsWithTheFigureInsideEach) {
 }
 
 TEST_F(ContactSheetTest, DifferentFramesGiveDifferentPicturesAndTheSameFrameTheSame) {
-  const SheetSubject subject{cmu_, "", ""};
+  const SheetSubject subject{cmu_, "", "", {}};
   const auto renderFrame = [&](const char* frames, ViewKind view) {
     ContactSheetOptions options;
     options.frames = frames;
@@ -108,8 +108,8 @@ TEST_F(ContactSheetTest, CompareDoublesTheWidthAndDrawsTheSecondSubjectBeside) {
   options.frames = "0:600:200";
   options.cellWidth = 128;
   options.cellHeight = 160;
-  const SheetSubject single[] = {{cmu_, "", "A"}};
-  const SheetSubject pair[] = {{cmu_, "", "A"}, {&*other, "", "B"}};
+  const SheetSubject single[] = {{cmu_, "", "A", {}}};
+  const SheetSubject pair[] = {{cmu_, "", "A", {}}, {&*other, "", "B", {}}};
   Result<RgbaImage> alone = renderContactSheet(single, options);
   Result<RgbaImage> beside = renderContactSheet(pair, options);
   ASSERT_TRUE(alone.ok() && beside.ok());
@@ -131,6 +131,35 @@ TEST_F(ContactSheetTest, CompareDoublesTheWidthAndDrawsTheSecondSubjectBeside) {
   EXPECT_GT(cyan, 80);
 }
 
+// A marker span draws its ball on its joint in the cells whose time it covers, and nowhere else.
+TEST_F(ContactSheetTest, MarkersAppearOnlyInTheFramesTheirSpanCovers) {
+  ContactSheetOptions options;
+  options.frames = "0:240:120";  // 0 s, 1 s, 2 s at 120 fps
+  options.cellWidth = 128;
+  options.cellHeight = 160;
+  options.columns = 3;
+  SheetSubject subject{cmu_, "", "", {}};
+  const float start = cmu_->clips[0].startTime();
+  subject.markers.push_back({cmu_->skeletons[0].findJoint("LeftFoot"), start + 0.5f, start + 1.5f, 0.08f,
+                             Vec4(1.0f, 0.0f, 1.0f, 1.0f)});
+  ASSERT_GE(subject.markers[0].joint, 0);
+  Result<RgbaImage> sheet = renderContactSheet(std::span(&subject, 1), options);
+  ASSERT_TRUE(sheet.ok()) << sheet.error().toString();
+  const auto magentaIn = [&](int cell) {
+    int count = 0;
+    for (int y = 0; y < 160; ++y) {
+      for (int x = 0; x < 128; ++x) {
+        const testing::Rgb c = pixelAt(*sheet, cell * 128 + x, y);
+        count += c.r > 200 && c.b > 200 && c.g < 80 ? 1 : 0;
+      }
+    }
+    return count;
+  };
+  EXPECT_EQ(magentaIn(0), 0);
+  EXPECT_GT(magentaIn(1), 20);
+  EXPECT_EQ(magentaIn(2), 0);
+}
+
 TEST_F(ContactSheetTest, StickFigureGlbFromTheDemoShowsItsMeshAndWeights) {
   Character character = *cmu_;
   ASSERT_TRUE(addStickFigure(character, 0).ok());
@@ -143,7 +172,7 @@ TEST_F(ContactSheetTest, StickFigureGlbFromTheDemoShowsItsMeshAndWeights) {
   options.weightsJoint = "LeftUpLeg";
   options.cellWidth = 200;
   options.cellHeight = 200;
-  const SheetSubject subject{&*glb, "", "GLB"};
+  const SheetSubject subject{&*glb, "", "GLB", {}};
   Result<RgbaImage> sheet = renderContactSheet({&subject, 1}, options);
   ASSERT_TRUE(sheet.ok()) << sheet.error().toString();
   ASSERT_TRUE(writePng(*sheet, testing::outputDir("sheet_glb") + "/weights.png").ok());
@@ -196,7 +225,7 @@ TEST_F(ContactSheetTest, HeatMapOfARealSkinIsRedOnTheBoneAndBlueFarAway) {
 }
 
 TEST_F(ContactSheetTest, BadRequestsFailWithClearErrors) {
-  const SheetSubject subject{cmu_, "", ""};
+  const SheetSubject subject{cmu_, "", "", {}};
   ContactSheetOptions options;
   options.frames = "0:99999";
   Result<RgbaImage> frames = renderContactSheet({&subject, 1}, options);
@@ -204,7 +233,7 @@ TEST_F(ContactSheetTest, BadRequestsFailWithClearErrors) {
   EXPECT_EQ(frames.error().code, ErrorCode::kUsage);
   EXPECT_NE(frames.error().message.find("2751"), std::string::npos) << frames.error().message;
 
-  const SheetSubject badClip{cmu_, "walk", ""};
+  const SheetSubject badClip{cmu_, "walk", "", {}};
   Result<RgbaImage> clip = renderContactSheet({&badClip, 1}, ContactSheetOptions{});
   ASSERT_FALSE(clip.ok());
   EXPECT_NE(clip.error().toString().find("01_01.bvh"), std::string::npos);

@@ -34,8 +34,9 @@ struct BodyFrame {
 // (`positions`, one per joint). Pairs of sibling limbs with the same shape are the legs (the pair nearest the
 // pelvis) and the arms; up points from the leg roots to the arm roots (to the rest of the body without
 // arms); left-right is the pair axis; facing is the side the feet point to. `leftHint`, when non-empty,
-// holds per joint +1 for a name saying left, -1 for right, 0 otherwise; it decides the facing only when the
-// feet cannot (flat-footed stick skeletons). Without any pair, +Y up and +Z forward are assumed.
+// holds per joint +1 for a name saying left, -1 for right, 0 otherwise; it decides the facing when the
+// feet point forward or back by less than 3 % of the skeleton's extent (flat-footed stick skeletons, a rig
+// fitted to a mesh without feet). Without any pair, +Y up and +Z forward are assumed.
 BodyFrame detectBodyFrame(const Skeleton& skeleton, const std::vector<Vec3>& positions, const LimbSet& limbs,
                           const std::vector<int>& leftHint = {});
 

@@ -23,7 +23,8 @@ struct CharacterSceneOptions {
 // Turns a Character at any time of one of its clips into a Scene: samples the clip, runs forward kinematics,
 // skins every skinned mesh instance on the CPU (rigid instances follow their joint), and colours vertices by
 // their material's base colour or, with `weightsJoint`, by that joint's weight (heatColor). Meshes no
-// instance places are drawn at the origin. It keeps a pointer to the character, which must outlive it.
+// instance places are drawn at the origin. Joints above a skin's joints that no skin uses (Assimp's
+// "$dummy_root", an armature node) are hidden. It keeps a pointer to the character, which must outlive it.
 class CharacterPoser {
  public:
   // Fails (kUsage, naming the character's file) on a clip index out of range or a `weightsJoint` that no
@@ -42,7 +43,8 @@ class CharacterPoser {
   // Per drawn mesh (instances in order, then meshes without an instance), per primitive: the per-vertex
   // weight of `weightsJoint` in [0, 1]; empty without `weightsJoint`.
   std::vector<std::vector<std::vector<float>>> weightField_;
-  std::vector<int> unplacedMeshes_;  // meshes that no instance places
+  std::vector<int> unplacedMeshes_;                      // meshes that no instance places
+  std::vector<std::vector<std::uint8_t>> hiddenJoints_;  // per skeleton, SceneSkeleton::hidden
 };
 
 }  // namespace rigforge

@@ -3,6 +3,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rigforge/core/character.hpp"
 #include "rigforge/core/result.hpp"
@@ -23,11 +24,21 @@ struct FrameSelection {
 // Fails (kUsage) on anything else, saying what was expected and what was found.
 Result<FrameSelection> parseFrameSelection(std::string_view text, int frameCount);
 
-// One column of a contact sheet: a character, the clip to play and a short label.
+// A ball drawn on one joint while the clip's time is within [start, end]: a planted foot, a pinned hand.
+struct JointMarkerSpan {
+  int joint = -1;                             // joint index in the subject's first skeleton
+  float start = 0.0f;                         // seconds, clip time
+  float end = 0.0f;                           // seconds, clip time (inclusive)
+  float radius = 0.03f;                       // metres
+  Vec4 color = Vec4(1.0f, 0.2f, 0.8f, 1.0f);  // display RGBA
+};
+
+// One column of a contact sheet: a character, the clip to play, a short label and the markers to show.
 struct SheetSubject {
   const Character* character = nullptr;
   std::string clip;   // clip name; empty for the first clip (the rest pose when there is none)
   std::string label;  // drawn in each of its cells, e.g. the file's stem
+  std::vector<JointMarkerSpan> markers;  // drawn in the cells whose time they cover
 };
 
 // How a contact sheet looks.

@@ -19,10 +19,12 @@ struct SceneMesh {
 
 // A posed skeleton to draw over the meshes: one octahedral bone from each joint's parent to the joint,
 // pointing at the child, and a small sphere on each joint. Drawn after the meshes with the depth buffer
-// cleared, so the bones stay visible inside a skinned body.
+// cleared, so the bones stay visible inside a skinned body. Hidden joints (helpers above a skin's joints,
+// such as Assimp's "$dummy_root") get no ball and no bone from their parent or to their children.
 struct SceneSkeleton {
   std::vector<Vec3> jointPositions;                   // #J model space, metres
   std::vector<int> parents;                           // #J parent index or kNoParent
+  std::vector<std::uint8_t> hidden;                   // #J 1 = not drawn, or empty: every joint drawn
   Vec4 boneColor = Vec4(0.95f, 0.85f, 0.35f, 1.0f);   // display RGBA
   Vec4 jointColor = Vec4(0.95f, 0.95f, 0.95f, 1.0f);  // display RGBA
   float jointRadius = 0.0f;  // metres; 0 picks 1.2 % of the skeleton's largest extent
