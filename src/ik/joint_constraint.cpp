@@ -11,8 +11,6 @@ using Eigen::AngleAxisd;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-constexpr double kPi = std::numbers::pi;
-
 Status constraintError(const std::string& field, const std::string& message) {
   return makeError(ErrorCode::kUsage, message, {}, "constraint." + field);
 }
