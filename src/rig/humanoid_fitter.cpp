@@ -9,6 +9,7 @@
 
 #include "rigforge/rig/humanoid_arm.hpp"
 #include "rigforge/rig/humanoid_landmarks.hpp"
+#include "rigforge/rig/mesh_inside.hpp"
 #include "rigforge/rig/skeleton_from_positions.hpp"
 #include "rigforge/rig/surface_seams.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
@@ -37,8 +38,10 @@ constexpr float kClavicleShare = 0.2f;        // clavicle start, from the neck t
 constexpr float kClavicleDrop = 0.02f;        // clavicle start below the neck joint
 constexpr float kClavicleSide = 0.01f;        // clavicle start at least this far to its own side of the neck
 
-constexpr float kSeamJump = 0.15f;        // surfaces this far apart along the surface are cut apart
-constexpr float kArmsAgreeRatio = 0.75f;  // the shorter arm path at least this share of the longer
+constexpr float kSeamJump = 0.15f;           // surfaces this far apart along the surface are cut apart
+constexpr float kInsideSearchStep = 0.5f;    // voxels: lattice of the search for a point inside the mesh
+constexpr float kInsideSearchRadius = 1.5f;  // voxels: how far it looks
+constexpr float kArmsAgreeRatio = 0.75f;     // the shorter arm path at least this share of the longer
 
 int idx(J joint) { return static_cast<int>(joint); }
 
@@ -277,6 +280,26 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
                            percent(options.symmetryTolerance) + " of the height (worst " +
                            percent(worst / height) +
                            "): made symmetric about x = " + std::to_string(centreX));
+  }
+  // A joint in a voxel the surface passes through (a flat hand one or two voxels thick, or a joint the
+  // mirroring moved) may still lie outside the true surface: it is checked against the triangles and
+  // moved to the nearest point inside within a voxel and a half.
+  int movedToSurface = 0;
+  for (int j = 0; j < kHumanoidJointCount; ++j) {
+    if (j == idx(J::kHeadTop)) continue;  // an end point on the top of the head, not a joint
+    Vec3& joint = joints[j];
+    const Eigen::Vector3i at = field->grid.cellOf(joint);
+    if (field->grid.cells[field->grid.index(at.x(), at.y(), at.z())] == VoxelGrid::kInside) continue;
+    bool moved = false;
+    const float voxel = field->grid.voxelSize;
+    joint = nearestInsideMesh(joint, positions, indices, kInsideSearchStep * voxel,
+                              kInsideSearchRadius * voxel, moved);
+    movedToSurface += moved ? 1 : 0;
+  }
+  if (movedToSurface > 0) {
+    fit.warnings.push_back(
+        std::to_string(movedToSurface) +
+        " joints lay outside the surface in voxels it passes through and were moved inside");
   }
   fit.assumptions.push_back("upright body: +Y up, facing +Z, left +X");
   fit.assumptions.push_back("trunk joints at fixed fractions of the head-to-pelvis medial path");

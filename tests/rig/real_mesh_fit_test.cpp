@@ -11,6 +11,7 @@
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/character_rigging.hpp"
 #include "rigforge/rig/mesh_gather.hpp"
+#include "rigforge/rig/mesh_inside.hpp"
 #include "rigforge/rig/mesh_prepare.hpp"
 #include "rigforge/rig/native_rigger.hpp"
 #include "rigforge/rig/solid_field.hpp"
@@ -221,6 +222,8 @@ const RiggedBcn& riggedBcn() {
   return out;
 }
 
+// Inside by ray parity against the triangles, not only the voxels (a flat hand is a voxel or two thick);
+// HeadTop_End is the end point on the top of the head, not a joint.
 TEST(RealMeshFit, BcnEpilepticGetsAHumanoidWithEveryJointInside) {
   const RiggedBcn& bcn = riggedBcn();
   ASSERT_TRUE(bcn.rigged.error.empty()) << bcn.rigged.error;
@@ -234,10 +237,9 @@ TEST(RealMeshFit, BcnEpilepticGetsAHumanoidWithEveryJointInside) {
       base += static_cast<std::uint32_t>(primitive.positions.size());
     }
   }
-  Result<SolidField> field = buildSolidField(bcn.rigged.positions, indices, 128, 0);
-  ASSERT_TRUE(field) << field.error().toString();
   for (int j = 0; j < skeleton.jointCount(); ++j) {
-    EXPECT_GT(field->depthAt(bcn.rigged.joints[j]), 0.0f)
+    if (skeleton.jointNames[j] == "HeadTop_End") continue;
+    EXPECT_TRUE(insideMeshByRays(bcn.rigged.joints[j], bcn.rigged.positions, indices))
         << skeleton.jointNames[j] << " lies outside the mesh";
   }
 }
