@@ -33,8 +33,11 @@ struct HumanoidFit {
 // hanging-away to raised): a solid voxelization that closes small holes and ignores loose pieces, a depth
 // field, the five extremities as the geodesically farthest points from the torso, medial paths from them,
 // and joints placed along those paths from landmarks (the floor, the leg merge, the armpits, the neck) and
-// body proportions; every joint is then moved inside the solid if it is not, and left/right pairs are made
-// symmetric when the body is. Errors say what could not be found.
+// body proportions. When the two arms' paths disagree (a forearm or hand resting on the hip, merged with it
+// by the voxels), the arms are found again in a solid cut where surfaces far apart along the mesh surface
+// meet (surface_seams.hpp). Every joint is then moved inside the solid if it is not, left/right pairs are
+// made symmetric when the body is, and joints in voxels the surface passes through are checked against the
+// triangles (mesh_inside.hpp). Errors say what could not be found.
 Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
                                 const HumanoidFitOptions& options = {});
 
