@@ -40,7 +40,7 @@ constexpr float kClavicleSide = 0.01f;        // clavicle start at least this fa
 
 constexpr float kSeamJump = 0.15f;           // surfaces this far apart along the surface are cut apart
 constexpr float kInsideSearchStep = 0.5f;    // voxels: lattice of the search for a point inside the mesh
-constexpr float kInsideSearchRadius = 1.5f;  // voxels: how far it looks
+constexpr float kInsideSearchRadius = 1.0f;  // voxels: how far it looks (the surface crosses the voxel)
 constexpr float kArmsAgreeRatio = 0.75f;     // the shorter arm path at least this share of the longer
 
 int idx(J joint) { return static_cast<int>(joint); }
@@ -283,7 +283,7 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   }
   // A joint in a voxel the surface passes through (a flat hand one or two voxels thick, or a joint the
   // mirroring moved) may still lie outside the true surface: it is checked against the triangles and
-  // moved to the nearest point inside within a voxel and a half.
+  // moved to the nearest point inside within a voxel.
   int movedToSurface = 0;
   for (int j = 0; j < kHumanoidJointCount; ++j) {
     if (j == idx(J::kHeadTop)) continue;  // an end point on the top of the head, not a joint
