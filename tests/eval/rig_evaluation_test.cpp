@@ -67,6 +67,8 @@ TEST(RigEvaluation, HumanBlendGetsAHumanoidRigThatDeformsWithoutTearing) {
   ASSERT_TRUE(c.valid) << c.error;
   EXPECT_TRUE(c.topology.ok);
   EXPECT_EQ(c.labels.limbs.size(), 7u) << ::testing::PrintToString(c.labels.limbs);
+  // Its faint toes once made the armature layer label every limb on the wrong side; the names decide now.
+  EXPECT_TRUE(c.labels.ok) << ::testing::PrintToString(c.labels.problems);
   EXPECT_FALSE(c.hasReferenceJoints);
   EXPECT_LE(c.inside.outside, 1);
   for (const std::string& name : c.inside.outsideNames) EXPECT_EQ(name, "HeadTop_End");
@@ -75,6 +77,7 @@ TEST(RigEvaluation, HumanBlendGetsAHumanoidRigThatDeformsWithoutTearing) {
   ASSERT_TRUE(c.hasSkin) << ::testing::PrintToString(c.notes);
   EXPECT_EQ(c.skin.frames, 8);
   EXPECT_LT(c.skin.tornVertices, c.vertices / 100) << "under 1 % (0.5 % measured, docs/EVALUATION.md)";
+  EXPECT_LT(c.skin.tornVertices, c.skin.referenceTornVertices) << "heat tears less than nearest-bone weights";
   EXPECT_EQ(c.skin.stuckVertices, 0);
   EXPECT_TRUE(std::filesystem::exists(c.kept));
 }
@@ -86,13 +89,29 @@ TEST(RigEvaluation, BcnMeshIsComparedWithItsOwnRig) {
   ASSERT_TRUE(c.hasReferenceJoints);
   EXPECT_EQ(c.joints.paired, 21) << ::testing::PrintToString(c.joints.unpairedEvaluated);
   EXPECT_TRUE(c.topology.ok);
+  EXPECT_TRUE(c.labels.ok) << ::testing::PrintToString(c.labels.problems);
+  EXPECT_LE(c.inside.outside, 1);
+  for (const std::string& name : c.inside.outsideNames) EXPECT_EQ(name, "HeadTop_End");
+  // 2.05 % mean and 4.90 % max (Spine2: BCN counts four spine joints, Mixamo three) measured.
   EXPECT_GT(c.joints.mean, 0.0);
-  EXPECT_LT(c.joints.meanPercent, 5.0);
+  EXPECT_LT(c.joints.meanPercent, 2.5);
+  EXPECT_LT(c.joints.maxPercent, 5.5) << c.joints.worstJoint;
+  // The left arm rests on the body; its elbow and wrist were once 19 and 31 cm off (about 2-3 cm measured
+  // now, like the right arm's).
+  int forearmsAndHands = 0;
+  for (const JointErrorEntry& entry : c.joints.joints) {
+    if (entry.name.ends_with("ForeArm") || entry.name.ends_with("Hand")) {
+      ++forearmsAndHands;
+      EXPECT_LT(entry.error, 0.04) << entry.name << " against " << entry.referenceName;
+    }
+  }
+  EXPECT_EQ(forearmsAndHands, 4);
+  EXPECT_LT(c.symmetry.maxPercent, 1.0);
   EXPECT_GT(c.chamfer, 0.0);
   ASSERT_TRUE(c.hasSkin) << ::testing::PrintToString(c.notes);
   EXPECT_EQ(c.skin.vertices, 15378);
   EXPECT_EQ(c.skin.stuckVertices, 0);
-  EXPECT_LT(c.skin.tornVertices, c.vertices / 50) << "about 1 % now (docs/EVALUATION.md)";
+  EXPECT_LT(c.skin.tornVertices, c.vertices / 100) << "0.8 % measured (docs/EVALUATION.md)";
 }
 
 TEST(RigEvaluation, AMissingMotionFileIsAnError) {
