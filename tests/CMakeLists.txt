@@ -42,16 +42,14 @@ target_precompile_headers(rigforge_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core>
 # (test_LAYER_STEM), for tests that need a different environment.
 # Mesa's llvmpipe leaks a few bytes per GL context from frames LeakSanitizer cannot symbolize, so executables
 # that render run without leak detection (ASan and UBSan still apply): the render layer and OWN_EXECUTABLE
-# stems named "render".
+# stems named "render" or "demo".
 function(rigforge_add_test_executable target layer)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} rigforge_test_support GTest::gtest_main GTest::gmock
                                           rigforge_options rigforge_test_options)
   target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
-  # Test files are compiled one by one: each keeps its small helpers (expectNear, aboutZ, …) to itself.
-  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
-  if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_render$"))
+  if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_(render|demo)$"))
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer}
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   else()
@@ -81,4 +79,4 @@ rigforge_add_tests(retarget rigforge::retarget rigforge::io)
 rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
-rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render)
+rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "apps/cli_run.hpp"
 #include "cli.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "support/blender_inspect.hpp"
@@ -10,15 +11,7 @@
 namespace rigforge {
 namespace {
 
-int runCli(std::vector<std::string> arguments) {
-  arguments.insert(arguments.begin(), "rigforge");
-  std::vector<char*> argv;
-  for (std::string& argument : arguments) argv.push_back(argument.data());
-  ::testing::internal::CaptureStdout();
-  const int code = cli::run(static_cast<int>(argv.size()), argv.data());
-  ::testing::internal::GetCapturedStdout();
-  return code;
-}
+using testing::runCli;
 
 // Blender 3.4 is the real client: the demo's animated GLB (HUMAN.blend rigged, CMU 01_01 on it) must come in
 // with its armature, every vertex weighted to it through an Armature modifier, and the whole clip as an
@@ -26,7 +19,7 @@ int runCli(std::vector<std::string> arguments) {
 TEST(BlenderImport, DemoKeepsArmatureWeightsAndAction) {
   if (!testing::blenderAvailable()) GTEST_SKIP() << "Blender is not installed (scripts/setup.sh installs it)";
   const std::string dir = testing::outputDir("blender_demo");
-  ASSERT_EQ(runCli({"demo", "-o", dir}), cli::kExitSuccess);
+  ASSERT_EQ(runCli({"demo", "-o", dir}).exitCode, cli::kExitSuccess);
   const std::string glb = dir + "/HUMAN_01_01.glb";
   Result<Character> character = loadCharacter(glb);
   ASSERT_TRUE(character.ok());

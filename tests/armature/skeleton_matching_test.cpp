@@ -13,7 +13,7 @@ namespace {
 using testing::HumanoidSpec;
 using testing::Naming;
 
-ArmatureAnalysis analyze(const HumanoidSpec& spec) {
+ArmatureAnalysis analyzeSpec(const HumanoidSpec& spec) {
   Result<ArmatureAnalysis> analysis = analyzeSkeleton(testing::makeHumanoid(spec));
   EXPECT_TRUE(analysis.ok());
   return *analysis;
@@ -50,7 +50,7 @@ void expectSameChain(const ChainPair& pair, const std::string& what) {
 }
 
 TEST(SkeletonMatching, SelfMatchIsTheIdentityWithFullScores) {
-  const ArmatureAnalysis a = analyze({});
+  const ArmatureAnalysis a = analyzeSpec({});
   const ChainMap map = matchSkeletons(a, a);
   ASSERT_EQ(map.pairs.size(), a.limbs.limbs.size());
   EXPECT_TRUE(map.unmatchedSource.empty());
@@ -65,7 +65,7 @@ TEST(SkeletonMatching, SelfMatchIsTheIdentityWithFullScores) {
 }
 
 TEST(SkeletonMatching, SurvivesOtherUpAxisFacingScaleAndNames) {
-  const ArmatureAnalysis source = analyze({});
+  const ArmatureAnalysis source = analyzeSpec({});
   HumanoidSpec zUp;
   zUp.seed = 21;
   zUp.orientation = testing::zUpOrientation();
@@ -76,7 +76,7 @@ TEST(SkeletonMatching, SurvivesOtherUpAxisFacingScaleAndNames) {
   facing.orientation = testing::facingMinusX();
   facing.scale = 1.3f;
   for (const HumanoidSpec& spec : {zUp, facing}) {
-    const ArmatureAnalysis target = analyze(spec);
+    const ArmatureAnalysis target = analyzeSpec(spec);
     const ChainMap map = matchSkeletons(source, target);
     for (const ChainPair& pair : map.pairs) {
       expectSameChain(pair, dump(map));
@@ -87,11 +87,12 @@ TEST(SkeletonMatching, SurvivesOtherUpAxisFacingScaleAndNames) {
 }
 
 TEST(SkeletonMatching, MirroredBodyPairsLeftWithLeftWhateverTheNames) {
-  const ArmatureAnalysis source = analyze({});
+  const ArmatureAnalysis source = analyzeSpec({});
   HumanoidSpec mirrored;
   mirrored.seed = 23;
   mirrored.mirrored = true;
-  const std::map<std::string, std::string> pairs = effectorPairs(matchSkeletons(source, analyze(mirrored)));
+  const std::map<std::string, std::string> pairs =
+      effectorPairs(matchSkeletons(source, analyzeSpec(mirrored)));
   // The mirror's joint called "RightHand" is on the left of its body.
   EXPECT_EQ(pairs.at("LeftHand"), "RightHand");
   EXPECT_EQ(pairs.at("RightToeBase"), "LeftToeBase");
@@ -107,8 +108,8 @@ TEST(SkeletonMatching, DifferentSpinesMissingArmAndTail) {
   four.seed = 25;
   four.spineJoints = 4;
   four.naming = Naming::kMeaningless;
-  const ArmatureAnalysis a = analyze(two);
-  const ArmatureAnalysis b = analyze(four);
+  const ArmatureAnalysis a = analyzeSpec(two);
+  const ArmatureAnalysis b = analyzeSpec(four);
   const ChainMap spines = matchSkeletons(a, b);
   const ChainPair* spine = nullptr;
   for (const ChainPair& pair : spines.pairs) {
@@ -122,8 +123,8 @@ TEST(SkeletonMatching, DifferentSpinesMissingArmAndTail) {
   oneArm.seed = 26;
   oneArm.leftArm = false;
   oneArm.tail = true;
-  const ArmatureAnalysis full = analyze({});
-  const ChainMap map = matchSkeletons(full, analyze(oneArm));
+  const ArmatureAnalysis full = analyzeSpec({});
+  const ChainMap map = matchSkeletons(full, analyzeSpec(oneArm));
   const std::map<std::string, std::string> pairs = effectorPairs(map);
   EXPECT_EQ(pairs.count("LeftHand"), 0u) << dump(map);
   EXPECT_EQ(pairs.count("LeftHandThumb3"), 0u) << dump(map);
@@ -136,7 +137,7 @@ TEST(SkeletonMatching, DifferentSpinesMissingArmAndTail) {
 }
 
 TEST(SkeletonMatching, ThesisEquationAloneStillPairsTheMainLimbs) {
-  const ArmatureAnalysis source = analyze({});
+  const ArmatureAnalysis source = analyzeSpec({});
   HumanoidSpec other;
   other.seed = 27;
   other.naming = Naming::kMeaningless;
@@ -144,7 +145,7 @@ TEST(SkeletonMatching, ThesisEquationAloneStillPairsTheMainLimbs) {
   thesis.weights = MatchWeights{1.0f, 1.0f, 2.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
   thesis.distanceScale = 1.0f;
   thesis.threshold = 0.5f;
-  const ChainMap map = matchSkeletons(source, analyze(other), thesis);
+  const ChainMap map = matchSkeletons(source, analyzeSpec(other), thesis);
   for (const ChainPair& pair : map.pairs) {
     expectSameChain(pair, dump(map));
     EXPECT_EQ(pair.terms.name, -1.0f);
@@ -153,10 +154,10 @@ TEST(SkeletonMatching, ThesisEquationAloneStillPairsTheMainLimbs) {
 }
 
 TEST(SkeletonMatching, ScoresStayInRangeAndThresholdDropsPairs) {
-  const ArmatureAnalysis a = analyze({});
+  const ArmatureAnalysis a = analyzeSpec({});
   HumanoidSpec other;
   other.seed = 28;
-  const ArmatureAnalysis b = analyze(other);
+  const ArmatureAnalysis b = analyzeSpec(other);
   for (size_t i = 0; i < a.limbs.limbs.size(); ++i) {
     for (size_t j = 0; j < b.limbs.limbs.size(); ++j) {
       const MatchTerms t = scoreChains(a, static_cast<int>(i), b, static_cast<int>(j));

@@ -12,6 +12,7 @@
 #include "rigforge/ik/chain_solver.hpp"
 #include "rigforge/ik/chain_state.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "support/test_math.hpp"
 
 // Checks shared by the tests of the heuristic solvers (CCD, FABRIK, two-bone, hybrid): a solver bound to a
 // chain, model-space measurements of a solved pose, and the robustness list every solver passes.
@@ -89,13 +90,6 @@ inline double largestBendFrom(const BoundSolver& bound, const Pose& pose, const 
     worst = std::max(worst, std::atan2(bone.cross(line).norm(), bone.dot(line)));
   }
   return worst;
-}
-
-inline bool allFinite(const Pose& pose) {
-  for (const Transform& transform : pose.local) {
-    if (!isFinite(transform)) return false;
-  }
-  return true;
 }
 
 inline bool samePose(const Pose& a, const Pose& b) {

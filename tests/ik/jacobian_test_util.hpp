@@ -8,6 +8,7 @@
 #include "rigforge/ik/chain_solver.hpp"
 #include "rigforge/ik/chain_state.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "support/test_math.hpp"
 
 // Helpers shared by the Jacobian-family tests: the four kinds, a solver bound to a chain, and measurements
 // of a solved pose taken independently of the solver (through forward kinematics or a fresh ChainState).
@@ -56,14 +57,6 @@ inline double violationOf(const Skeleton& skeleton, const IkChain& chain, const 
   if (!state.bind(skeleton, chain)) return 1e9;
   state.load(pose);
   return state.maxConstraintViolation();
-}
-
-// True when every local transform of `pose` is finite.
-inline bool allFinite(const Pose& pose) {
-  for (const Transform& t : pose.local) {
-    if (!isFinite(t)) return false;
-  }
-  return true;
 }
 
 // The effector's model-space orientation in `pose` (the product of the rotations along the hierarchy).

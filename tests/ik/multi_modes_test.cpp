@@ -201,7 +201,11 @@ TEST_P(TreeModes, ZeroWeightChainIsCarriedNotSolved) {
   targets[1].position = jointPosition(skeleton, goal, "rightHand");
   std::array<SolveResult, 2> results;
   Pose pose = Pose::rest(skeleton);
-  Result<ArmatureSolveSummary> summary = solver.solve(pose, targets, {}, results);
+  // Multi-effector FABRIK on this target converges near the default 50 iterations (how near depends on the
+  // compiler's rounding); what is tested is the zero-weight chain, so the left chain gets room to converge.
+  SolveParameters parameters;
+  parameters.maxIterations = 200;
+  Result<ArmatureSolveSummary> summary = solver.solve(pose, targets, parameters, results);
   ASSERT_TRUE(summary.ok());
   for (const char* name : {"rightArm", "rightForeArm", "rightHand"}) {
     EXPECT_TRUE(pose.local[skeleton.findJoint(name)].rotation.isApprox(Quat::Identity())) << name;

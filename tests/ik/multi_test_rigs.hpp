@@ -8,6 +8,7 @@
 #include "rigforge/core/skeleton.hpp"
 #include "rigforge/ik/ik_armature.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "support/test_math.hpp"
 
 namespace rigforge::testing {
 
@@ -85,13 +86,6 @@ inline Pose withRest(const Skeleton& skeleton, Pose pose, std::initializer_list<
 
 inline Vec3 jointPosition(const Skeleton& skeleton, const Pose& pose, const char* name) {
   return computeJointPositions(skeleton, pose)[skeleton.findJoint(name)];
-}
-
-inline bool allFinite(const Pose& pose) {
-  for (const Transform& local : pose.local) {
-    if (!isFinite(local)) return false;
-  }
-  return true;
 }
 
 }  // namespace rigforge::testing

@@ -2,12 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/test_math.hpp"
 #include "synthetic_character.hpp"
 
 namespace rigforge {
 namespace {
 
-constexpr float kHalfPi = 1.57079632679489661923f;
+using testing::kHalfPi;
 
 std::vector<Vec3> transformed(const std::vector<Vec3>& points, const CharacterTransform& change) {
   std::vector<Vec3> result;

@@ -5,14 +5,14 @@
 #include <algorithm>
 #include <random>
 
+#include "support/test_math.hpp"
 #include "synthetic_character.hpp"
 
 namespace rigforge {
 namespace {
 
-constexpr float kHalfPi = 1.57079632679489661923f;
-
-Quat aboutZ(float angle) { return Quat(Eigen::AngleAxisf(angle, Vec3::UnitZ())); }
+using testing::aboutZ;
+using testing::kHalfPi;
 
 // Angle between two rotations in radians (q and −q are the same rotation).
 float angleBetween(const Quat& a, const Quat& b) { return a.angularDistance(b); }

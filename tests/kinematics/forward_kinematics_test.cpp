@@ -2,19 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "support/test_math.hpp"
 #include "synthetic_character.hpp"
 
 namespace rigforge {
 namespace {
 
-constexpr float kHalfPi = 1.57079632679489661923f;
-
-Quat aboutZ(float angle) { return Quat(Eigen::AngleAxisf(angle, Vec3::UnitZ())); }
-
-void expectNear(const Vec3& actual, const Vec3& expected, float tolerance = 1e-5f) {
-  EXPECT_LT((actual - expected).norm(), tolerance)
-      << "actual " << actual.transpose() << ", expected " << expected.transpose();
-}
+using testing::aboutZ;
+using testing::expectNear;
+using testing::kHalfPi;
 
 TEST(ForwardKinematics, HandComputedChainWithRotationsAndScale) {
   // root at (1,0,0) turned 90° about Z; child 1 m along the root's x; grandchild scaled by 2 and offset

@@ -5,22 +5,19 @@
 #include <cstring>
 #include <random>
 
+#include "support/test_math.hpp"
 #include "synthetic_character.hpp"
 
 namespace rigforge {
 namespace {
 
-constexpr float kHalfPi = 1.57079632679489661923f;
+using testing::expectNear;
+using testing::kHalfPi;
 
 Mat4 translationMatrix(const Vec3& offset) {
   Mat4 m = Mat4::Identity();
   m.topRightCorner<3, 1>() = offset;
   return m;
-}
-
-void expectNear(const Vec3& actual, const Vec3& expected, float tolerance = 1e-5f) {
-  EXPECT_LT((actual - expected).norm(), tolerance)
-      << "actual " << actual.transpose() << ", expected " << expected.transpose();
 }
 
 TEST(Skinning, HandComputedTwoBoneExample) {

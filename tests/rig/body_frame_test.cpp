@@ -6,15 +6,12 @@
 #include <limits>
 
 #include "rigforge/rig/synthetic_humanoid.hpp"
+#include "support/test_math.hpp"
 
 namespace rigforge {
 namespace {
 
-constexpr float kRadToDeg = 57.2957795f;
-
-float angleDegrees(const Vec3& a, const Vec3& b) {
-  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0f, 1.0f)) * kRadToDeg;
-}
+using testing::angleDegrees;
 
 // A humanoid moved into another frame: x' = scale · R · x + offset.
 struct Placed {

@@ -10,16 +10,15 @@
 #include "rigforge/rig/synthetic_damage.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
 #include "support/gltf_validator.hpp"
+#include "support/test_math.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {
 namespace {
 
-float angleDegrees(const Vec3& a, const Vec3& b) {
-  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0f, 1.0f)) * 57.2957795f;
-}
+using testing::angleDegrees;
 
-SyntheticHumanoid humanoid(SyntheticHumanoidParams params, float voxel = 0.015f) {
+SyntheticHumanoid meshedHumanoid(SyntheticHumanoidParams params, float voxel = 0.015f) {
   params.voxelSize = voxel;
   Result<SyntheticHumanoid> h = generateHumanoid(params);
   EXPECT_TRUE(h.ok());
@@ -33,7 +32,7 @@ void expectTrueFrame(const PreparedMesh& prepared, float height, const std::stri
 }
 
 TEST(MeshPrepare, CleanHumanoidKeepsItsTopology) {
-  const SyntheticHumanoid h = humanoid(tPose());
+  const SyntheticHumanoid h = meshedHumanoid(tPose());
   Result<PreparedMesh> prepared = prepareMesh(h.mesh.positions, h.mesh.indices);
   ASSERT_TRUE(prepared.ok()) << prepared.error().toString();
   EXPECT_EQ(prepared->positions.size(), h.mesh.positions.size());
@@ -50,7 +49,7 @@ TEST(MeshPrepare, CleanHumanoidKeepsItsTopology) {
 }
 
 TEST(MeshPrepare, EachKindOfDamageLeavesWeldComponentsAndFrameIntact) {
-  const SyntheticHumanoid h = humanoid(aPose());
+  const SyntheticHumanoid h = meshedHumanoid(aPose());
   std::vector<ScanDamage> cases(7);
   cases[0].noiseSigma = 0.003f;
   cases[1].holes = 12;
@@ -84,7 +83,7 @@ TEST(MeshPrepare, EachKindOfDamageLeavesWeldComponentsAndFrameIntact) {
 }
 
 TEST(MeshPrepare, DamageIsReported) {
-  const SyntheticHumanoid h = humanoid(aPose(), 0.02f);
+  const SyntheticHumanoid h = meshedHumanoid(aPose(), 0.02f);
   ScanDamage damage;
   damage.duplicateFraction = 1.0f;
   damage.fins = 5;
@@ -109,7 +108,7 @@ TEST(MeshPrepare, DamageIsReported) {
 }
 
 TEST(MeshPrepare, FiveHundredThousandTrianglesAreDecimatedForAnalysis) {
-  const SyntheticHumanoid h = humanoid(tPose(), 0.012f);
+  const SyntheticHumanoid h = meshedHumanoid(tPose(), 0.012f);
   ScanDamage damage;
   damage.subdivisions = 2;
   damage.noiseSigma = 0.0005f;
@@ -180,7 +179,7 @@ TEST(MeshPrepare, EpilepticMeshIsAnUprightFigureFacingForward) {
 }
 
 TEST(MeshPrepare, DamagedHumanoidExportsForInspection) {
-  const SyntheticHumanoid h = humanoid(aPose(), 0.01f);
+  const SyntheticHumanoid h = meshedHumanoid(aPose(), 0.01f);
   ScanDamage damage;
   damage.noiseSigma = 0.002f;
   damage.holes = 10;
