@@ -71,16 +71,23 @@ float largestTurnFromRest(const Character& character, const std::string& name) {
   return largest;
 }
 
+// The chain map `rigforge match` writes for CMU 01_01 onto BCN_Epileptic, as JSON (null when match failed).
+nlohmann::json cmuOntoBcnMap(const std::string& dir) {
+  const CliRun match = runCli({"match", testing::modelPath("BVH/01_01.bvh"),
+                               testing::modelPath("X/BCN_Epileptic.X"), "-o", dir + "/map.json"});
+  EXPECT_EQ(match.exitCode, cli::kExitSuccess) << match.err;
+  Result<std::string> text = readFileText(dir + "/map.json");
+  return text.ok() ? nlohmann::json::parse(*text) : nlohmann::json();
+}
+
 // A user edits the map `rigforge match` wrote (here: drops the left arm) and passes it back with --map: the
 // retarget follows it, so the left arm keeps its rest pose while the right arm swings.
 TEST(RetargetVerb, AnEditedMapFromMatchIsFollowed) {
   const std::string dir = testing::outputDir("cli_retarget_map");
   const std::string bvh = testing::modelPath("BVH/01_01.bvh");
   const std::string bcn = testing::modelPath("X/BCN_Epileptic.X");
-  ASSERT_EQ(runCli({"match", bvh, bcn, "-o", dir + "/map.json"}).exitCode, cli::kExitSuccess);
-  Result<std::string> text = readFileText(dir + "/map.json");
-  ASSERT_TRUE(text.ok());
-  nlohmann::json map = nlohmann::json::parse(*text);
+  nlohmann::json map = cmuOntoBcnMap(dir);
+  ASSERT_TRUE(map.contains("chains"));
   nlohmann::json& chains = map["chains"];
   const size_t before = chains.size();
   chains.erase(std::remove_if(chains.begin(), chains.end(),
@@ -104,10 +111,8 @@ TEST(RetargetVerb, AMapNamingAMissingJointIsRejectedWithItsPlace) {
   const std::string dir = testing::outputDir("cli_retarget_bad_map");
   const std::string bvh = testing::modelPath("BVH/01_01.bvh");
   const std::string bcn = testing::modelPath("X/BCN_Epileptic.X");
-  ASSERT_EQ(runCli({"match", bvh, bcn, "-o", dir + "/map.json"}).exitCode, cli::kExitSuccess);
-  Result<std::string> text = readFileText(dir + "/map.json");
-  ASSERT_TRUE(text.ok());
-  nlohmann::json map = nlohmann::json::parse(*text);
+  nlohmann::json map = cmuOntoBcnMap(dir);
+  ASSERT_TRUE(map.contains("chains"));
   map["chains"][0]["target"]["root"] = "B_Tail_Of_A_Dragon";
   ASSERT_TRUE(writeFileAtomically(dir + "/bad.json", map.dump(2)));
   const std::string out = dir + "/walk.glb";
