@@ -36,16 +36,12 @@ void appendContactRuns(const FootContactTrack& track, const std::vector<float>& 
 Result<std::vector<JointMarkerSpan>> footContactMarkers(const Character& character, const std::string& clip) {
   std::vector<JointMarkerSpan> markers;
   if (character.clips.empty() || character.skeletons.empty()) return markers;
-  const AnimationClip* played = &character.clips.front();
-  if (!clip.empty()) {
-    const auto found = std::find_if(character.clips.begin(), character.clips.end(),
-                                    [&](const AnimationClip& candidate) { return candidate.name == clip; });
-    if (found == character.clips.end()) {
-      return makeError(ErrorCode::kUsage, "expected a clip named \"" + clip + "\", found none",
-                       character.source.file, "--clip");
-    }
-    played = &*found;
+  const int clipIndex = clip.empty() ? 0 : character.findClip(clip);
+  if (clipIndex < 0) {
+    return makeError(ErrorCode::kUsage, "expected a clip named \"" + clip + "\", found none",
+                     character.source.file, "--clip");
   }
+  const AnimationClip* played = &character.clips[clipIndex];
   if (played->skeleton != 0) return markers;
   Result<ArmatureAnalysis> analysis = analyzeArmature(character, 0);
   if (!analysis) return analysis.error();
