@@ -16,6 +16,7 @@
 #include "rigforge/eval/retarget_metrics.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
+#include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 #include "verbs.hpp"
 
@@ -31,6 +32,8 @@ struct RetargetVerbOptions {
   std::string map;
   std::string solver;
   std::string indexing = "arc-length";
+  std::string sourcePose = "auto";
+  std::string targetPose = "auto";
   float limbScale = 1.0f;
   float rootScale = 1.0f;
   bool inPlace = false;
@@ -49,6 +52,8 @@ struct SourceOutcome {
   std::string clip;
   Status status;
   RetargetMetrics metrics;
+  ReferencePoseInfo sourceReference;
+  ReferencePoseInfo targetReference;
   double seconds = 0.0;  // load + retarget + write, seconds
 };
 
@@ -97,9 +102,16 @@ Result<RetargetOptions> toRetargetOptions(const RetargetVerbOptions& options) {
 
 struct PreparedTarget {
   Character character;
-  int skeleton = 0;
-  ArmatureAnalysis analysis;
+  RetargetSide side;
 };
+
+// The first clip of `character` on skeleton `skeleton`, or null.
+const AnimationClip* firstClipOf(const Character& character, int skeleton) {
+  for (const AnimationClip& clip : character.clips) {
+    if (clip.skeleton == skeleton) return &clip;
+  }
+  return nullptr;
+}
 
 SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOptions& importOptions,
                           const RetargetOptions& retargetOptions, const PreparedTarget& target,
@@ -130,24 +142,28 @@ SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOption
   }
   const AnimationClip& clip = source->clips[static_cast<size_t>(clipIndex)];
   outcome.clip = clip.name;
-  Result<ArmatureAnalysis> sourceAnalysis = analyzeArmature(*source, clip.skeleton);
-  if (!sourceAnalysis) return fail(sourceAnalysis.error());
+  Result<ReferencePoseChoice> sourcePose = parseReferencePoseChoice(options.sourcePose, "--source-pose");
+  if (!sourcePose) return fail(sourcePose.error());
+  Result<RetargetSide> sourceSide = prepareRetargetSide(*source, clip.skeleton, &clip, *sourcePose, "source");
+  if (!sourceSide) return fail(sourceSide.error());
+  const ArmatureAnalysis& sourceAnalysis = sourceSide->reference.analysis;
+  const ArmatureAnalysis& targetAnalysis = target.side.reference.analysis;
   ChainMap map;
   if (options.map.empty()) {
-    map = matchSkeletons(*sourceAnalysis, target.analysis);
+    map = matchSkeletons(sourceAnalysis, targetAnalysis);
   } else {
     Result<ChainMap> loaded = loadChainMap(options.map);
     if (!loaded) return fail(loaded.error());
     map = std::move(*loaded);
-    if (Status status = resolveChainMap(map, *sourceAnalysis, target.analysis, options.map); !status)
+    if (Status status = resolveChainMap(map, sourceAnalysis, targetAnalysis, options.map); !status)
       return fail(status.error());
   }
   Result<Retargeter> retargeter =
-      Retargeter::create(source->skeletons[static_cast<size_t>(clip.skeleton)], *sourceAnalysis,
-                         target.character.skeletons[static_cast<size_t>(target.skeleton)], target.analysis,
-                         std::move(map), retargetOptions);
+      Retargeter::create(sourceSide->reference, target.side.reference, std::move(map), retargetOptions);
   if (!retargeter) return fail(retargeter.error());
-  Result<RetargetResult> result = retargeter->run(clip, target.skeleton);
+  outcome.sourceReference = retargeter->sourceReference();
+  outcome.targetReference = retargeter->targetReference();
+  Result<RetargetResult> result = retargeter->run(clip, target.side.skeleton);
   if (!result) return fail(result.error());
   outcome.metrics = computeRetargetMetrics(*retargeter, result->record);
   const Character output = withRetargetedClip(target.character, std::move(result->clip), false);
@@ -169,6 +185,10 @@ void printReport(const std::vector<SourceOutcome>& outcomes, bool json) {
                               {"seconds", outcome.seconds}};
       if (outcome.status.ok()) {
         entry["metrics"] = toJson(outcome.metrics);
+        entry["sourcePose"] = {{"frame", outcome.sourceReference.frame},
+                               {"reason", outcome.sourceReference.reason}};
+        entry["targetPose"] = {{"frame", outcome.targetReference.frame},
+                               {"reason", outcome.targetReference.reason}};
       } else {
         entry["error"] = outcome.status.error().toString();
       }
@@ -183,6 +203,8 @@ void printReport(const std::vector<SourceOutcome>& outcomes, bool json) {
     std::ostringstream line;
     line << std::fixed << std::setprecision(2);
     line << outcome.source << " [" << outcome.clip << "] -> " << outcome.output << "\n"
+         << "  source pose: " << outcome.sourceReference.reason << "\n"
+         << "  target pose: " << outcome.targetReference.reason << "\n"
          << "  frames " << m.frames << ", " << std::setprecision(1) << 1e6 * m.secondsPerFrame
          << " us/frame, " << std::setprecision(2) << outcome.seconds << " s in all\n"
          << "  effector error mean " << 100.0 * m.effectorErrorMean << " cm, max "
@@ -209,13 +231,13 @@ Status runRetarget(const RetargetVerbOptions& options) {
   Result<Character> loaded = loadCharacter(options.target, *importOptions);
   if (!loaded) return loaded.error();
   target.character = std::move(*loaded);
-  target.skeleton = mainSkeletonIndex(target.character);
-  if (target.skeleton < 0)
-    return makeError(ErrorCode::kInvalidData, "expected a character with a skeleton, found none",
-                     options.target);
-  Result<ArmatureAnalysis> analysis = analyzeArmature(target.character, target.skeleton);
-  if (!analysis) return analysis.error();
-  target.analysis = std::move(*analysis);
+  Result<ReferencePoseChoice> targetPose = parseReferencePoseChoice(options.targetPose, "--target-pose");
+  if (!targetPose) return targetPose.error();
+  const int targetSkeleton = mainSkeletonIndex(target.character);
+  Result<RetargetSide> side = prepareRetargetSide(
+      target.character, targetSkeleton, firstClipOf(target.character, targetSkeleton), *targetPose, "target");
+  if (!side) return side.error();
+  target.side = std::move(*side);
 
   // Sources run in parallel, one per core (or --jobs), each on its own thread with its own Retargeter run.
   std::vector<SourceOutcome> outcomes(options.sources.size());
@@ -264,6 +286,13 @@ VerbAction addRetargetVerb(CLI::App& app) {
   app.add_option("--solver", options->solver,
                  "IK solver for every chain (default: two-bone for arms and legs, fabrik otherwise)")
       ->type_name("NAME");
+  app.add_option("--source-pose", options->sourcePose,
+                 "Source reference pose: auto (default: the rest pose when it stands, else the most T- or "
+                 "A-like standing frame), rest, first or a frame number")
+      ->type_name("POSE");
+  app.add_option("--target-pose", options->targetPose,
+                 "Target reference pose, as --source-pose (frames of the target's own first clip)")
+      ->type_name("POSE");
   app.add_option("--indexing", options->indexing, "Joint indexing: index, arc-length (default) or nearest")
       ->type_name("MODE");
   app.add_option("--limb-scale", options->limbScale,

@@ -67,6 +67,15 @@ Result<ArmatureAnalysis> analyzeArmature(const Character& character, int skeleto
   return analysis;
 }
 
+std::vector<std::optional<CanonicalJoint>> canonicalJointNames(const ArmatureAnalysis& analysis) {
+  std::vector<std::optional<CanonicalJoint>> names(analysis.jointNames.size());
+  for (size_t j = 0; j < names.size(); ++j) {
+    if (j < analysis.profile.canonical.size()) names[j] = analysis.profile.canonical[j];
+    if (!names[j]) names[j] = guessCanonicalJoint(analysis.jointNames[j]);
+  }
+  return names;
+}
+
 int mainSkeletonIndex(const Character& character) {
   int best = -1;
   int bestUses = -1;

@@ -85,6 +85,9 @@ class TwoBoneSolver final : public ChainSolver {
   Vector3d bendDirection(const Vector3d& along) const {
     const Vector3d& root = state_.position(0);
     const double small = 1e-9 * (1.0 + state_.reach());
+    // A bend below this (a few micrometres per metre of reach) is rounding, not a plane: both signs of it
+    // come from the same pose computed two ways, so it would flip the knee.
+    const double straight = 1e-5 * state_.reach();
     if (usePole_) {
       const Vector3d hint = pole_ - root;
       const Vector3d across = hint - along.dot(hint) * along;
@@ -95,13 +98,13 @@ class TwoBoneSolver final : public ChainSolver {
       if (line.norm() > heuristic::kTinyLength) {
         const Vector3d unitLine = line.normalized();
         bend -= unitLine.dot(bend) * unitLine;
-        if (bend.norm() > small) {
+        if (bend.norm() > straight) {
           const Vector3d turned = unitLine.cross(bend.normalized()).cross(along);
           if (turned.norm() > 1e-6) return turned.normalized();
         }
       }
       bend -= along.dot(bend) * along;
-      if (bend.norm() > small) return bend.normalized();
+      if (bend.norm() > straight) return bend.normalized();
     }
     Vector3d hint = state_.worldRotation(1) * heuristic::anyPerpendicular(state_.boneAxis(1));
     hint -= along.dot(hint) * along;

@@ -100,14 +100,19 @@ Character buildCharacter(ParsedFile& parsed, const std::string& stem) {
   return character;
 }
 
-// Joint positions (file units) for unit and up detection: the rest pose, or the first frame when the rest
-// pose has no height (all offsets zero).
+// Joint positions (file units) for unit and up detection: the rest pose when it is tallest along Y or Z (a
+// figure standing in a Y-up or Z-up file), else the first frame: a rest pose without height, or one
+// stretched along X (Maya and MotionBuilder exports whose zero pose lies along the bones), says nothing of
+// the figure's height or up.
 std::vector<Vec3> detectionPoints(const Character& character, const ParsedFile& parsed) {
   const Skeleton& skeleton = character.skeletons[0];
   std::vector<Vec3> points = computeJointPositions(skeleton, Pose::rest(skeleton));
-  float extent = 0.0f;
-  for (const Vec3& p : points) extent = std::max(extent, (p - points[0]).cwiseAbs().tail<2>().maxCoeff());
-  if (extent > 0.0f || parsed.frameCount == 0) return points;
+  Eigen::AlignedBox3f box;
+  for (const Vec3& p : points) box.extend(p);
+  const Vec3 extent = box.sizes();
+  const bool standing =
+      std::max(extent.y(), extent.z()) > 0.0f && std::max(extent.y(), extent.z()) >= extent.x();
+  if (standing || parsed.frameCount == 0) return points;
   Pose first = Pose::rest(skeleton);
   for (int j = 0; j < skeleton.jointCount(); ++j) {
     frameTransform(parsed.joints[j], parsed.values.data(), &first.local[j].translation,

@@ -81,7 +81,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   record.effectors.resize(frames * nc);
   record.sourceAnkles.resize(frames * nf);
   record.up = targetUp;
-  record.targetHeight = targetAnalysis_.frame.height;
+  record.targetHeight = targetHeight_;
 
   ClipSampler sampler(source_, clip);
   ImitationJob imitation;
@@ -162,8 +162,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     const RetargetFoot& foot = feet_[k];
     for (size_t f = 0; f < frames; ++f) ankles[f] = context.sourceAnkles[f * nf + k];
     // Contacts are detected even when they are not pinned, so that sliding can be reported either way.
-    FootContactTrack track =
-        detectFootContacts(ankles, times, sourceUp, sourceAnalysis_.frame.height, options_.contacts);
+    FootContactTrack track = detectFootContacts(ankles, times, sourceUp, sourceHeight_, options_.contacts);
     const size_t c = static_cast<size_t>(foot.chain);
     for (size_t f = 0; f < frames; ++f) footGoals[f] = record.goals[f * nc + c];
     if (options_.contacts.enabled) pinFootTargets(track, footGoals);
@@ -264,7 +263,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
 
   // Step 8: bake.
   result.clip =
-      bakeClip(target_, record.finalLocal, times,
+      bakeClip(bakeTarget_, record.finalLocal, times,
                options_.bake.clipName.empty() ? clip.name : options_.bake.clipName, targetSkeletonIndex);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -12,8 +12,16 @@ namespace rigforge {
 
 namespace {
 
-// The joint that carries root motion: the first joint of the lowest spine limb, else of the first limb.
-int pelvisJoint(const LimbSet& limbs) {
+// The joint that carries root motion: the joint both legs hang from (a root above the hips, as Maya
+// files have, only places the body), else the first joint of the lowest spine limb, else of the first limb.
+int pelvisJoint(const Skeleton& skeleton, const LimbSet& limbs) {
+  const int legL = limbs.find(LimbLabel::kLegL);
+  const int legR = limbs.find(LimbLabel::kLegR);
+  if (legL >= 0 && legR >= 0) {
+    const int parentL = skeleton.parents[static_cast<size_t>(limbs.limbs[static_cast<size_t>(legL)].root())];
+    const int parentR = skeleton.parents[static_cast<size_t>(limbs.limbs[static_cast<size_t>(legR)].root())];
+    if (parentL == parentR && parentL != kNoParent) return parentL;
+  }
   for (const Limb& limb : limbs.limbs) {
     if (limb.label == LimbLabel::kSpine && !limb.joints.empty()) return limb.root();
   }
@@ -54,17 +62,6 @@ std::vector<Quat> restModelRotations(const Skeleton& skeleton, std::vector<Trans
   for (size_t j = 0; j < world.size(); ++j) rotations[j] = world[j].rotation;
   if (worldOut) *worldOut = std::move(world);
   return rotations;
-}
-
-// Per joint, the canonical joint its name stands for: from the matched profile, else from any built-in one.
-std::vector<std::optional<CanonicalJoint>> canonicalNames(const Skeleton& skeleton,
-                                                          const ArmatureAnalysis& analysis) {
-  std::vector<std::optional<CanonicalJoint>> names(static_cast<size_t>(skeleton.jointCount()));
-  for (size_t j = 0; j < names.size(); ++j) {
-    if (j < analysis.profile.canonical.size()) names[j] = analysis.profile.canonical[j];
-    if (!names[j]) names[j] = guessCanonicalJoint(skeleton.jointNames[j]);
-  }
-  return names;
 }
 
 }  // namespace
@@ -116,19 +113,24 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   Retargeter r;
   r.source_ = source;
   r.target_ = target;
+  r.bakeTarget_ = target;
   r.sourceAnalysis_ = sourceAnalysis;
   r.targetAnalysis_ = targetAnalysis;
   r.map_ = std::move(map);
   r.options_ = options;
   r.alignment_ = options.alignBodyFrames ? alignBodyFrames(sourceAnalysis.frame, targetAnalysis.frame)
                                          : Quat::Identity();
-  r.sourcePelvis_ = pelvisJoint(sourceLimbs);
-  r.targetPelvis_ = pelvisJoint(targetLimbs);
+  r.sourcePelvis_ = pelvisJoint(source, sourceLimbs);
+  r.targetPelvis_ = pelvisJoint(target, targetLimbs);
   const std::span<const Vec3> sourceRest = sourceAnalysis.restPositions;
   const std::span<const Vec3> targetRest = targetAnalysis.restPositions;
-  r.rootScale_ = rootTranslationScale(
-      hipHeight(sourceLimbs, sourceAnalysis.frame, sourceRest, r.sourcePelvis_),
-      hipHeight(targetLimbs, targetAnalysis.frame, targetRest, r.targetPelvis_), options.root);
+  const float sourceHip = hipHeight(sourceLimbs, sourceAnalysis.frame, sourceRest, r.sourcePelvis_);
+  const float targetHip = hipHeight(targetLimbs, targetAnalysis.frame, targetRest, r.targetPelvis_);
+  r.rootScale_ = rootTranslationScale(sourceHip, targetHip, options.root);
+  r.sourceHeight_ = standingHeight(sourceLimbs, sourceAnalysis.frame, source.parents, sourceRest,
+                                   r.sourcePelvis_, sourceHip);
+  r.targetHeight_ = standingHeight(targetLimbs, targetAnalysis.frame, target.parents, targetRest,
+                                   r.targetPelvis_, targetHip);
   r.sourceRestModel_ = restModelRotations(source);
   r.targetRestModel_ = restModelRotations(target, &r.targetRestWorld_);
 
@@ -136,8 +138,8 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   r.correspondences_.assign(static_cast<size_t>(target.jointCount()), {});
   std::vector<RetargetChain> limbChains;
   std::vector<RetargetChain> spineChains;
-  const std::vector<std::optional<CanonicalJoint>> sourceNames = canonicalNames(source, sourceAnalysis);
-  const std::vector<std::optional<CanonicalJoint>> targetNames = canonicalNames(target, targetAnalysis);
+  const std::vector<std::optional<CanonicalJoint>> sourceNames = canonicalJointNames(sourceAnalysis);
+  const std::vector<std::optional<CanonicalJoint>> targetNames = canonicalJointNames(targetAnalysis);
   for (size_t p = 0; p < r.map_.pairs.size(); ++p) {
     const Limb& sourceLimb = sourceChains[p];
     const Limb& targetLimb = targetChains[p];
@@ -222,6 +224,20 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
     chain.foot = static_cast<int>(r.feet_.size());
     r.feet_.push_back(std::move(foot));
   }
+  return r;
+}
+
+Result<Retargeter> Retargeter::create(const ReferencePose& source, const ReferencePose& target, ChainMap map,
+                                      const RetargetOptions& options) {
+  if (target.ownRest.size() != target.skeleton.restPose.size())
+    return makeError(ErrorCode::kInvalidData,
+                     "expected the target's own rest pose beside its reference pose");
+  Result<Retargeter> r =
+      create(source.skeleton, source.analysis, target.skeleton, target.analysis, std::move(map), options);
+  if (!r) return r;
+  r->bakeTarget_.restPose = target.ownRest;
+  r->sourceReference_ = source.info;
+  r->targetReference_ = target.info;
   return r;
 }
 

@@ -38,6 +38,10 @@ Result<ArmatureAnalysis> analyzeArmature(const Character& character, int skeleto
 Result<ArmatureAnalysis> analyzeSkeleton(const Skeleton& skeleton, const JointUsage& usage = {},
                                          const ArmatureOptions& options = {});
 
+// Per joint of the analysed skeleton, the canonical joint its name stands for: from the matched profile,
+// else from any built-in profile (guessCanonicalJoint); nullopt for names no profile knows.
+std::vector<std::optional<CanonicalJoint>> canonicalJointNames(const ArmatureAnalysis& analysis);
+
 // The skeleton a character's motion or skin lives on: the one most clips and skins refer to, ties broken by
 // joint count; -1 for a character without skeletons.
 int mainSkeletonIndex(const Character& character);

@@ -9,6 +9,7 @@
 #include "rigforge/core/skeleton.hpp"
 #include "rigforge/ik/solver_kind.hpp"
 #include "rigforge/retarget/foot_contacts.hpp"
+#include "rigforge/retarget/reference_pose.hpp"
 #include "rigforge/retarget/rest_alignment.hpp"
 #include "rigforge/retarget/retarget_options.hpp"
 
@@ -79,6 +80,12 @@ class Retargeter {
                                    const Skeleton& target, const ArmatureAnalysis& targetAnalysis,
                                    ChainMap map, const RetargetOptions& options = {});
 
+  // The same from each side's reference pose (chooseReferencePose): the tables come from the reference
+  // skeletons and analyses, and the baked clip is keyed against the target's own rest pose. `map` must be
+  // made on (or resolved against) the reference analyses.
+  static Result<Retargeter> create(const ReferencePose& source, const ReferencePose& target, ChainMap map,
+                                   const RetargetOptions& options = {});
+
   // Retargets `clip` (a clip of the source skeleton) onto the target; the clip gets skeleton index
   // `targetSkeletonIndex` and the options' clip name (or the source clip's).
   Result<RetargetResult> run(const AnimationClip& clip, int targetSkeletonIndex = 0) const;
@@ -92,20 +99,26 @@ class Retargeter {
   const Skeleton& target() const { return target_; }
   Quat alignment() const { return alignment_; }   // source model → target model
   float rootScale() const { return rootScale_; }  // factor on root translations
-  int sourcePelvis() const { return sourcePelvis_; }
   int targetPelvis() const { return targetPelvis_; }
+  const ReferencePoseInfo& sourceReference() const { return sourceReference_; }
+  const ReferencePoseInfo& targetReference() const { return targetReference_; }
 
  private:
   Retargeter() = default;
 
   Skeleton source_;
-  Skeleton target_;
+  Skeleton target_;      // with the target's reference pose as rest pose
+  Skeleton bakeTarget_;  // the target with its own rest pose, which the baked clip is keyed against
+  ReferencePoseInfo sourceReference_;
+  ReferencePoseInfo targetReference_;
   ArmatureAnalysis sourceAnalysis_;
   ArmatureAnalysis targetAnalysis_;
   ChainMap map_;
   RetargetOptions options_;
   Quat alignment_ = Quat::Identity();
   float rootScale_ = 1.0f;
+  float sourceHeight_ = 1.0f;  // standing height of the source, metres (contact thresholds)
+  float targetHeight_ = 1.0f;  // standing height of the target, metres
   int sourcePelvis_ = -1;
   int targetPelvis_ = -1;
   std::vector<Quat> sourceRestModel_;

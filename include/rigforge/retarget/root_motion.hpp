@@ -9,11 +9,20 @@
 
 namespace rigforge {
 
-// The pelvis height over the lowest rest joint of the legs (tips included), measured along the body's up,
-// metres: the leg length that scales root motion. Falls back to the pelvis height over the lowest joint of
-// the whole skeleton, then to the body height, when there are no legs or the value is not positive.
+// The leg length that scales root motion, metres, as it would stand straight: per leg (its two-bone core,
+// findTwoBoneCore), the pelvis's height over the hip joint along the body's up, plus the thigh and shin
+// lengths, plus the ankle's height over the foot's lowest joint (tip included); the mean over the legs. It
+// does not change when a reference pose bends the knees. Falls back to the pelvis height over the lowest
+// joint of the whole skeleton, then to the body height, when there are no legs or the value is not positive.
 float hipHeight(const LimbSet& limbs, const BodyFrame& frame, std::span<const Vec3> restPositions,
                 int pelvis);
+
+// The body height as it would stand straight, metres: `hipHeight` plus the bone lengths from the pelvis
+// up to the top of the head (the neck chain's tip or end, else the spine's end), so that a reference pose
+// with bent knees or a bowed head measures the same as a rest pose. The body frame's height (the joints'
+// extent along up) when there is no spine.
+float standingHeight(const LimbSet& limbs, const BodyFrame& frame, std::span<const int> parents,
+                     std::span<const Vec3> restPositions, int pelvis, float hipHeight);
 
 // The factor applied to source root translations: lerp(1, targetHipHeight / sourceHipHeight, rootScale).
 float rootTranslationScale(float sourceHipHeight, float targetHipHeight, const RootMotionOptions& options);
