@@ -158,8 +158,8 @@ SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOption
     if (Status status = resolveChainMap(map, sourceAnalysis, targetAnalysis, options.map); !status)
       return fail(status.error());
   }
-  Result<Retargeter> retargeter =
-      Retargeter::create(sourceSide->reference, target.side.reference, std::move(map), retargetOptions);
+  Result<Retargeter> retargeter = Retargeter::create(sourceSide->reference, target.side.reference,
+                                                     std::move(map), retargetOptions, target.side.hull);
   if (!retargeter) return fail(retargeter.error());
   outcome.sourceReference = retargeter->sourceReference();
   outcome.targetReference = retargeter->targetReference();
@@ -211,8 +211,12 @@ void printReport(const std::vector<SourceOutcome>& outcomes, bool json) {
          << 100.0 * m.effectorErrorMax << " cm (feet max " << 100.0 * m.footErrorMax << " cm)\n"
          << "  foot sliding " << m.footSlidingBeforeCm << " cm/contact frame before contacts, "
          << m.footSlidingAfterCm << " after (" << m.contactFrames << " contact frames)\n"
-         << "  floor penetration max " << 100.0 * m.floorPenetrationMax << " cm, bone length change max "
-         << std::scientific << std::setprecision(1) << m.boneLengthChangeMax << " m\n";
+         << "  planted feet on the floor within " << 100.0 * m.plantedFootGapMedian << " cm (median), "
+         << 100.0 * m.plantedFootGapMax << " cm (max); hands on the floor " << m.handContactFrames
+         << " frames; body raised up to " << 100.0 * m.liftMax << " cm\n"
+         << "  floor penetration (whole body) max " << 100.0 * m.floorPenetrationMax
+         << " cm, bone length change max " << std::scientific << std::setprecision(1) << m.boneLengthChangeMax
+         << " m\n";
     std::cout << line.str();
   }
 }

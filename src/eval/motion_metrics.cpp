@@ -42,23 +42,16 @@ double meanAcceleration(std::span<const Vec3> positions, int count, std::span<co
   return samples > 0 ? total / static_cast<double>(samples) : 0.0;
 }
 
-Penetration floorPenetration(std::span<const Vec3> positions, int count, std::span<const int> joints,
-                             const Vec3& up, float floor) {
+Penetration floorPenetration(std::span<const float> lowestHeights, float floor) {
   Penetration result;
-  const size_t n = static_cast<size_t>(count);
-  const size_t frames = n > 0 ? positions.size() / n : 0;
-  if (joints.empty() || frames == 0) return result;
-  const Vec3 unitUp = up.normalized();
+  if (lowestHeights.empty()) return result;
   double total = 0.0;
-  for (size_t f = 0; f < frames; ++f) {
-    float lowest = positions[f * n + static_cast<size_t>(joints[0])].dot(unitUp);
-    for (int joint : joints)
-      lowest = std::min(lowest, positions[f * n + static_cast<size_t>(joint)].dot(unitUp));
+  for (float lowest : lowestHeights) {
     const double depth = std::max(0.0, static_cast<double>(floor - lowest));
     result.max = std::max(result.max, depth);
     total += depth;
   }
-  result.mean = total / static_cast<double>(frames);
+  result.mean = total / static_cast<double>(lowestHeights.size());
   return result;
 }
 

@@ -64,6 +64,7 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
   double after = 0.0;
   double sourceSliding = 0.0;
   const size_t nf = retargeter.feet().size();
+  std::vector<float> gaps;
   for (size_t k = 0; k < nf; ++k) {
     const RetargetFoot& foot = retargeter.feet()[k];
     const FootContactTrack& track = record.feet[k];
@@ -73,11 +74,24 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
     after += footSlidingCm(column(record.finalPositions, nt, static_cast<size_t>(foot.targetAnkle)),
                            track.contact, record.up);
     sourceSliding += footSlidingCm(column(record.sourceAnkles, nf, k), track.contact, record.up);
-    const Penetration penetration = floorPenetration(record.finalPositions, record.joints, foot.targetJoints,
-                                                     record.up, record.floorHeight);
-    metrics.floorPenetrationMax = std::max(metrics.floorPenetrationMax, penetration.max);
-    metrics.floorPenetrationMean = std::max(metrics.floorPenetrationMean, penetration.mean);
+    for (size_t f = 0; f < frames; ++f) {
+      if (track.contact[f]) gaps.push_back(std::abs(record.soleHeights[f * nf + k] - record.floorHeight));
+    }
   }
+  const Penetration penetration = floorPenetration(record.lowestPoints, record.floorHeight);
+  metrics.floorPenetrationMax = penetration.max;
+  metrics.floorPenetrationMean = penetration.mean;
+  if (!gaps.empty()) {
+    std::sort(gaps.begin(), gaps.end());
+    metrics.plantedFootGapMedian = gaps[gaps.size() / 2];
+    metrics.plantedFootGapMax = gaps.back();
+  }
+  std::vector<std::uint8_t> anyHand(frames, 0);
+  for (const FootContactTrack& track : record.hands) {
+    for (size_t f = 0; f < frames; ++f) anyHand[f] = anyHand[f] || track.contact[f];
+  }
+  metrics.handContactFrames = static_cast<int>(std::count(anyHand.begin(), anyHand.end(), std::uint8_t{1}));
+  for (float lift : record.lifts) metrics.liftMax = std::max(metrics.liftMax, static_cast<double>(lift));
   if (nf > 0) {
     metrics.footSlidingBeforeCm = before / static_cast<double>(nf);
     metrics.footSlidingAfterCm = after / static_cast<double>(nf);
@@ -103,6 +117,10 @@ nlohmann::json toJson(const RetargetMetrics& m) {
           {"sourceFootSlidingCm", m.sourceFootSlidingCm},
           {"floorPenetrationMax", m.floorPenetrationMax},
           {"floorPenetrationMean", m.floorPenetrationMean},
+          {"plantedFootGapMedian", m.plantedFootGapMedian},
+          {"plantedFootGapMax", m.plantedFootGapMax},
+          {"handContactFrames", m.handContactFrames},
+          {"liftMax", m.liftMax},
           {"boneLengthChangeMax", m.boneLengthChangeMax},
           {"jitter", m.jitter}};
 }

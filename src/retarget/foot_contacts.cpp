@@ -25,7 +25,8 @@ float estimateFloorHeight(std::span<const float> lowestFootHeights) {
 }
 
 FootContactTrack detectFootContacts(std::span<const Vec3> ankle, std::span<const float> times, const Vec3& up,
-                                    float bodyHeight, const ContactOptions& options) {
+                                    float bodyHeight, const ContactOptions& options,
+                                    std::optional<float> floorLevel) {
   const size_t frames = ankle.size();
   FootContactTrack track;
   track.contact.assign(frames, 0);
@@ -35,7 +36,7 @@ FootContactTrack detectFootContacts(std::span<const Vec3> ankle, std::span<const
   const Vec3 unitUp = up.normalized();
   std::vector<float> heights(frames);
   for (size_t f = 0; f < frames; ++f) heights[f] = ankle[f].dot(unitUp);
-  const float level = percentile(heights, 0.05f);
+  const float level = floorLevel ? *floorLevel : percentile(heights, 0.05f);
   bool planted = false;
   for (size_t f = 0; f < frames; ++f) {
     const size_t before = f == 0 ? 0 : f - 1;

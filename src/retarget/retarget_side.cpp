@@ -72,6 +72,8 @@ Result<RetargetSide> prepareRetargetSide(const Character& character, int skeleto
   if (Status status = checkRetargetable(character, skeleton, reference->analysis, role); !status)
     return status.error();
   side.reference = std::move(*reference);
+  side.hull = makeBodyHull(character, side.skeleton, side.reference.skeleton.restPose,
+                           side.reference.analysis.frame.up.normalized());
   return side;
 }
 

@@ -26,15 +26,24 @@ struct RunContext {
   Pose targetPose;
   std::vector<Transform> targetWorld;
   std::vector<Quat> targetModel;
-  std::vector<Vec3> sourceVectors;  // frames × chains: source limb vectors in target model space
-  std::vector<float> clearance;     // frames × feet: ankle height over the foot's lowest joint, metres
-  std::vector<float> sourceLowest;  // per frame: lowest source foot joint along the source's up
-  std::vector<Vec3> sourceAnkles;   // frames × feet, source model space
-  std::vector<Vec3> chainRoots;     // frames × chains: target chain root positions after imitation
+  std::vector<Vec3> sourceVectors;   // frames × chains: source limb vectors in target model space
+  std::vector<float> clearance;      // frames × feet: ankle height over the foot's lowest hull point, metres
+  std::vector<float> handClearance;  // frames × hands: wrist height over the hand's lowest hull point
+  std::vector<float> sourceLowest;   // per frame: lowest source foot joint along the source's up
+  std::vector<float> sourceFootLowest;  // frames × feet: each source foot's lowest joint along up
+  std::vector<Vec3> sourceHandLowest;   // frames × hands: source wrist moved down to its hand's lowest joint
+  std::vector<float> bodyLowest;        // per frame: lowest hull point of the target's body joints (imitated)
+  std::vector<Vec3> sourceAnkles;       // frames × feet, source model space
+  std::vector<Vec3> chainRoots;         // frames × chains: target chain root positions after imitation
   IkCleanup ik;
 };
 
 Vec3 unitUp(const BodyFrame& frame) { return frame.up.normalized(); }
+
+// Moves `goal` along `up` towards height `height` by `weight` (0 keeps it, 1 puts it there).
+void holdAtHeight(Vec3& goal, const Vec3& up, float height, float weight) {
+  if (weight > 0.0f) goal += weight * (height - goal.dot(up)) * up;
+}
 
 }  // namespace
 
@@ -47,6 +56,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   const size_t nt = static_cast<size_t>(target_.jointCount());
   const size_t nc = chains_.size();
   const size_t nf = feet_.size();
+  const size_t nh = hands_.size();
   const Vec3 sourceUp = unitUp(sourceAnalysis_.frame);
   const Vec3 targetUp = unitUp(targetAnalysis_.frame);
 
@@ -61,6 +71,10 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   context.sourceVectors.resize(frames * nc);
   context.clearance.resize(frames * nf);
   context.sourceLowest.resize(frames, 0.0f);
+  context.handClearance.resize(frames * nh);
+  context.sourceFootLowest.resize(frames * nf);
+  context.sourceHandLowest.resize(frames * nh);
+  context.bodyLowest.resize(frames);
   context.sourceAnkles.resize(frames * nf);
   context.chainRoots.resize(frames * nc);
   std::vector<IkCleanup::ChainSpec> specs;
@@ -80,6 +94,9 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   record.goals.resize(frames * nc);
   record.effectors.resize(frames * nc);
   record.sourceAnkles.resize(frames * nf);
+  record.soleHeights.resize(frames * nf);
+  record.lowestPoints.resize(frames);
+  record.lifts.resize(frames, 0.0f);
   record.up = targetUp;
   record.targetHeight = targetHeight_;
 
@@ -99,6 +116,15 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   imitation.targetLocal = context.targetPose.local;
   const int pelvisParent = target_.parents[static_cast<size_t>(targetPelvis_)];
   const Vec3 targetRestPelvis = targetAnalysis_.restPositions[static_cast<size_t>(targetPelvis_)];
+
+  // Height of `top` over the lowest hull point of `joints` in the current target pose.
+  const auto clearanceOf = [&](int top, const std::vector<int>& joints) {
+    float lowest = std::numeric_limits<float>::max();
+    for (int joint : joints)
+      lowest = std::min(
+          lowest, lowestHullPoint(hull_, joint, context.targetWorld[static_cast<size_t>(joint)], targetUp));
+    return context.targetWorld[static_cast<size_t>(top)].translation.dot(targetUp) - lowest;
+  };
 
   // Pass 1: steps 1-4 per frame (imitation, root motion, free effector targets).
   for (size_t f = 0; f < frames; ++f) {
@@ -141,21 +167,55 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
       record.sourceAnkles[f * nf + k] = alignment_ * ankle * rootScale_;
       for (int joint : foot.sourceJoints)
         lowest = std::min(lowest, context.sourceWorld[static_cast<size_t>(joint)].translation.dot(sourceUp));
-      const float ankleHeight =
-          context.targetWorld[static_cast<size_t>(foot.targetAnkle)].translation.dot(targetUp);
-      float footLowest = ankleHeight;
-      for (int joint : foot.targetJoints)
+      float footLowest = std::numeric_limits<float>::max();
+      for (int joint : foot.sourceJoints)
         footLowest =
-            std::min(footLowest, context.targetWorld[static_cast<size_t>(joint)].translation.dot(targetUp));
-      context.clearance[f * nf + k] = ankleHeight - footLowest;
+            std::min(footLowest, context.sourceWorld[static_cast<size_t>(joint)].translation.dot(sourceUp));
+      context.sourceFootLowest[f * nf + k] = footLowest;
+      context.clearance[f * nf + k] = clearanceOf(foot.targetAnkle, foot.targetJoints);
     }
     context.sourceLowest[f] = nf > 0 ? lowest : 0.0f;
+    for (size_t k = 0; k < nh; ++k) {
+      const RetargetHand& hand = hands_[k];
+      const Vec3& wrist = context.sourceWorld[static_cast<size_t>(hand.sourceWrist)].translation;
+      float handLowest = wrist.dot(sourceUp);
+      for (int joint : hand.sourceJoints)
+        handLowest =
+            std::min(handLowest, context.sourceWorld[static_cast<size_t>(joint)].translation.dot(sourceUp));
+      context.sourceHandLowest[f * nh + k] = wrist - (wrist.dot(sourceUp) - handLowest) * sourceUp;
+      context.handClearance[f * nh + k] = clearanceOf(hand.targetWrist, hand.targetJoints);
+    }
+    float body = std::numeric_limits<float>::max();
+    for (int joint : bodyJoints_)
+      body = std::min(
+          body, lowestHullPoint(hull_, joint, context.targetWorld[static_cast<size_t>(joint)], targetUp));
+    context.bodyLowest[f] = body;
+  }
+
+  // The floor: the source's (its feet's lowest joints) maps onto the target's lowest foot joint at rest,
+  // and the body is raised where it would go through the target's floor (its soles at rest).
+  const float sourceFloor = nf > 0 ? estimateFloorHeight(context.sourceLowest) : 0.0f;
+  const float offset = nf > 0 ? targetJointFloor_ - rootScale_ * sourceFloor : 0.0f;
+  record.floorHeight = hull_.floor;
+  for (size_t f = 0; f < frames; ++f) {
+    record.lifts[f] = std::max(0.0f, record.floorHeight - (context.bodyLowest[f] + offset));
+    const Vec3 shift = (offset + record.lifts[f]) * targetUp;
+    Transform& pelvis = record.imitatedLocal[f * nt + static_cast<size_t>(targetPelvis_)];
+    if (pelvisParent == kNoParent) {
+      pelvis.translation += shift;
+    } else {
+      const Transform& parent = targetRestWorld_[static_cast<size_t>(pelvisParent)];
+      pelvis.translation += (parent.rotation.conjugate() * shift).cwiseQuotient(parent.scale);
+    }
+    for (size_t c = 0; c < nc; ++c) {
+      record.freeTargets[f * nc + c] += shift;
+      context.chainRoots[f * nc + c] += shift;
+    }
+    for (size_t k = 0; k < nf; ++k) record.sourceAnkles[f * nf + k] += offset * targetUp;
   }
 
   // Step 6: contacts on the source, pins and the floor on the target.
   std::copy(record.freeTargets.begin(), record.freeTargets.end(), record.goals.begin());
-  const float sourceFloor = nf > 0 ? estimateFloorHeight(context.sourceLowest) : 0.0f;
-  record.floorHeight = sourceFloor * rootScale_;
   std::vector<Vec3> footGoals(frames);
   std::vector<Vec3> ankles(frames);
   for (size_t k = 0; k < nf; ++k) {
@@ -165,7 +225,15 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     FootContactTrack track = detectFootContacts(ankles, times, sourceUp, sourceHeight_, options_.contacts);
     const size_t c = static_cast<size_t>(foot.chain);
     for (size_t f = 0; f < frames; ++f) footGoals[f] = record.goals[f * nc + c];
-    if (options_.contacts.enabled) pinFootTargets(track, footGoals);
+    if (options_.contacts.enabled) {
+      pinFootTargets(track, footGoals);
+      // A planted foot stands on the floor: its lowest point at the floor plus the source foot's lift.
+      for (size_t f = 0; f < frames; ++f) {
+        const float lift = std::max(0.0f, context.sourceFootLowest[f * nf + k] - sourceFloor) * rootScale_;
+        holdAtHeight(footGoals[f], targetUp, record.floorHeight + lift + context.clearance[f * nf + k],
+                     track.weight[f]);
+      }
+    }
     for (size_t f = 0; f < frames; ++f) {
       if (options_.contacts.enabled && options_.contacts.clampToFloor)
         clampAboveFloor(footGoals[f], targetUp, record.floorHeight, context.clearance[f * nf + k]);
@@ -179,6 +247,26 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
       record.goals[f * nc + c] = footGoals[f];
     }
     record.feet.push_back(std::move(track));
+  }
+  // Hands resting on the floor (the source's hand within contact height of the source's floor) are held
+  // there; the pins are made of the free targets and applied in pass 2, where arm goals follow the spine.
+  std::vector<Vec3> handPins(frames * nh);
+  std::vector<Vec3> handPoints(frames);
+  for (size_t k = 0; k < nh; ++k) {
+    for (size_t f = 0; f < frames; ++f) handPoints[f] = context.sourceHandLowest[f * nh + k];
+    FootContactTrack track =
+        detectFootContacts(handPoints, times, sourceUp, sourceHeight_, options_.contacts, sourceFloor);
+    const size_t c = static_cast<size_t>(hands_[k].chain);
+    std::vector<Vec3> pins(frames);
+    for (size_t f = 0; f < frames; ++f) pins[f] = record.freeTargets[f * nc + c];
+    pinFootTargets(track, pins);
+    for (size_t f = 0; f < frames; ++f) {
+      const float lift = std::max(0.0f, handPoints[f].dot(sourceUp) - sourceFloor) * rootScale_;
+      holdAtHeight(pins[f], targetUp, record.floorHeight + lift + context.handClearance[f * nh + k],
+                   track.weight[f]);
+      handPins[f * nh + k] = pins[f];
+    }
+    record.hands.push_back(std::move(track));
   }
 
   // Pass 2: step 5, IK cleanup per frame, spine first (it moves the arms' roots).
@@ -194,9 +282,16 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
       if (c > 0 && spine != (kindOf(chains_[c - 1].label) == LimbKind::kSpine))
         computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
       if (!spine && chain.foot < 0) {
-        record.goals[f * nc + c] = rescaleEffectorTarget(
+        Vec3 goal = rescaleEffectorTarget(
             context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation,
             context.sourceVectors[f * nc + c], chain.sourceLength, chain.targetLength, options_.limbScale);
+        if (chain.hand >= 0) {
+          const size_t k = static_cast<size_t>(chain.hand);
+          if (options_.contacts.enabled) goal = lerp(goal, handPins[f * nh + k], record.hands[k].weight[f]);
+          if (options_.contacts.clampToFloor)
+            clampAboveFloor(goal, targetUp, record.floorHeight, context.handClearance[f * nh + k]);
+        }
+        record.goals[f * nc + c] = goal;
       }
       context.ik.solve(static_cast<int>(c), context.targetPose, record.goals[f * nc + c],
                        parentModel(chain.targetJoints.front()));
@@ -252,6 +347,18 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     const std::span<const Transform> local(record.finalLocal.data() + f * nt, nt);
     computeWorldTransforms(target_.parents, local, context.targetWorld);
     for (size_t j = 0; j < nt; ++j) record.finalPositions[f * nt + j] = context.targetWorld[j].translation;
+    float lowest = std::numeric_limits<float>::max();
+    for (size_t j = 0; j < nt; ++j)
+      lowest =
+          std::min(lowest, lowestHullPoint(hull_, static_cast<int>(j), context.targetWorld[j], targetUp));
+    record.lowestPoints[f] = lowest;
+    for (size_t k = 0; k < nf; ++k) {
+      float sole = std::numeric_limits<float>::max();
+      for (int joint : feet_[k].targetJoints)
+        sole = std::min(
+            sole, lowestHullPoint(hull_, joint, context.targetWorld[static_cast<size_t>(joint)], targetUp));
+      record.soleHeights[f * nf + k] = sole;
+    }
     for (size_t c = 0; c < nc; ++c)
       record.effectors[f * nc + c] =
           context.targetWorld[static_cast<size_t>(chains_[c].targetJoints.back())].translation;

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "rigforge/armature/name_profile.hpp"
@@ -224,11 +225,52 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
     chain.foot = static_cast<int>(r.feet_.size());
     r.feet_.push_back(std::move(foot));
   }
+  // Hands: each arm chain's wrist with its descendants; the body: every joint that is no hand or foot.
+  const auto withDescendants = [](const Skeleton& skeleton, int top) {
+    std::vector<int> joints;
+    for (int j = 0; j < skeleton.jointCount(); ++j) {
+      if (isAncestorOrSelf(skeleton, top, j)) joints.push_back(j);
+    }
+    return joints;
+  };
+  std::vector<bool> limbEnd(static_cast<size_t>(target.jointCount()), false);
+  for (size_t c = 0; c < r.chains_.size(); ++c) {
+    const RetargetChain chain = r.chains_[c];
+    const LimbKind kind = kindOf(chain.label);
+    if (kind != LimbKind::kArm && kind != LimbKind::kLeg) continue;
+    for (int joint : withDescendants(target, chain.targetJoints.back()))
+      limbEnd[static_cast<size_t>(joint)] = true;
+    if (kind != LimbKind::kArm) continue;
+    RetargetHand hand;
+    hand.chain = static_cast<int>(c);
+    hand.sourceWrist = chain.sourceEffector;
+    hand.targetWrist = chain.targetJoints.back();
+    hand.targetJoints = withDescendants(target, hand.targetWrist);
+    hand.sourceJoints = withDescendants(source, hand.sourceWrist);
+    r.chains_[c].hand = static_cast<int>(r.hands_.size());
+    r.hands_.push_back(std::move(hand));
+  }
+  for (int j = 0; j < target.jointCount(); ++j) {
+    if (!limbEnd[static_cast<size_t>(j)]) r.bodyJoints_.push_back(j);
+  }
+  const Vec3 targetUp = targetAnalysis.frame.up.normalized();
+  r.targetJointFloor_ = std::numeric_limits<float>::max();
+  for (const RetargetFoot& foot : r.feet_) {
+    for (int joint : foot.targetJoints)
+      r.targetJointFloor_ =
+          std::min(r.targetJointFloor_, targetRest[static_cast<size_t>(joint)].dot(targetUp));
+  }
+  if (r.feet_.empty()) r.targetJointFloor_ = 0.0f;
+  if (r.hull_.jointCount() != target.jointCount()) {
+    Character bare;
+    bare.skeletons.push_back(target);
+    r.hull_ = makeBodyHull(bare, 0, target.restPose, targetUp);
+  }
   return r;
 }
 
 Result<Retargeter> Retargeter::create(const ReferencePose& source, const ReferencePose& target, ChainMap map,
-                                      const RetargetOptions& options) {
+                                      const RetargetOptions& options, BodyHull targetHull) {
   if (target.ownRest.size() != target.skeleton.restPose.size())
     return makeError(ErrorCode::kInvalidData,
                      "expected the target's own rest pose beside its reference pose");
@@ -236,6 +278,7 @@ Result<Retargeter> Retargeter::create(const ReferencePose& source, const Referen
       create(source.skeleton, source.analysis, target.skeleton, target.analysis, std::move(map), options);
   if (!r) return r;
   r->bakeTarget_.restPose = target.ownRest;
+  if (targetHull.jointCount() == target.skeleton.jointCount()) r->hull_ = std::move(targetHull);
   r->sourceReference_ = source.info;
   r->targetReference_ = target.info;
   return r;

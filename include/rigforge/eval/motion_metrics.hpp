@@ -19,14 +19,13 @@ double footSlidingCm(std::span<const Vec3> point, std::span<const std::uint8_t> 
 // all interior frames and all `count` points.
 double meanAcceleration(std::span<const Vec3> positions, int count, std::span<const float> times);
 
-// Depth below the floor (height `floor` along `up`) of the lowest of `joints` at each frame: the largest
-// and the mean over frames (0 when never below), metres.
+// Depth below the floor (height `floor`) of the body's lowest point at each frame (`lowestHeights`, one per
+// frame, metres along up): the largest and the mean over frames (0 when never below), metres.
 struct Penetration {
   double max = 0.0;
   double mean = 0.0;
 };
-Penetration floorPenetration(std::span<const Vec3> positions, int count, std::span<const int> joints,
-                             const Vec3& up, float floor);
+Penetration floorPenetration(std::span<const float> lowestHeights, float floor);
 
 // Largest change of any bone's length (parent → child distance) against the rest pose over all frames,
 // metres: ~0 for a retarget that only rotates joints. The bone ending at `translatedJoint` (the joint whose

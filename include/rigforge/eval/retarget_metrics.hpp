@@ -20,8 +20,12 @@ struct RetargetMetrics {
   double footSlidingBeforeCm = 0.0;     // ankle sliding in contact frames of the free (unpinned) targets
   double footSlidingAfterCm = 0.0;      // the same for the baked ankles
   double sourceFootSlidingCm = 0.0;     // the same for the source's ankles, scaled into the target
-  double floorPenetrationMax = 0.0;     // lowest foot joint below the floor
+  double floorPenetrationMax = 0.0;     // the body's lowest point (skin or joints) below the target's floor
   double floorPenetrationMean = 0.0;
+  double plantedFootGapMedian = 0.0;  // |lowest point of a planted foot − floor| over contact frames
+  double plantedFootGapMax = 0.0;
+  int handContactFrames = 0;         // frames with a hand held on the floor
+  double liftMax = 0.0;              // most the body was raised to stay above the floor
   double boneLengthChangeMax = 0.0;  // ~0
   double jitter = 0.0;               // mean joint acceleration, metres per second²
 };

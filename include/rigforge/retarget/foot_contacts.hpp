@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -27,9 +28,11 @@ float estimateFloorHeight(std::span<const float> lowestFootHeights);
 // seconds): planted when the ankle is within options.heightOn × bodyHeight of its own floor level (its
 // 5th-percentile height) and slower than options.speedOn × bodyHeight per second, released above heightOff
 // or speedOff (hysteresis); contacts shorter than minDuration are dropped. Weights are 1 during a contact and
-// ramp linearly to 0 over blendTime before and after it.
+// ramp linearly to 0 over blendTime before and after it. `level`, when set, is the floor level to measure
+// heights from instead of the point's own 5th percentile (a hand touches the floor in only a few frames).
 FootContactTrack detectFootContacts(std::span<const Vec3> ankle, std::span<const float> times, const Vec3& up,
-                                    float bodyHeight, const ContactOptions& options);
+                                    float bodyHeight, const ContactOptions& options,
+                                    std::optional<float> level = std::nullopt);
 
 // Pins one foot's effector targets (one per frame, target model space, metres) in place:
 // target_f ← lerp(target_f, target_anchor, weight_f), the anchor being the free target at touch-down.

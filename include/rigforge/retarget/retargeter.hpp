@@ -8,6 +8,7 @@
 #include "rigforge/core/result.hpp"
 #include "rigforge/core/skeleton.hpp"
 #include "rigforge/ik/solver_kind.hpp"
+#include "rigforge/retarget/body_hull.hpp"
 #include "rigforge/retarget/foot_contacts.hpp"
 #include "rigforge/retarget/reference_pose.hpp"
 #include "rigforge/retarget/rest_alignment.hpp"
@@ -26,6 +27,7 @@ struct RetargetChain {
   float targetLength = 0.0f;      // rest length of the target chain, metres
   SolverKind solver = SolverKind::kFabrik;
   int foot = -1;  // index into Retargeter::feet() for a leg, -1 otherwise
+  int hand = -1;  // index into Retargeter::hands() for an arm, -1 otherwise
 };
 
 // A foot the contact step pins: its target ankle (the leg chain's effector) and the joints whose lowest one
@@ -36,6 +38,16 @@ struct RetargetFoot {
   int targetAnkle = -1;           // target joint that is pinned
   std::vector<int> targetJoints;  // the target ankle and every joint of its leg below it, and the leg tip
   std::vector<int> sourceJoints;  // the same on the source (for the floor height)
+};
+
+// A hand the contact step holds on the floor while the source's hand rests on it (falls, crawling, push-ups):
+// its arm chain, the source and target wrists, and every joint of the hand (the wrist and its descendants).
+struct RetargetHand {
+  int chain = -1;                 // index into Retargeter::chains()
+  int sourceWrist = -1;           // source joint whose contacts are detected
+  int targetWrist = -1;           // target joint that is held
+  std::vector<int> targetJoints;  // the target wrist and its descendants (fingers)
+  std::vector<int> sourceJoints;  // the same on the source
 };
 
 // Everything one retarget run measured and produced besides the clip, per frame, for metrics and reports.
@@ -53,10 +65,14 @@ struct RetargetRecord {
   std::vector<Vec3> effectors;           // frames × chains: effector positions of the baked poses
   std::vector<Vec3> sourceAnkles;        // frames × feet: source ankle positions mapped into target space
   std::vector<FootContactTrack> feet;    // per foot, from the source
-  Vec3 up = Vec3::UnitY();               // target model up
-  float floorHeight = 0.0f;              // target floor along up, metres
-  float targetHeight = 1.0f;             // target body height, metres
-  double seconds = 0.0;                  // wall time of the retarget (steps 1–8, not loading), seconds
+  std::vector<FootContactTrack> hands;   // per hand, from the source
+  std::vector<float> soleHeights;   // frames × feet: lowest body-hull point of each baked foot, along up
+  std::vector<float> lowestPoints;  // per frame: lowest body-hull point of the whole baked body, along up
+  std::vector<float> lifts;         // per frame: metres the body was raised to keep it above the floor
+  Vec3 up = Vec3::UnitY();          // target model up
+  float floorHeight = 0.0f;         // target floor along up (its soles at rest), metres
+  float targetHeight = 1.0f;        // target body height, metres
+  double seconds = 0.0;             // wall time of the retarget (steps 1–8, not loading), seconds
 };
 
 struct RetargetResult {
@@ -83,8 +99,10 @@ class Retargeter {
   // The same from each side's reference pose (chooseReferencePose): the tables come from the reference
   // skeletons and analyses, and the baked clip is keyed against the target's own rest pose. `map` must be
   // made on (or resolved against) the reference analyses.
+  // `targetHull` (makeBodyHull on the target's reference pose) gives the floor and the points kept above it;
+  // an empty one stands for the bare skeleton's.
   static Result<Retargeter> create(const ReferencePose& source, const ReferencePose& target, ChainMap map,
-                                   const RetargetOptions& options = {});
+                                   const RetargetOptions& options = {}, BodyHull targetHull = {});
 
   // Retargets `clip` (a clip of the source skeleton) onto the target; the clip gets skeleton index
   // `targetSkeletonIndex` and the options' clip name (or the source clip's).
@@ -95,6 +113,8 @@ class Retargeter {
   const std::vector<JointCorrespondence>& correspondences() const { return correspondences_; }
   const std::vector<RetargetChain>& chains() const { return chains_; }
   const std::vector<RetargetFoot>& feet() const { return feet_; }
+  const std::vector<RetargetHand>& hands() const { return hands_; }
+  const BodyHull& targetHull() const { return hull_; }
   const Skeleton& source() const { return source_; }
   const Skeleton& target() const { return target_; }
   Quat alignment() const { return alignment_; }   // source model → target model
@@ -127,6 +147,10 @@ class Retargeter {
   std::vector<JointCorrespondence> correspondences_;
   std::vector<RetargetChain> chains_;
   std::vector<RetargetFoot> feet_;
+  std::vector<RetargetHand> hands_;
+  BodyHull hull_;                  // target body points and floor (bare skeleton's when none was given)
+  std::vector<int> bodyJoints_;    // target joints raised off the floor with the pelvis: all but hands, feet
+  float targetJointFloor_ = 0.0f;  // lowest target foot joint at rest along up: where the source's floor maps
 };
 
 }  // namespace rigforge
