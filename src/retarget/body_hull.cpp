@@ -86,12 +86,6 @@ BodyHull makeBodyHull(const Character& character, int skeletonIndex, std::span<c
     hull.offsets.push_back(static_cast<int>(hull.points.size()));
   }
   hull.floor = lowest == std::numeric_limits<float>::max() ? 0.0f : lowest;
-  if (!hull.fromSkin) {
-    float top = -std::numeric_limits<float>::max();
-    for (const Transform& transform : world) top = std::max(top, transform.translation.dot(up));
-    // Feet a little above y = 0 stand on it: the soles are below the joints.
-    if (hull.floor > 0.0f && hull.floor < 0.1f * (top - hull.floor)) hull.floor = 0.0f;
-  }
   return hull;
 }
 

@@ -288,10 +288,10 @@ Result<ReferencePose> chooseReferencePose(const Skeleton& skeleton, const Animat
     return rest;
   }
   if (!best) {
-    return makeError(ErrorCode::kInvalidData,
-                     "expected a standing rest pose or a standing frame, found neither (rest pose: " +
-                         (rest.info.measure.standing ? std::string("stands") : rest.info.measure.problem) +
-                         "; " + std::to_string(sampled) + " frames sampled)");
+    // Nothing stands (a creature, a crouching clip): the rest pose as it is, as before there was a choice.
+    rest.info.reason = "no pose stands (rest pose: " + rest.info.measure.problem + "; " +
+                       std::to_string(sampled) + " frames sampled): the rest pose as it is";
+    return rest;
   }
   Result<ReferencePose> pose = fromFrame(*best);
   if (!pose) return pose.error();

@@ -192,13 +192,17 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     context.bodyLowest[f] = body;
   }
 
-  // The floor: the source's (its feet's lowest joints) maps onto the target's lowest foot joint at rest,
-  // and the body is raised where it would go through the target's floor (its soles at rest).
+  // The floor: for a target with a skin, the source's (its feet's lowest joints over the clip) maps onto the
+  // target's lowest foot joint at rest, and the body is raised where it would go through the target's floor
+  // (its soles at rest). A bare skeleton has no soles and its rest pose may hang anywhere: it keeps the
+  // source's heights, scaled, and its floor is the source's. Either way the body is raised off the floor.
   const float sourceFloor = nf > 0 ? estimateFloorHeight(context.sourceLowest) : 0.0f;
-  const float offset = nf > 0 ? targetJointFloor_ - rootScale_ * sourceFloor : 0.0f;
-  record.floorHeight = hull_.floor;
+  const bool mapFloor = nf > 0 && options_.contacts.mapFloor && hull_.fromSkin;
+  const float offset = mapFloor ? targetJointFloor_ - rootScale_ * sourceFloor : 0.0f;
+  record.floorHeight = mapFloor ? hull_.floor : sourceFloor * rootScale_;
   for (size_t f = 0; f < frames; ++f) {
-    record.lifts[f] = std::max(0.0f, record.floorHeight - (context.bodyLowest[f] + offset));
+    if (options_.contacts.mapFloor && nf > 0)
+      record.lifts[f] = std::max(0.0f, record.floorHeight - (context.bodyLowest[f] + offset));
     const Vec3 shift = (offset + record.lifts[f]) * targetUp;
     Transform& pelvis = record.imitatedLocal[f * nt + static_cast<size_t>(targetPelvis_)];
     if (pelvisParent == kNoParent) {

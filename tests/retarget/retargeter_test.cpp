@@ -47,6 +47,7 @@ RetargetResult retarget(const Pairing& setup, const AnimationClip& clip, Retarge
 RetargetOptions transferOnly() {
   RetargetOptions options;
   options.contacts.enabled = false;
+  options.contacts.mapFloor = false;
   return options;
 }
 

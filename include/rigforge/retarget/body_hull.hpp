@@ -11,8 +11,7 @@ namespace rigforge {
 // Points of a target's body, each carried rigidly by one joint, that the floor steps test: a few extreme
 // vertices per joint of the character's skin (and of meshes hanging from joints), or, for a bare skeleton,
 // the joints themselves. `floor` is the height the body stands on in the pose the hull was made in: the
-// lowest point of the skin along up, or for a bare skeleton 0 when the feet stand just above it (their joints
-// above soles the file does not have), else the lowest joint.
+// lowest point of the skin along up, or for a bare skeleton its lowest joint (a bare skeleton has no soles).
 struct BodyHull {
   std::vector<int> offsets;  // joints + 1 entries: joint j's points are points[offsets[j], offsets[j + 1])
   std::vector<Vec3> points;  // joint-local space, metres

@@ -72,9 +72,9 @@ struct ReferencePose {
 // evenly over `clip`, the standing one with the highest StandingMeasure::score. A pose taken from a frame
 // is turned about its up axis through the pelvis until the hips' left-right line lies on the nearest
 // horizontal principal axis, as a rest pose's does, so the output keeps the source's heading. `clip` may
-// be null (a target without clips). `usage` and `options` are passed to analyzeSkeleton. Fails with
-// kInvalidData when kAuto finds no standing pose, when kFirst/kFrame have no clip or the frame is out of
-// range, and for invalid skeletons.
+// be null (a target without clips). When no pose stands (a creature), kAuto takes the rest pose and says
+// so. `usage` and `options` are passed to analyzeSkeleton. Fails with kInvalidData when kFirst/kFrame have
+// no clip or the frame is out of range, and for invalid skeletons.
 Result<ReferencePose> chooseReferencePose(const Skeleton& skeleton, const AnimationClip* clip,
                                           const ReferencePoseChoice& choice, const JointUsage& usage = {},
                                           const ArmatureOptions& options = {});

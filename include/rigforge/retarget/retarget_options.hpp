@@ -52,7 +52,10 @@ struct ContactOptions {
   float speedOff = 0.50f;     // and ends above this one
   float minDuration = 0.05f;  // seconds: shorter contacts are dropped
   float blendTime = 0.06f;    // seconds of blending into and out of each pin
-  bool clampToFloor = true;   // no foot joint below the floor (the floor level of the source, scaled)
+  bool clampToFloor = true;   // no hand or foot below the target's floor (its soles at rest)
+  bool mapFloor = true;       // a skinned target: put the source's floor (its feet's lowest joints over the
+                              // clip) on the target's (its soles at rest) and raise the body where it would
+                              // go through it; false keeps the source's heights, scaled (pure transfer)
 };
 
 // Step 7: temporal filtering of the IK corrections.
