@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "import_flags.hpp"
+#include "joint_names.hpp"
 #include "rigforge/ik/armature_file.hpp"
 #include "rigforge/ik/armature_solver.hpp"
 #include "rigforge/io/character_file.hpp"
@@ -19,8 +20,9 @@ struct IkOptions {
   std::string input;
   std::string output;
   ImportFlags import;
-  std::vector<std::string> chains;   // ROOT:EFFECTOR
-  std::vector<std::string> targets;  // x,y,z, one per chain
+  std::vector<std::string> chains;     // ROOT:EFFECTOR, or ROOT alone with --to
+  std::vector<std::string> effectors;  // --to EFFECTOR, one per --chain, or none
+  std::vector<std::string> targets;    // x,y,z, one per chain
   std::string solver = "fabrik";
   std::vector<std::string> parameters;  // k=v
   std::string armature;
@@ -49,6 +51,17 @@ Result<Vec3> parseTarget(const std::string& text, size_t index) {
                                           ": expected x,y,z in metres, found '" + text + "'");
 }
 
+// Root and effector of the c-th --chain: ROOT:EFFECTOR split where both sides are joints, or ROOT with --to.
+Result<JointPair> chainJoints(const IkOptions& options, const Skeleton& skeleton, size_t c) {
+  if (options.effectors.empty()) return splitJointPair(skeleton, options.chains[c], "--chain", options.input);
+  const JointPair pair{options.chains[c], options.effectors[c]};
+  if (Result<int> root = findArgumentJoint(skeleton, pair.root, "--chain", options.input); !root)
+    return root.error();
+  if (Result<int> effector = findArgumentJoint(skeleton, pair.effector, "--to", options.input); !effector)
+    return effector.error();
+  return pair;
+}
+
 Result<IkArmature> armatureFromFlags(const IkOptions& options, const Skeleton& skeleton) {
   IkArmature armature;
   if (!options.armature.empty()) {
@@ -62,13 +75,22 @@ Result<IkArmature> armatureFromFlags(const IkOptions& options, const Skeleton& s
   const std::optional<SolverKind> kind = solverKindFromString(options.solver);
   if (!kind)
     return makeError(ErrorCode::kUsage, "--solver: expected a solver name, found '" + options.solver + "'");
-  for (const std::string& spec : options.chains) {
-    const size_t colon = spec.find(':');
-    if (colon == std::string::npos) {
-      return makeError(ErrorCode::kUsage, "--chain: expected ROOT:EFFECTOR, found '" + spec + "'");
+  if (!options.effectors.empty() && options.effectors.size() != options.chains.size()) {
+    return makeError(ErrorCode::kUsage,
+                     "expected one --to EFFECTOR per --chain ROOT (" + std::to_string(options.chains.size()) +
+                         "), found " + std::to_string(options.effectors.size()),
+                     options.input, "--to");
+  }
+  for (size_t c = 0; c < options.chains.size(); ++c) {
+    Result<JointPair> pair = chainJoints(options, skeleton, c);
+    if (!pair) return pair.error();
+    Result<IkChain> chain = makeChain(skeleton, pair->root, pair->effector);
+    if (!chain) {
+      Error error = chain.error();
+      error.file = options.input;
+      error.location = "--chain";
+      return error;
     }
-    Result<IkChain> chain = makeChain(skeleton, spec.substr(0, colon), spec.substr(colon + 1));
-    if (!chain) return chain.error();
     chain->solver = *kind;
     armature.chains.push_back({std::move(*chain), 0});
   }
@@ -216,8 +238,13 @@ VerbAction addIkVerb(CLI::App& app) {
       ->required();
   app.add_option("-o,--output", options->output, "Output file: .glb, .gltf or .bvh")->required();
   options->import.addTo(app);
-  app.add_option("--chain", options->chains, "Chain ROOT:EFFECTOR by joint names (repeatable)")
+  app.add_option("--chain", options->chains,
+                 "Chain ROOT:EFFECTOR by joint names (repeatable); names may contain ':', the split that "
+                 "names two joints is used")
       ->type_name("ROOT:EFFECTOR");
+  app.add_option("--to", options->effectors,
+                 "Effector of each --chain, which then names the root alone (one --to per --chain, in order)")
+      ->type_name("EFFECTOR");
   app.add_option("--target", options->targets, "Effector target x,y,z in model space, metres (one per chain)")
       ->type_name("X,Y,Z");
   app.add_option("--solver", options->solver,

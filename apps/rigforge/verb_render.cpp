@@ -6,6 +6,7 @@
 #include "cli.hpp"
 #include "foot_contact_markers.hpp"
 #include "import_flags.hpp"
+#include "joint_names.hpp"
 #include "progress_line.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/render/contact_sheet.hpp"
@@ -77,6 +78,15 @@ Status runRender(const RenderOptions& options) {
     if (!other->ok()) return other->error();
   }
 
+  if (!options.weights.empty()) {
+    if (Status found = requireCharacterJoint(*character, options.weights, "--weights", options.file); !found)
+      return found;
+    if (other) {
+      if (Status found = requireCharacterJoint(**other, options.weights, "--weights", options.compare);
+          !found)
+        return found;
+    }
+  }
   Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
   if (!context) {
     Error error = context.error();
@@ -128,7 +138,7 @@ VerbAction addRenderVerb(CLI::App& app) {
   app.add_option("--compare-clip", options->compareClip, "Clip of the --compare file (default: its first)")
       ->type_name("NAME");
   app.add_option("--weights", options->weights,
-                 "Show this joint's skin weights as a heat map (blue 0, red 1)")
+                 "Show this joint's skin weights as a heat map (blue 0, red 1); the name may contain ':'")
       ->type_name("JOINT");
   app.add_flag("--contacts", options->contacts,
                "Mark planted feet (left magenta, right green), detected as the retargeter does");

@@ -26,6 +26,7 @@ Status readSkeleton(ReadContext& context);
 // Meshes with all primitives (strips and fans become triangle lists), attributes and influences.
 Status readMeshes(ReadContext& context);
 // Skins (joints, inverse bind matrices) and mesh instances (node → mesh, skin); checks influence joints.
+// Drops the skins of a bare skeleton that are exactly those the writer adds (gltf_skeleton_skin.hpp).
 Status readSkinsAndInstances(ReadContext& context);
 // Animations → clips (translation, rotation, scale channels).
 Status readAnimations(ReadContext& context);

@@ -4,6 +4,7 @@
 
 #include "gltf_accessors.hpp"
 #include "gltf_read.hpp"
+#include "gltf_skeleton_skin.hpp"
 
 namespace rigforge::gltf {
 
@@ -292,6 +293,8 @@ Status readSkinsAndInstances(ReadContext& context) {
     }
     character.instances.push_back(instance);
   }
+  // The skins RigForge writes for a skeleton without a mesh belong to the skeleton: it reads back bare.
+  if (hasOnlyBareSkeletonSkins(character)) character.skins.clear();
   return {};
 }
 

@@ -1,9 +1,11 @@
-// writeGltf / writeGltfToMemory: build a tinygltf model (nodes from skeletons, meshes, skins, animations,
-// materials), serialize it to memory with tinygltf, then write the bytes atomically.
+// writeGltf / writeGltfToMemory: build a tinygltf model (nodes from skeletons, meshes, skins and the skins of
+// bare skeletons, animations, materials), serialize it to memory with tinygltf, then write the bytes
+// atomically.
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gltf_skeleton_skin.hpp"
 #include "gltf_write.hpp"
 #include "rigforge/io/atomic_file.hpp"
 #include "rigforge/io/gltf.hpp"
@@ -125,30 +127,33 @@ std::vector<int> writeMeshes(WriteContext& context) {
   return indices;
 }
 
+int writeSkin(WriteContext& context, const std::vector<int>& offsets, const Skin& skin) {
+  tinygltf::Skin out;
+  out.name = skin.name;
+  for (int joint : skin.joints) out.joints.push_back(offsets[static_cast<size_t>(skin.skeleton)] + joint);
+  std::vector<float> matrices;
+  matrices.reserve(16 * skin.inverseBindMatrices.size());
+  for (const Mat4& matrix : skin.inverseBindMatrices) {
+    // Inverse bind matrices are affine; glTF requires the bottom row to be exactly 0 0 0 1, which float
+    // products (e.g. Assimp's FBX offsets) miss by an ulp.
+    Mat4 affine = matrix;
+    affine.row(3) << 0.0f, 0.0f, 0.0f, 1.0f;
+    matrices.insert(matrices.end(), affine.data(), affine.data() + 16);
+  }
+  out.inverseBindMatrices = context.buffer.addFloats(matrices.data(), skin.inverseBindMatrices.size(),
+                                                     TINYGLTF_TYPE_MAT4, 0, false);
+  context.model.skins.push_back(std::move(out));
+  return static_cast<int>(context.model.skins.size()) - 1;
+}
+
+// Writes the character's skins and returns the glTF index of each (-1 for a skin without joints), then the
+// skins of bare skeletons, which no mesh uses: they make viewers import a skeleton alone as an armature.
 std::vector<int> writeSkins(WriteContext& context, const std::vector<int>& offsets) {
   std::vector<int> indices;
   for (const Skin& skin : context.character.skins) {
-    if (skin.joints.empty()) {
-      indices.push_back(-1);
-      continue;
-    }
-    tinygltf::Skin out;
-    out.name = skin.name;
-    for (int joint : skin.joints) out.joints.push_back(offsets[static_cast<size_t>(skin.skeleton)] + joint);
-    std::vector<float> matrices;
-    matrices.reserve(16 * skin.inverseBindMatrices.size());
-    for (const Mat4& matrix : skin.inverseBindMatrices) {
-      // Inverse bind matrices are affine; glTF requires the bottom row to be exactly 0 0 0 1, which float
-      // products (e.g. Assimp's FBX offsets) miss by an ulp.
-      Mat4 affine = matrix;
-      affine.row(3) << 0.0f, 0.0f, 0.0f, 1.0f;
-      matrices.insert(matrices.end(), affine.data(), affine.data() + 16);
-    }
-    out.inverseBindMatrices = context.buffer.addFloats(matrices.data(), skin.inverseBindMatrices.size(),
-                                                       TINYGLTF_TYPE_MAT4, 0, false);
-    context.model.skins.push_back(std::move(out));
-    indices.push_back(static_cast<int>(context.model.skins.size()) - 1);
+    indices.push_back(skin.joints.empty() ? -1 : writeSkin(context, offsets, skin));
   }
+  for (const Skin& skin : gltf::bareSkeletonSkins(context.character)) writeSkin(context, offsets, skin);
   return indices;
 }
 

@@ -11,6 +11,7 @@
 namespace rigforge {
 namespace {
 
+using testing::CliRun;
 using testing::runCli;
 
 // Blender 3.4 is the real client: the demo's animated GLB (HUMAN.blend rigged, CMU 01_01 on it) must come in
@@ -61,6 +62,34 @@ TEST(BlenderImport, RoundTrippedSimpleSkinMatchesTheOriginal) {
   EXPECT_EQ(after["meshes"][0]["weightedVertices"], before["meshes"][0]["weightedVertices"]);
   ASSERT_EQ(after["actions"].size(), before["actions"].size());
   EXPECT_EQ(after["actions"][0]["frameRange"], before["actions"][0]["frameRange"]);
+}
+
+// A skeleton without a mesh: CMU's 01_01 converted to GLB must come in as one armature with a bone for every
+// joint written (its 31 joints and 7 end sites), no empties, and the whole walk as one action (before bare
+// skeletons had a skin, Blender made 38 empties and 31 actions).
+TEST(BlenderImport, AConvertedBvhIsOneArmatureWithOneAction) {
+  if (!testing::blenderAvailable()) GTEST_SKIP() << "Blender is not installed (scripts/setup.sh installs it)";
+  const std::string glb = testing::outputDir("blender_bvh") + "/walk.glb";
+  const CliRun run = runCli({"convert", testing::modelPath("BVH/01_01.bvh"), glb});
+  ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
+  Result<Character> walk = loadCharacter(glb);
+  ASSERT_TRUE(walk.ok()) << walk.error().toString();
+  std::vector<std::string> joints = walk->skeletons[0].jointNames;
+  ASSERT_EQ(joints.size(), 38u);
+
+  const nlohmann::json report = testing::inspectWithBlender(glb);
+  ASSERT_FALSE(report.contains("error")) << report.dump();
+  ASSERT_EQ(report["armatures"].size(), 1u) << report.dump();
+  std::vector<std::string> bones = report["armatures"][0]["bones"].get<std::vector<std::string>>();
+  std::sort(bones.begin(), bones.end());
+  std::sort(joints.begin(), joints.end());
+  EXPECT_EQ(bones, joints);
+  EXPECT_TRUE(report["empties"].empty()) << report["empties"].dump();
+  EXPECT_TRUE(report["meshes"].empty()) << report["meshes"].dump();
+  ASSERT_EQ(report["actions"].size(), 1u) << report["actions"].dump();
+  EXPECT_EQ(report["actions"][0]["bones"].get<size_t>(), walk->clips[0].tracks.size());
+  const double lastFrame = report["actions"][0]["frameRange"][1].get<double>();
+  EXPECT_NEAR(lastFrame, walk->clips[0].duration() * 24.0, 2.0);
 }
 
 }  // namespace

@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
+#include "rigforge/core/math.hpp"
 
 namespace rigforge::testing {
 
@@ -28,6 +30,13 @@ inline CliRun runCli(std::vector<std::string> arguments) {
   run.out = ::testing::internal::GetCapturedStdout();
   run.err = ::testing::internal::GetCapturedStderr();
   return run;
+}
+
+// A position as the CLI takes it (--target x,y,z), in metres to the micrometre.
+inline std::string coordinates(const Vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.6f,%.6f,%.6f", v.x(), v.y(), v.z());
+  return text;
 }
 
 }  // namespace rigforge::testing

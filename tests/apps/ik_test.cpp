@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 
 #include "apps/cli_run.hpp"
@@ -17,13 +16,8 @@ namespace rigforge {
 namespace {
 
 using testing::CliRun;
+using testing::coordinates;
 using testing::runCli;
-
-std::string coordinates(const Vec3& v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "%.6f,%.6f,%.6f", v.x(), v.y(), v.z());
-  return text;
-}
 
 // The CMU file's left hand at rest, moved 15 cm towards the body, 10 cm forward and 5 cm down: reachable
 // for the arm, which is straight at rest (a target beside a straight arm's hand would be out of reach).

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 
 #include "apps/cli_run.hpp"
+#include "apps/mixamo_character.hpp"
 #include "cli.hpp"
 #include "rigforge/render/image.hpp"
 #include "support/test_paths.hpp"
@@ -66,6 +68,36 @@ TEST(RenderVerb, WeightsOfAJointAreDrawnOnTheirSideOfTheRiggedHuman) {
   const auto [left, right] = hotPixelsLeftAndRight(*image);
   EXPECT_GT(right, 20);
   EXPECT_EQ(left, 0);
+}
+
+// --weights takes a Mixamo joint name whole ("mixamorig:LeftForeArm", ':' and all): the walk's two forearms
+// light up on opposite sides of the picture; a name without the prefix is a usage error that suggests it.
+TEST(RenderVerb, WeightsTakeMixamoJointNames) {
+  const std::string dir = testing::outputDir("cli_render_mixamo");
+  const std::string walk = testing::writeMixamoNamedWalk(dir);
+  std::vector<std::pair<int, int>> sides;
+  for (const char* joint : {"mixamorig:LeftForeArm", "mixamorig:RightForeArm"}) {
+    const std::string out = dir + "/" + std::string(joint).substr(10) + ".png";
+    const CliRun run = runCli({"render", walk, "--weights", joint, "--frames", "0", "-o", out});
+    ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
+    EXPECT_NE(run.out.find(std::string("weights of ") + joint), std::string::npos) << run.out;
+    Result<RgbaImage> image = readPng(out);
+    ASSERT_TRUE(image.ok());
+    sides.push_back(hotPixelsLeftAndRight(*image));
+  }
+  EXPECT_GT(sides[0].first + sides[0].second, 10);
+  EXPECT_GT(sides[1].first + sides[1].second, 10);
+  EXPECT_EQ(sides[0].first > sides[0].second, sides[1].first < sides[1].second) << "opposite sides";
+
+  const std::string never = dir + "/never.png";
+  const CliRun wrong = runCli({"render", walk, "--weights", "LeftForeArm", "-o", never});
+  EXPECT_EQ(wrong.exitCode, cli::kExitBadUsage);
+  EXPECT_NE(wrong.err.find("mixamo_walk.glb:--weights: expected the name of one of its joints, found "
+                           "\"LeftForeArm\"; close matches: \"mixamorig:LeftForeArm\""),
+            std::string::npos)
+      << wrong.err;
+  EXPECT_EQ(std::count(wrong.err.begin(), wrong.err.end(), '\n'), 1) << wrong.err;
+  EXPECT_FALSE(std::filesystem::exists(never));
 }
 
 TEST(RenderVerb, BadInputsGiveOneClearErrorAndNoFile) {

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 namespace rigforge::testing {
@@ -11,8 +10,8 @@ bool blenderAvailable();
 
 // Imports a glTF/GLB file into an empty Blender scene, headless (scripts/blender-inspect.py), and returns
 // Blender's view of it: {"result", "armatures": [{name, bones}], "meshes": [{vertices, vertexGroups,
-// weightedVertices, modifiers}], "actions": [{name, frameRange, bones, fcurves}]}. On failure the object has
-// an "error" key with Blender's output.
+// weightedVertices, modifiers}], "empties": [names], "actions": [{name, frameRange, bones, fcurves}]}. On
+// failure the object has an "error" key with Blender's output.
 nlohmann::json inspectWithBlender(const std::string& path);
 
 }  // namespace rigforge::testing
