@@ -26,6 +26,8 @@ struct RigOptions {
   std::string up = "auto";
   std::string report;
   int influences = 4;
+  bool force = false;
+  bool normalize = false;
 };
 
 // Renames the native rigger's Mixamo-style joints into another built-in profile's names; joints the profile
@@ -66,8 +68,29 @@ Result<std::unique_ptr<AutoRigger>> makeRigger(const RigOptions& options) {
                    "--rigger: expected one of " + known + ", found '" + options.rigger + "'", options.config);
 }
 
+nlohmann::json placementJson(const RigPlacement& placement) {
+  const Vec3& at = placement.standing;
+  return {{"normalized", placement.normalized},
+          {"upAxis", placement.upAxis},
+          {"translationMetres", {at.x(), at.y(), at.z()}},
+          {"turnDegrees", placement.turnDegrees},
+          {"tiltDegrees", placement.tiltDegrees},
+          {"sentence", placement.sentence()}};
+}
+
+nlohmann::json humanoidJson(const std::optional<HumanoidConfidence>& humanoid) {
+  if (!humanoid) return nullptr;
+  nlohmann::json cues = nlohmann::json::array();
+  for (const HumanoidCue& cue : humanoid->cues)
+    cues.push_back({{"name", cue.name}, {"score", cue.score}, {"found", cue.found}});
+  return {{"score", humanoid->score}, {"threshold", kHumanoidThreshold}, {"legs", humanoid->legs},
+          {"arms", humanoid->arms},   {"heads", humanoid->heads},        {"cues", cues}};
+}
+
 nlohmann::json reportJson(const CharacterRig& rig) {
   return {{"rigger", rig.report.rigger},
+          {"humanoid", humanoidJson(rig.report.humanoid)},
+          {"placement", placementJson(rig.placement)},
           {"seconds", rig.report.seconds},
           {"joints", rig.character.skeletons.front().jointNames},
           {"preparation", rig.preparation},
@@ -89,6 +112,8 @@ Status runRig(const RigOptions& options) {
   }
   rigOptions.rig.weights.influences = options.influences;
   rigOptions.rig.profile = options.profile;
+  rigOptions.rig.force = options.force;
+  rigOptions.normalize = options.normalize;
   if (options.up == "y") {
     rigOptions.prepare.frame.up = UpHint::kY;
   } else if (options.up == "z") {
@@ -130,6 +155,9 @@ Status runRig(const RigOptions& options) {
   std::cout << "rigged " << options.input << " with " << rigged->report.rigger << ": "
             << rigged->character.skeletons.front().jointCount() << " joints, "
             << rigged->character.meshes.size() << " meshes, " << rigged->report.seconds << " s\n";
+  if (rigged->report.humanoid)
+    std::cout << "humanoid confidence " << rigged->report.humanoid->summary() << "\n";
+  std::cout << rigged->placement.sentence() << "\n";
   std::cout << "wrote " << options.output << "\n";
   return {};
 }
@@ -149,6 +177,9 @@ VerbAction addRigVerb(CLI::App& app) {
   app.add_option("--config", options->config, "RigForge config file listing external riggers (JSON)");
   app.add_option("--up", options->up, "Up axis of the mesh: auto (default), y or z");
   app.add_option("--report", options->report, "Write what was detected, assumed and warned as JSON");
+  app.add_flag("--force", options->force, "Rig a mesh that does not look humanoid (with a warning)");
+  app.add_flag("--normalize", options->normalize,
+               "Move the output to the origin facing +Z instead of rigging it where it stands");
   return [options] { return runRig(*options); };
 }
 

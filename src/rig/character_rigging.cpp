@@ -64,6 +64,12 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
   CharacterRig result;
   result.preparation = prepared->report;
   result.report = std::move(rig->report);
+  result.placement = placeRig(prepared->frame, options.normalize);
+  const RigPlacement& placement = result.placement;
+  for (size_t j = 0; j < rig->skeleton.restPose.size() && !placement.normalized; ++j) {
+    if (rig->skeleton.parents[j] == kNoParent)
+      rig->skeleton.restPose[j] = placement.canonicalToOutput * rig->skeleton.restPose[j];
+  }
   Character& out = result.character;
   out.meshes = input.meshes;
   out.materials = input.materials;
@@ -80,11 +86,11 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
   if (!skin) return skin.error();
   out.skins = {std::move(*skin)};
 
-  const Mat3 rotation = toCanonical.rotation.toRotationMatrix();
+  const Mat3 rotation = placement.directionsToOutput();
   for (size_t g = 0; g < gathered.sources.size(); ++g) {
     const VertexSource& from = gathered.sources[g];
     Primitive& primitive = out.meshes[from.mesh].primitives[from.primitive];
-    primitive.positions[from.vertex] = toCanonical.apply(gathered.positions[g]);
+    primitive.positions[from.vertex] = placement.toOutput(gathered.positions[g]);
   }
   for (size_t m = 0; m < out.meshes.size(); ++m) {
     for (size_t p = 0; p < out.meshes[m].primitives.size(); ++p) {
@@ -113,8 +119,7 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
       }
     }
   }
-  out.source.conversions.push_back("rigged by \"" + result.report.rigger +
-                                   "\": moved into metres, +Y up, facing +Z");
+  out.source.conversions.push_back("rigged by \"" + result.report.rigger + "\"; " + placement.sentence());
   if (Status valid = out.validate(); !valid) return valid.error();
   return result;
 }

@@ -11,7 +11,21 @@ NativeHumanoidRigger::NativeHumanoidRigger(HumanoidFitOptions fitOptions) : fitO
 Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Result<HumanoidFit> fit = fitHumanoid(mesh.positions, mesh.indices, fitOptions_);
-  if (!fit) return fit.error();
+  Result<HumanoidConfidence> humanoid = assessHumanoid(
+      mesh.positions, mesh.indices, fit ? std::span<const Vec3>(fit->joints) : std::span<const Vec3>());
+  if (!humanoid) return humanoid.error();
+  const bool refused = humanoid->score < kHumanoidThreshold;
+  if (refused && (!options.force || !fit)) {
+    return makeError(
+        ErrorCode::kInvalidData,
+        humanoid->refusal() + (fit ? "; --force rigs anyway" : "; the fitter: " + fit.error().message));
+  }
+  if (!fit) {
+    return makeError(fit.error().code,
+                     fit.error().message + " (the humanoid check found " + humanoid->found() +
+                         ", confidence " + humanoid->summary() + ")",
+                     fit.error().file, fit.error().location);
+  }
   Result<Skeleton> skeleton = humanoidSkeleton(fit->joints);
   if (!skeleton) return skeleton.error();
   const WeightsMesh weightsMesh{mesh.positions, mesh.indices};
@@ -26,6 +40,11 @@ Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOp
   result.report.detected.push_back("height " + std::to_string(fit->height) + " m");
   result.report.assumptions = std::move(fit->assumptions);
   result.report.warnings = std::move(fit->warnings);
+  if (refused) {
+    result.report.warnings.insert(result.report.warnings.begin(),
+                                  "rigged as forced although " + humanoid->refusal());
+  }
+  result.report.humanoid = std::move(*humanoid);
   for (std::string& sentence : weights->report.sentences())
     result.report.warnings.push_back(std::move(sentence));
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

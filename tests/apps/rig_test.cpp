@@ -37,6 +37,61 @@ TEST(RigVerb, RigsHumanBlendIntoAValidSkinnedGlb) {
   EXPECT_EQ(json["rigger"], "native");
   EXPECT_EQ(json["joints"].size(), 23u);
   EXPECT_FALSE(json["preparation"].empty());
+  EXPECT_GE(json["humanoid"]["score"].get<float>(), json["humanoid"]["threshold"].get<float>());
+  EXPECT_EQ(json["humanoid"]["legs"], 2);
+  EXPECT_EQ(json["humanoid"]["cues"].size(), 5u);
+  EXPECT_EQ(json["placement"]["normalized"], false);
+  EXPECT_EQ(json["placement"]["translationMetres"].size(), 3u);
+  EXPECT_TRUE(json["placement"]["turnDegrees"].is_number());
+  EXPECT_NE(run.out.find("humanoid confidence"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("rigged in place"), std::string::npos) << run.out;
+}
+
+TEST(RigVerb, ASpiderIsRefusedUnlessForced) {
+  const std::string folder = testing::outputDir("rig_verb_spider");
+  const std::string out = folder + "/spider.glb";
+  const std::string report = folder + "/report.json";
+  const std::string spider = testing::modelPath("OBJ/spider.obj");
+  const CliRun refused = runCli({"rig", spider, "-o", out, "--weights", "nearest"});
+  EXPECT_EQ(refused.exitCode, cli::kExitBadInput);
+  EXPECT_NE(refused.err.find("spider.obj"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("expected a humanoid (one head, two arms, two legs), found"), std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  const CliRun forced =
+      runCli({"rig", spider, "-o", out, "--weights", "nearest", "--force", "--report", report});
+  ASSERT_EQ(forced.exitCode, cli::kExitSuccess) << forced.err;
+  EXPECT_NE(forced.err.find("warning: rigged as forced although expected a humanoid"), std::string::npos)
+      << forced.err;
+  Result<std::string> text = readFileText(report);
+  ASSERT_TRUE(text);
+  const nlohmann::json json = nlohmann::json::parse(*text);
+  EXPECT_LT(json["humanoid"]["score"].get<float>(), json["humanoid"]["threshold"].get<float>());
+}
+
+TEST(RigVerb, NormalizeReportsTheTransformItApplied) {
+  const std::string folder = testing::outputDir("rig_verb_normalize");
+  const std::string out = folder + "/human.glb";
+  const std::string report = folder + "/report.json";
+  const CliRun run = runCli({"rig", testing::modelPath("BLEND/HUMAN.blend"), "-o", out, "--weights",
+                             "nearest", "--normalize", "--report", report});
+  ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
+  EXPECT_NE(run.out.find("normalized: the body"), std::string::npos) << run.out;
+  Result<std::string> text = readFileText(report);
+  ASSERT_TRUE(text);
+  const nlohmann::json json = nlohmann::json::parse(*text);
+  EXPECT_EQ(json["placement"]["normalized"], true);
+  Result<Character> rigged = loadCharacter(out);
+  ASSERT_TRUE(rigged) << rigged.error().toString();
+  float lowest = INFINITY;
+  for (const Mesh& mesh : rigged->meshes) {
+    for (const Primitive& primitive : mesh.primitives) {
+      for (const Vec3& p : primitive.positions) lowest = std::min(lowest, p.y());
+    }
+  }
+  EXPECT_NEAR(lowest, 0.0f, 0.01f) << "feet on y = 0 at the origin";
 }
 
 TEST(RigVerb, ProfileRenamesTheJoints) {

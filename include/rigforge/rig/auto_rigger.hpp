@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "rigforge/core/mesh.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/core/skeleton.hpp"
+#include "rigforge/rig/humanoid_check.hpp"
 #include "rigforge/rig/weights_options.hpp"
 
 namespace rigforge {
@@ -26,17 +28,19 @@ struct AutoRigOptions {
   std::string profile =
       "mixamo";            // joint naming convention of the produced skeleton (mixamo, vrm, unity, unreal)
   WeightsOptions weights;  // how skin weights are computed when the rigger does not supply them
+  bool force = false;  // rig a mesh the humanoid check refuses (confidence below kHumanoidThreshold), warning
 };
 
 // What a rigger detected, assumed and warned about, in sentences a person reads, plus what an external tool
 // printed on its error stream.
 struct RigReport {
-  std::string rigger;                    // name of the method that produced the rig
-  std::vector<std::string> detected;     // e.g. "arms at 42° from the body (A-pose)"
-  std::vector<std::string> assumptions;  // e.g. "facing +Z (no feet found)"
-  std::vector<std::string> warnings;     // e.g. "312 vertices had no skin weights: nearest joint used"
-  std::string toolStderr;                // an external tool's stderr, empty for native riggers
-  double seconds = 0.0;                  // wall time of the rig call
+  std::string rigger;                          // name of the method that produced the rig
+  std::vector<std::string> detected;           // e.g. "arms at 42° from the body (A-pose)"
+  std::vector<std::string> assumptions;        // e.g. "facing +Z (no feet found)"
+  std::vector<std::string> warnings;           // e.g. "312 vertices had no skin weights: nearest joint used"
+  std::string toolStderr;                      // an external tool's stderr, empty for native riggers
+  std::optional<HumanoidConfidence> humanoid;  // the humanoid check, when the rigger made it (native)
+  double seconds = 0.0;                        // wall time of the rig call
 };
 
 // A rig for a RigMesh: the skeleton at its rest pose in the mesh's model space and, per mesh vertex, its

@@ -6,6 +6,7 @@
 #include "rigforge/core/character.hpp"
 #include "rigforge/rig/auto_rigger.hpp"
 #include "rigforge/rig/mesh_prepare.hpp"
+#include "rigforge/rig/rig_placement.hpp"
 
 namespace rigforge {
 
@@ -13,6 +14,7 @@ namespace rigforge {
 struct CharacterRigOptions {
   MeshPrepareOptions prepare;
   AutoRigOptions rig;
+  bool normalize = false;  // move the output to the origin facing +Z instead of rigging it in place
 };
 
 // A rigged character and how it came to be: the preparation's sentences, then the rigger's report.
@@ -20,14 +22,18 @@ struct CharacterRig {
   Character character;
   std::vector<std::string> preparation;  // what welding, cleaning and frame detection did
   RigReport report;
+  RigPlacement placement;  // where the body stood and where the output is
 };
 
 // Turns the static meshes of `input` into one skinned character: gathers every placed primitive into one
 // model-space mesh, prepares it (weld, components, up/facing/scale detection, a decimated copy for very large
 // meshes), rigs the prepared mesh in RigForge's frame (metres, +Y up, facing +Z, feet on y = 0) with
 // `rigger`, and writes the result back onto every original vertex: the output keeps the input's meshes,
-// materials, textures and images, moved into that frame, with the rigger's skeleton, one skin bound at its
-// rest pose shared by all meshes, and no clips. Errors from preparation and the rigger pass through.
+// materials, textures and images with the rigger's skeleton, one skin bound at its rest pose shared by all
+// meshes, and no clips. By default the output stays in the input's place (rig_placement.hpp: vertices only
+// converted to metres with the body's up axis turned onto +Y, the skeleton moved and turned to where the body
+// stands and faces); with `normalize` it is in RigForge's frame. Errors from preparation and the rigger pass
+// through.
 Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
                                   const CharacterRigOptions& options = {});
 

@@ -5,9 +5,11 @@
 
 namespace rigforge {
 
-// RigForge's own humanoid rigger: fits the 23-joint humanoid skeleton inside the mesh (humanoid_fitter.hpp)
-// and computes skin weights for it with the requested method (weights.hpp; bone heat by default). Joints are
-// named like Mixamo without the prefix; renaming to another profile is the caller's choice.
+// RigForge's own humanoid rigger: fits the 23-joint humanoid skeleton inside the mesh (humanoid_fitter.hpp),
+// judges how humanoid the mesh and the fit are (humanoid_check.hpp) and refuses a mesh scoring below
+// kHumanoidThreshold unless AutoRigOptions::force is set (then it warns), and computes skin weights with the
+// requested method (weights.hpp; bone heat by default). The report carries the confidence. Joints are named
+// like Mixamo without the prefix; renaming to another profile is the caller's choice.
 class NativeHumanoidRigger : public AutoRigger {
  public:
   explicit NativeHumanoidRigger(HumanoidFitOptions fitOptions = {});
