@@ -260,6 +260,11 @@ Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
       mirrorMismatch(checkSurfaceSamples(positions, indices, options.symmetrySamples, options.seed)) / height;
   confidence.cues.push_back({"symmetry", rampScore(mirror, 0.02f, 0.08f),
                              formatCue("left/right mirror error %.3f of the height", mirror)});
+  int solidCells = 0;
+  for (const int cells : field.componentCells) solidCells += cells;
+  const float mainShare = float(field.componentCells[field.mainComponent]) / float(std::max(1, solidCells));
+  confidence.cues.push_back({"one body", rampScore(mainShare, 0.9f, 0.6f),
+                             formatCue("%.0f%% of the solid in its largest piece", 100.0 * mainShare)});
   if (joints.size() == static_cast<size_t>(kHumanoidJointCount))
     confidence.cues.push_back(insideCue(field, joints));
 

@@ -39,7 +39,7 @@ TEST(RigVerb, RigsHumanBlendIntoAValidSkinnedGlb) {
   EXPECT_FALSE(json["preparation"].empty());
   EXPECT_GE(json["humanoid"]["score"].get<float>(), json["humanoid"]["threshold"].get<float>());
   EXPECT_EQ(json["humanoid"]["legs"], 2);
-  EXPECT_EQ(json["humanoid"]["cues"].size(), 5u);
+  EXPECT_EQ(json["humanoid"]["cues"].size(), 6u);
   EXPECT_EQ(json["placement"]["normalized"], false);
   EXPECT_EQ(json["placement"]["translationMetres"].size(), 3u);
   EXPECT_TRUE(json["placement"]["turnDegrees"].is_number());

@@ -46,7 +46,7 @@ TEST(HumanoidCheck, SyntheticHumanoidsHaveTwoLegsTwoArmsAndAHead) {
     EXPECT_EQ(check->arms, 2) << check->found();
     EXPECT_EQ(check->heads, 1) << check->found();
     EXPECT_GT(check->score, 0.9f) << check->summary();
-    EXPECT_EQ(check->cues.size(), 5u);
+    EXPECT_EQ(check->cues.size(), 6u);
   }
 }
 
@@ -123,12 +123,7 @@ TEST(HumanoidCheck, ForceRigsTheSpiderWithAWarning) {
   ASSERT_FALSE(refused);
   options.rig.force = true;
   Result<CharacterRig> forced = rigCharacter(spider, rigger, options);
-  if (!forced) {
-    // Forcing cannot help when the fitter itself finds no humanoid; the message then says both.
-    EXPECT_NE(forced.error().message.find("the fitter:"), std::string::npos) << forced.error().message;
-    EXPECT_EQ(refused.error().message.find("--force rigs anyway"), std::string::npos);
-    return;
-  }
+  ASSERT_TRUE(forced) << forced.error().toString();
   EXPECT_NE(refused.error().message.find("--force rigs anyway"), std::string::npos)
       << refused.error().message;
   ASSERT_TRUE(forced->report.humanoid.has_value());

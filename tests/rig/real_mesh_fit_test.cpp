@@ -38,7 +38,9 @@ const RiggedHuman& riggedHuman() {
       return out;
     }
     NativeHumanoidRigger rigger;
-    Result<CharacterRig> rig = rigCharacter(*loaded, rigger);
+    CharacterRigOptions options;
+    options.normalize = true;  // checked in RigForge's frame
+    Result<CharacterRig> rig = rigCharacter(*loaded, rigger, options);
     if (!rig) {
       out.error = rig.error().toString();
       return out;
@@ -197,7 +199,9 @@ const RiggedBcn& riggedBcn() {
       }
     }
     NativeHumanoidRigger rigger;
-    Result<CharacterRig> rig = rigCharacter(*loaded, rigger);
+    CharacterRigOptions options;
+    options.normalize = true;  // checked in RigForge's frame
+    Result<CharacterRig> rig = rigCharacter(*loaded, rigger, options);
     if (!rig) {
       bcn.rigged.error = rig.error().toString();
       return bcn;

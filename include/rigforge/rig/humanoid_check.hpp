@@ -15,7 +15,7 @@ inline constexpr float kHumanoidThreshold = 0.5f;
 
 // One cue of the humanoid check, scored in [0, 1] (1: as on a human body), with what was measured.
 struct HumanoidCue {
-  std::string name;    // "limbs", "head", "proportions", "symmetry" or "joints inside"
+  std::string name;    // "limbs", "head", "proportions", "symmetry", "one body", "joints inside"
   float score = 0.0f;  // [0, 1]
   std::string found;   // what was measured, in words
 };
@@ -23,8 +23,9 @@ struct HumanoidCue {
 // How much a mesh looks like a standing humanoid: the extremities of its solid (geodesic peaks from the
 // deepest point that stand out by at least 8 % of the height) sorted into leg-like (tip in the lowest
 // quarter), head-like (tip in the top quarter near the centre line) and arm-like (the others), the
-// proportions of its bounding box, its left/right mirror symmetry and whether a fitted skeleton's bones lie
-// inside it. `score` is the weighted geometric mean of the cues (limbs and head count twice).
+// proportions of its bounding box, its left/right mirror symmetry, whether it is one piece (not several
+// objects) and whether a fitted skeleton's bones lie inside it. `score` is the weighted geometric mean of the
+// cues (limbs and head count twice).
 struct HumanoidConfidence {
   float score = 0.0f;  // [0, 1]
   int legs = 0;        // leg-like extremities
