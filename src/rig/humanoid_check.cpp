@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
 #include <random>
 
 #include "rigforge/rig/mesh_point_grid.hpp"
