@@ -4,11 +4,12 @@
 #      (glTF-Validator and Blender checks included);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
 #      libFuzzer too: every GoogleTest again (the Blender imports excepted: they test Blender reading files the
-#      first stage already wrote), then each libFuzzer target for a short fixed time from its seed corpus.
+#      first stage already wrote), then each libFuzzer target for a short fixed time from its seed corpus
+#      (RIGFORGE_FUZZ_SECONDS, 15 s each; scripts/fuzz-long.sh runs them for hours).
 # Exits non-zero on the first failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-20}
+fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-15}
 bash "$root/scripts/setup.sh"
 
 echo "== release build (warnings are errors) =="

@@ -26,6 +26,9 @@ struct ExternalRiggerConfig {
 // "format", "scratchRoot"}]}. Errors carry the JSON path ("/riggers/0/command: expected a non-empty array of
 // strings").
 Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& path);
+// The same from the document's text; errors name `nameForErrors`.
+Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(const std::string& text,
+                                                            const std::string& nameForErrors);
 
 // Runs an external tool as an AutoRigger: writes the mesh as OBJ into a scratch folder, runs the command
 // (subprocess.hpp, no shell), reads back and validates the rig file, and turns it into a Skeleton (each

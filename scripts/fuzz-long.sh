@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Long fuzzing runs outside CI: each libFuzzer target of build/sanitize (scripts/test.sh builds it) in turn,
+# for SECONDS each (default 3600), niced, growing a working copy of its seed corpus under build/fuzz-long/.
+# Usage: scripts/fuzz-long.sh [SECONDS] [TARGET...]   e.g. scripts/fuzz-long.sh 600 fuzz_bvh fuzz_gltf
+# Each run's log is build/fuzz-long/<target>.log; its last lines (executions, exec/s, cov, ft, corpus size)
+# are the figures for docs/RELIABILITY.md. Crashing inputs are kept as build/fuzz-long/<target>-crash-*.
+# Exits non-zero when a target found a crash.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+seconds=${1:-3600}
+shift || true
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  for fuzzer in "$root"/build/sanitize/fuzz/fuzz_*; do targets+=("$(basename "$fuzzer")"); done
+fi
+out="$root/build/fuzz-long"
+mkdir -p "$out"
+failed=0
+for name in "${targets[@]}"; do
+  fuzzer="$root/build/sanitize/fuzz/$name"
+  [ -x "$fuzzer" ] || { echo "no $fuzzer: build build/sanitize with -DRIGFORGE_BUILD_FUZZ=ON first" >&2; exit 2; }
+  work="$out/$name-corpus"
+  mkdir -p "$work"
+  cp -r "$root/fuzz/corpus/${name#fuzz_}"/. "$work"/ 2>/dev/null || true
+  echo "-- $name for $seconds s (log: $out/$name.log)"
+  if ! nice -n 10 "$fuzzer" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -timeout=30 \
+      -print_final_stats=1 -artifact_prefix="$out/$name-" "$work" >"$out/$name.log" 2>&1; then
+    failed=1
+    echo "   $name FAILED: see $out/$name.log" >&2
+  fi
+  grep -E '^#[0-9]+ +(DONE|pulse|NEW|REDUCE)' "$out/$name.log" | tail -n 1 || true
+  grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$out/$name.log" || true
+done
+exit "$failed"
