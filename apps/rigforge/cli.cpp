@@ -1,13 +1,22 @@
 #include "cli.hpp"
 
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "verbs.hpp"
 
 namespace rigforge::cli {
 
-void printError(const Error& error) { std::cerr << "rigforge: " << error.toString() << "\n"; }
+void printError(const Error& error) {
+  // Messages quoted from Assimp or a JSON parser may hold line breaks or other control characters: the
+  // error stays one line.
+  std::string line = error.toString();
+  for (char& c : line) {
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  }
+  std::cerr << "rigforge: " << line << "\n";
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"RigForge: load, convert, rig, solve IK and retarget humanoid characters and motion.",

@@ -41,6 +41,8 @@ Status validatePrimitive(const Primitive& primitive, const std::string& where, s
   for (size_t v = 0; v < vertices; ++v) {
     if (!primitive.positions[v].allFinite())
       return invalid(where, "expected finite positions, vertex " + std::to_string(v));
+    if (primitive.positions[v].cwiseAbs().maxCoeff() > kMaxCoordinate)
+      return invalid(where, "expected positions within ±1e9, vertex " + std::to_string(v));
   }
   if (primitive.indices.size() % 3 != 0) {
     return invalid(where, "expected a multiple of 3 triangle indices, found " +

@@ -50,14 +50,17 @@ Status Skeleton::validate() const {
   std::unordered_map<std::string_view, int> seen;
   for (int joint = 0; joint < jointCount(); ++joint) {
     if (parents[joint] != kNoParent && (parents[joint] < 0 || parents[joint] >= joint)) {
-      return fail(joint, "expected a parent index below " + std::to_string(joint) + " (parent before child), found " +
-                             std::to_string(parents[joint]));
+      return fail(joint, "expected a parent index below " + std::to_string(joint) +
+                             " (parent before child), found " + std::to_string(parents[joint]));
     }
     if (jointNames[joint].empty()) return fail(joint, "expected a non-empty joint name");
     const auto [it, inserted] = seen.emplace(jointNames[joint], joint);
-    if (!inserted) return fail(joint, "expected unique joint names, also used by joint " + std::to_string(it->second));
+    if (!inserted)
+      return fail(joint, "expected unique joint names, also used by joint " + std::to_string(it->second));
     const Transform& rest = restPose[joint];
     if (!isFinite(rest)) return fail(joint, "expected a finite rest transform");
+    if (rest.translation.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      return fail(joint, "expected a rest translation within ±1e9");
     if (std::abs(rest.rotation.norm() - 1.0f) > 1e-3f) return fail(joint, "expected a unit rest rotation");
   }
   return {};

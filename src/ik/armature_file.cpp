@@ -85,7 +85,9 @@ class ArmatureReader {
     }
     noteUnknown(top);
     if (Status status = validateArmature(skeleton_, out.armature); !status) {
+      // In a file the armature is bad data, not bad usage.
       Error failure = status.error();
+      failure.code = ErrorCode::kInvalidData;
       failure.file = file_;
       failure.location = "/" + failure.location;
       return failure;

@@ -1,10 +1,12 @@
 #include "assimp_precheck.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -62,6 +64,97 @@ std::optional<OffCounts> readOffCounts(const std::string& head) {
   return OffCounts{counts[0], counts[1], number};
 }
 
+// An element of a PLY header ("element vertex 8") with the fewest bytes one of its records can take in the
+// body: per property its binary size, or 2 bytes ("0 ") in ASCII; a list at least its count.
+struct PlyElement {
+  std::uint64_t count = 0;
+  std::uint64_t minBytes = 0;
+  int line = 0;
+};
+
+std::uint64_t plyTypeBytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "double" || type == "float64") return 8;
+  return 4;  // int, uint, float and their sized names
+}
+
+// The elements a PLY header declares, up to end_header, with the header's size in bytes.
+std::vector<PlyElement> readPlyElements(const std::string& head, size_t* headerBytes) {
+  std::vector<PlyElement> elements;
+  bool ascii = false;
+  std::istringstream lines(head);
+  std::string line;
+  int number = 0;
+  while (std::getline(lines, line)) {
+    ++number;
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") break;
+    if (keyword == "format") {
+      std::string format;
+      words >> format;
+      ascii = format == "ascii";
+    } else if (keyword == "element") {
+      std::string name;
+      PlyElement element;
+      words >> name >> element.count;
+      element.line = number;
+      elements.push_back(element);
+    } else if (keyword == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // a list takes at least its count
+      elements.back().minBytes += ascii ? 2 : plyTypeBytes(type);
+    }
+  }
+  const std::streamoff at = lines.tellg();
+  *headerBytes = at < 0 ? head.size() : static_cast<size_t>(at);
+  return elements;
+}
+
+// A PLY header whose element counts need more bytes than the file has after it: Assimp reserves and reads
+// that many records (zeros past the end) instead of failing.
+Status checkPlyCounts(const std::string& head, std::uint64_t fileBytes, const std::string& path) {
+  size_t headerBytes = 0;
+  std::uint64_t needed = 0;
+  for (const PlyElement& element : readPlyElements(head, &headerBytes)) {
+    const std::uint64_t body = fileBytes > headerBytes ? fileBytes - headerBytes : 0;
+    if (element.minBytes > 0 && element.count > (body - std::min(body, needed)) / element.minBytes) {
+      return makeError(ErrorCode::kParse,
+                       "expected element counts the file's " + std::to_string(body) +
+                           " bytes after the header can hold, found " + std::to_string(element.count) +
+                           " records of at least " + std::to_string(element.minBytes) + " bytes",
+                       path, std::to_string(element.line));
+    }
+    needed += element.count * element.minBytes;
+  }
+  return {};
+}
+
+// A binary STL (80-byte header, a facet count, 50 bytes per facet) whose count needs more bytes than the
+// file has. ASCII STL starts with "solid", as some binary headers do: those are binary only when the
+// count matches the size exactly, which then passes.
+Status checkStlCount(const std::string& head, std::uint64_t fileBytes, const std::string& path) {
+  if (head.size() < 84 || head.compare(0, 5, "solid") == 0) return {};
+  std::uint32_t facets = 0;
+  for (int b = 3; b >= 0; --b)
+    facets = facets << 8 | static_cast<unsigned char>(head[80 + static_cast<size_t>(b)]);
+  if (84 + 50 * std::uint64_t{facets} <= fileBytes) return {};
+  return makeError(ErrorCode::kParse,
+                   "expected a facet count a binary STL of " + std::to_string(fileBytes) +
+                       " bytes can hold (at most " + std::to_string((fileBytes - 84) / 50) + "), found " +
+                       std::to_string(facets),
+                   path, "byte 80");
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension;
+}
+
 }  // namespace
 
 Status precheckForAssimp(const std::string& path) {
@@ -74,6 +167,20 @@ Status precheckForAssimp(const std::string& path) {
   if (startsPly(head) && head.find("end_header") == std::string::npos) {
     return makeError(ErrorCode::kParse,
                      "expected a PLY header ending in 'end_header', found none (truncated?)", path, "1");
+  }
+  std::error_code sizeError;
+  const std::uint64_t fileBytes = std::filesystem::file_size(path, sizeError);
+  if (startsPly(head) && !sizeError) {
+    if (Status status = checkPlyCounts(head, fileBytes, path); !status) return status;
+  }
+  const std::string extension = lowerExtension(path);
+  if (extension == ".stl" && !sizeError) {
+    if (Status status = checkStlCount(head, fileBytes, path); !status) return status;
+  }
+  if (extension == ".obj") {
+    std::ifstream whole(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(whole)), std::istreambuf_iterator<char>());
+    if (Status status = precheckObj(text, path); !status) return status;
   }
   // Assimp allocates whatever an OFF header declares before reading a vertex (minutes and gigabytes for
   // invalid/OutOfMemory.off): counts the file's size cannot hold are refused first.

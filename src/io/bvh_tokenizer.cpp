@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <limits>
 
+#include "rigforge/core/math.hpp"
+
 namespace rigforge::bvh {
 
 bool Tokenizer::atComment() const {
@@ -117,22 +119,23 @@ bool parseFloat(std::string_view word, float* value, const char** problem) {
   const char* end = begin + word.size();
   if (begin != end && *begin == '+') ++begin;
   if (begin == end) return false;
-  double plain = 0.0;
-  if (parsePlainDecimal(begin, end, &plain)) {
-    *value = static_cast<float>(plain);
-    return true;
-  }
   double parsed = 0.0;
-  const auto [stop, error] = std::from_chars(begin, end, parsed);
-  if (stop != end) return false;
-  if (error == std::errc::result_out_of_range) {
-    // Overflow is an error; underflow (1e-400) is a tiny number, which strtod rounds as it should.
-    parsed = std::strtod(std::string(begin, end).c_str(), nullptr);
-  } else if (error != std::errc()) {
-    return false;
+  if (!parsePlainDecimal(begin, end, &parsed)) {
+    const auto [stop, error] = std::from_chars(begin, end, parsed);
+    if (stop != end) return false;
+    if (error == std::errc::result_out_of_range) {
+      // Overflow is an error; underflow (1e-400) is a tiny number, which strtod rounds as it should.
+      parsed = std::strtod(std::string(begin, end).c_str(), nullptr);
+    } else if (error != std::errc()) {
+      return false;
+    }
   }
   if (!std::isfinite(parsed) || std::abs(parsed) > std::numeric_limits<float>::max()) {
     *problem = "a finite number";
+    return false;
+  }
+  if (std::abs(parsed) > kMaxCoordinate) {
+    *problem = "a number within ±1e9";
     return false;
   }
   *value = static_cast<float>(parsed);

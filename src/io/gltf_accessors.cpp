@@ -8,6 +8,8 @@
 #include <cstring>
 #include <type_traits>
 
+#include "rigforge/core/math.hpp"
+
 namespace rigforge::gltf {
 
 namespace {
@@ -293,10 +295,11 @@ Result<AccessorData<Value>> readAccessor(const tinygltf::Model& model, int index
   }
   if constexpr (std::is_same_v<Value, float>) {
     for (size_t v = 0; v < out.values.size(); ++v) {
-      if (!std::isfinite(out.values[v])) {
+      if (!std::isfinite(out.values[v]) || std::abs(out.values[v]) > kMaxCoordinate) {
         return makeError(ErrorCode::kInvalidData,
-                         "expected finite values in " + where + ", found " + std::to_string(out.values[v]) +
-                             " in element " + std::to_string(v / static_cast<size_t>(components)),
+                         "expected finite values within ±1e9 in " + where + ", found " +
+                             std::to_string(out.values[v]) + " in element " +
+                             std::to_string(v / static_cast<size_t>(components)),
                          file, usedAs);
       }
     }

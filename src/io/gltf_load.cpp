@@ -8,6 +8,8 @@
 #include <regex>
 #include <set>
 
+#include "rigforge/io/json_document.hpp"
+
 namespace rigforge::gltf {
 
 namespace {
@@ -350,10 +352,9 @@ Result<LoadedModel> loadGltfModel(const std::string& bytes, const std::string& f
     nlohmann::json document;
     try {
       document = nlohmann::json::parse(jsonText);
-    } catch (const nlohmann::json::parse_error& error) {
-      return makeError(ErrorCode::kParse,
-                       std::string("expected valid JSON, found a syntax error: ") + error.what(), file,
-                       "byte " + std::to_string(error.byte + (binary ? 20 : 0)));
+    } catch (const nlohmann::json::exception& error) {
+      return makeError(ErrorCode::kParse, std::string("expected valid JSON, found: ") + error.what(), file,
+                       "byte " + std::to_string(jsonErrorOffset(error, jsonText) + 1 + (binary ? 20 : 0)));
     }
     if (Status status = checkDocument(document, file, baseDir); !status) return status.error();
 

@@ -62,9 +62,10 @@ Status readVector(const std::vector<double>& numbers, size_t expected, const std
   }
   for (size_t i = 0; i < expected; ++i) {
     out[i] = static_cast<float>(numbers[i]);
-    if (!std::isfinite(out[i])) {
+    if (!std::isfinite(out[i]) || std::abs(out[i]) > kMaxCoordinate) {
       return makeError(ErrorCode::kInvalidData,
-                       "expected finite numbers, found " + std::to_string(numbers[i]), file, where);
+                       "expected finite numbers within ±1e9, found " + std::to_string(numbers[i]), file,
+                       where);
     }
   }
   return {};

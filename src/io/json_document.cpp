@@ -18,26 +18,39 @@ namespace {
 // Line number (1-based) of byte `offset` in `text`.
 size_t lineOf(const std::string& text, size_t offset) {
   offset = std::min(offset, text.size());
-  return 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  return 1 + static_cast<size_t>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
 }  // namespace
+
+size_t jsonErrorOffset(const nlohmann::json::exception& error, const std::string& text) {
+  if (const auto* syntax = dynamic_cast<const nlohmann::json::parse_error*>(&error)) {
+    return syntax->byte == 0 ? 0 : syntax->byte - 1;
+  }
+  const std::string what = error.what();
+  const size_t open = what.find("parsing '");
+  const size_t close = open == std::string::npos ? std::string::npos : what.find('\'', open + 9);
+  if (close == std::string::npos) return 0;
+  const size_t at = text.find(what.substr(open + 9, close - open - 9));
+  return at == std::string::npos ? 0 : at;
+}
 
 Result<JsonDocument> parseJsonDocument(const std::string& text, const std::string& nameForErrors,
                                        const std::string& expectedKind, int newestVersion) {
   nlohmann::json object;
   try {
     object = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     return makeError(ErrorCode::kParse, std::string("expected valid JSON: ") + e.what(), nameForErrors,
-                     std::to_string(lineOf(text, e.byte == 0 ? 0 : e.byte - 1)));
+                     std::to_string(lineOf(text, jsonErrorOffset(e, text))));
   }
   if (!object.is_object()) {
     return makeError(ErrorCode::kParse, "expected a JSON object at the top level", nameForErrors, "/");
   }
   if (!object.contains("rigforge") || !object["rigforge"].is_string()) {
-    return makeError(ErrorCode::kInvalidData, "expected \"rigforge\": \"" + expectedKind + "\"", nameForErrors,
-                     "/rigforge");
+    return makeError(ErrorCode::kInvalidData, "expected \"rigforge\": \"" + expectedKind + "\"",
+                     nameForErrors, "/rigforge");
   }
   const std::string kind = object["rigforge"].get<std::string>();
   if (kind != expectedKind) {
@@ -46,7 +59,8 @@ Result<JsonDocument> parseJsonDocument(const std::string& text, const std::strin
                      nameForErrors, "/rigforge");
   }
   if (!object.contains("version") || !object["version"].is_number_integer()) {
-    return makeError(ErrorCode::kInvalidData, "expected an integer schema version", nameForErrors, "/version");
+    return makeError(ErrorCode::kInvalidData, "expected an integer schema version", nameForErrors,
+                     "/version");
   }
   const int version = object["version"].get<int>();
   if (version < 1 || version > newestVersion) {
@@ -58,7 +72,8 @@ Result<JsonDocument> parseJsonDocument(const std::string& text, const std::strin
   return JsonDocument{kind, version, std::move(object)};
 }
 
-Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind, int newestVersion) {
+Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind,
+                                      int newestVersion) {
   Result<std::string> text = readFileText(path);
   if (!text) return text.error();
   return parseJsonDocument(*text, path, expectedKind, newestVersion);
@@ -70,7 +85,8 @@ Status writeJsonDocument(const std::string& path, const JsonDocument& document) 
 
 JsonFieldReader::JsonFieldReader(const nlohmann::json& object, std::string path, std::string file)
     : object_(object), path_(std::move(path)), file_(std::move(file)) {
-  if (!object_.is_object()) status_ = makeError(ErrorCode::kInvalidData, "expected a JSON object", file_, path_);
+  if (!object_.is_object())
+    status_ = makeError(ErrorCode::kInvalidData, "expected a JSON object", file_, path_);
 }
 
 std::vector<std::string> JsonFieldReader::unknownKeys() const {

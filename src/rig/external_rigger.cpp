@@ -144,7 +144,8 @@ Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& pa
   return parseRiggerConfig(*text, path);
 }
 
-Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(const std::string& text, const std::string& path) {
+Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(const std::string& text,
+                                                            const std::string& path) {
   Result<JsonDocument> document = parseJsonDocument(text, path, "config", kConfigVersion);
   if (!document) return document.error();
   const nlohmann::json& body = document->body;

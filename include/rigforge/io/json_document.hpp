@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
-
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "rigforge/core/result.hpp"
@@ -26,10 +28,16 @@ struct JsonDocument {
 // file, the line for syntax errors, and the JSON path for wrong keys ("/version").
 Result<JsonDocument> parseJsonDocument(const std::string& text, const std::string& nameForErrors,
                                        const std::string& expectedKind, int newestVersion);
-Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind, int newestVersion);
+Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind,
+                                      int newestVersion);
 
 // Writes the document atomically.
 Status writeJsonDocument(const std::string& path, const JsonDocument& document);
+
+// Byte offset in `text` where nlohmann::json::parse(text) failed with `error`: the parser's position for a
+// syntax error, the first occurrence of the number for an overflowing one ("1e999", which nlohmann reports
+// without a position), 0 when unknown.
+size_t jsonErrorOffset(const nlohmann::json::exception& error, const std::string& text);
 
 // Reads typed values out of a JSON object and reports the first problem with its JSON path. Keys read are
 // remembered so that `unknownKeys()` can warn about keys a reader did not expect (typos are common).
@@ -38,7 +46,8 @@ class JsonFieldReader {
   JsonFieldReader(const nlohmann::json& object, std::string path, std::string file);
 
   // The value at `key` converted to T, or `fallback` when the key is absent. A present value of the wrong
-  // type records an error (see `status()`) and returns `fallback`.
+  // type records an error (see `status()`) and returns `fallback`; so do a fraction or an out-of-range number
+  // for an integer T and a number beyond T's range (infinite once converted) for a floating-point T.
   template <typename T>
   T get(const std::string& key, const T& fallback);
   // Like get, but an absent key is an error.
@@ -66,8 +75,29 @@ template <typename T>
 T JsonFieldReader::get(const std::string& key, const T& fallback) {
   readKeys_.push_back(key);
   if (!object_.is_object() || !object_.contains(key)) return fallback;
+  const nlohmann::json& value = object_.at(key);
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // nlohmann converts 2.5 or 1e300 to an integer by a plain cast: truncated, or undefined beyond the range.
+    const bool fits = value.is_number_unsigned()
+                          ? value.get<std::uint64_t>() <= std::uint64_t{std::numeric_limits<T>::max()}
+                          : value.is_number_integer() &&
+                                value.get<std::int64_t>() >= std::int64_t{std::numeric_limits<T>::min()} &&
+                                value.get<std::int64_t>() <= std::int64_t{std::numeric_limits<T>::max()};
+    if (!fits) {
+      fail(key, "expected an integer from " + std::to_string(std::numeric_limits<T>::min()) + " to " +
+                    std::to_string(std::numeric_limits<T>::max()) + ", found " + value.dump());
+      return fallback;
+    }
+  }
   try {
-    return object_.at(key).get<T>();
+    const T converted = value.get<T>();
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(converted)) {
+        fail(key, "expected a finite number, found " + value.dump());
+        return fallback;
+      }
+    }
+    return converted;
   } catch (const nlohmann::json::exception& e) {
     fail(key, std::string("expected a value of another type: ") + e.what());
     return fallback;
