@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rigforge/core/coordinate_limit.hpp"
+
 namespace rigforge {
 
 int Character::findClip(const std::string& clipName) const {
@@ -42,7 +44,7 @@ Status validatePrimitive(const Primitive& primitive, const std::string& where, s
     if (!primitive.positions[v].allFinite())
       return invalid(where, "expected finite positions, vertex " + std::to_string(v));
     if (primitive.positions[v].cwiseAbs().maxCoeff() > kMaxCoordinate)
-      return invalid(where, "expected positions within ±1e9, vertex " + std::to_string(v));
+      return invalid(where, "expected positions within ±1e15, vertex " + std::to_string(v));
   }
   if (primitive.indices.size() % 3 != 0) {
     return invalid(where, "expected a multiple of 3 triangle indices, found " +

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "rigforge/core/coordinate_limit.hpp"
+
 namespace rigforge {
 
 int Skeleton::addJoint(std::string jointName, int parent, const Transform& rest) {
@@ -60,7 +62,7 @@ Status Skeleton::validate() const {
     const Transform& rest = restPose[joint];
     if (!isFinite(rest)) return fail(joint, "expected a finite rest transform");
     if (rest.translation.cwiseAbs().maxCoeff() > kMaxCoordinate)
-      return fail(joint, "expected a rest translation within ±1e9");
+      return fail(joint, "expected a rest translation within ±1e15");
     if (std::abs(rest.rotation.norm() - 1.0f) > 1e-3f) return fail(joint, "expected a unit rest rotation");
   }
   return {};

@@ -8,6 +8,7 @@
 #include <assimp/Importer.hpp>
 #include <exception>
 #include <filesystem>
+#include <regex>
 
 #include "assimp_animation.hpp"
 #include "assimp_bind_pose.hpp"
@@ -45,6 +46,17 @@ std::string formatName(const aiScene& scene, const std::string& path) {
   return fs::path(path).extension().string();
 }
 
+// The place Assimp's message names, if any: "Line 45: …" (the DirectX reader, line 45), or a scene element
+// its validation found wrong ("aiMesh::mFaces[0]::mIndices[2] is out of range").
+std::string placeIn(const std::string& message) {
+  static const std::regex kLine(R"(\b[Ll]ine:? ?(\d+))");
+  static const std::regex kElement(R"(\bai\w+::\w+\[\d+\](::\w+\[\d+\])*)");
+  std::smatch match;
+  if (std::regex_search(message, match, kLine)) return match[1].str();
+  if (std::regex_search(message, match, kElement)) return match[0].str();
+  return {};
+}
+
 Error assimpFailure(const std::string& path, const std::string& message) {
   const std::string extension = fs::path(path).extension().string();
   const bool unknown = message.find("No suitable reader") != std::string::npos;
@@ -53,7 +65,7 @@ Error assimpFailure(const std::string& path, const std::string& message) {
                             : "expected a valid " + (extension.empty() ? std::string("model") : extension) +
                                   " file, found content Assimp rejects") +
                        " (Assimp: " + (message.empty() ? std::string("no message") : message) + ")",
-                   path);
+                   path, placeIn(message));
 }
 
 Status checkReadable(const std::string& path) {

@@ -149,6 +149,53 @@ Status checkStlCount(const std::string& head, std::uint64_t fileBytes, const std
                    path, "byte 80");
 }
 
+// OFF face lines ("3 0 1 7") whose vertex indices are not below the vertex count: Assimp's OFF reader keeps
+// such a face with a vertex it makes up. Vertices and faces follow the counts line in order.
+Status checkOffFaces(const std::string& path, const OffCounts& counts) {
+  std::ifstream stream(path, std::ios::binary);
+  std::string line;
+  int number = 0;
+  while (number < counts.line && std::getline(stream, line)) ++number;
+  std::uint64_t vertices = 0;
+  while (std::getline(stream, line)) {
+    ++number;
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first) || first.front() == '#') continue;
+    if (vertices < counts.vertices) {
+      ++vertices;
+      continue;
+    }
+    std::uint64_t corners = 0;
+    std::from_chars(first.data(), first.data() + first.size(), corners);
+    for (std::uint64_t c = 0; c < corners; ++c) {
+      std::uint64_t index = 0;
+      if (!(words >> index) || index >= counts.vertices) {
+        return makeError(ErrorCode::kParse,
+                         "expected " + std::to_string(corners) + " vertex indices below " +
+                             std::to_string(counts.vertices) + " in a face, found one that is not",
+                         path, std::to_string(number));
+      }
+    }
+  }
+  return {};
+}
+
+// An XML document cut short (Assimp says only "malformed XML"): its closing tag must come last.
+Status checkXmlEnd(const std::string& path, const std::string& closingTag) {
+  std::ifstream stream(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+  if (text.find('\0') != std::string::npos) return {};  // UTF-16: left to Assimp
+  const size_t end = text.find_last_not_of(" \t\r\n");
+  if (end != std::string::npos && end + 1 >= closingTag.size() &&
+      text.compare(end + 1 - closingTag.size(), closingTag.size(), closingTag) == 0) {
+    return {};
+  }
+  return makeError(ErrorCode::kParse,
+                   "expected the document to end with " + closingTag + ", found none (truncated?)", path,
+                   std::to_string(1 + std::count(text.begin(), text.end(), '\n')));
+}
+
 std::string lowerExtension(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -177,6 +224,9 @@ Status precheckForAssimp(const std::string& path) {
   if (extension == ".stl" && !sizeError) {
     if (Status status = checkStlCount(head, fileBytes, path); !status) return status;
   }
+  if (extension == ".dae") {
+    if (Status status = checkXmlEnd(path, "</COLLADA>"); !status) return status;
+  }
   if (extension == ".obj") {
     std::ifstream whole(path, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(whole)), std::istreambuf_iterator<char>());
@@ -197,6 +247,7 @@ Status precheckForAssimp(const std::string& path) {
                            " vertices and " + std::to_string(off->faces) + " faces",
                        path, std::to_string(off->line));
     }
+    if (Status status = checkOffFaces(path, *off); !status) return status;
   }
   return {};
 }

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "assimp_precheck.hpp"
-#include "rigforge/core/math.hpp"
+#include "rigforge/core/coordinate_limit.hpp"
 
 namespace rigforge::assimp_detail {
 
@@ -98,7 +98,7 @@ Status precheckObj(std::string_view text, const std::string& path) {
       for (size_t t = 1; t < tokens.size(); ++t) {
         if (!leadingNumber(tokens[t])) {
           return makeError(ErrorCode::kParse,
-                           "expected a finite number within ±1e9 after '" + std::string(keyword) +
+                           "expected a finite number within ±1e15 after '" + std::string(keyword) +
                                "', found '" + std::string(tokens[t]) + "'",
                            path, place);
         }

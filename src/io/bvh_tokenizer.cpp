@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "rigforge/core/math.hpp"
+#include "rigforge/core/coordinate_limit.hpp"
 
 namespace rigforge::bvh {
 
@@ -135,7 +135,7 @@ bool parseFloat(std::string_view word, float* value, const char** problem) {
     return false;
   }
   if (std::abs(parsed) > kMaxCoordinate) {
-    *problem = "a number within ±1e9";
+    *problem = "a number within ±1e15";
     return false;
   }
   *value = static_cast<float>(parsed);

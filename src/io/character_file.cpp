@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "character_shape.hpp"
 #include "rigforge/io/assimp_import.hpp"
 
 namespace rigforge {
@@ -37,8 +38,8 @@ const char* describe(FileFormat format) {
 FileFormat sniff(const std::string& head) {
   if (head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return FileFormat::kGlb;
   size_t start = 0;
-  if (head.size() >= 3 && static_cast<unsigned char>(head[0]) == 0xEF && static_cast<unsigned char>(head[1]) == 0xBB &&
-      static_cast<unsigned char>(head[2]) == 0xBF) {
+  if (head.size() >= 3 && static_cast<unsigned char>(head[0]) == 0xEF &&
+      static_cast<unsigned char>(head[1]) == 0xBB && static_cast<unsigned char>(head[2]) == 0xBF) {
     start = 3;  // UTF-8 byte order mark
   }
   while (start < head.size() && std::isspace(static_cast<unsigned char>(head[start]))) ++start;
@@ -53,13 +54,15 @@ FileFormat sniff(const std::string& head) {
 Result<FileFormat> detectFormat(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return makeError(ErrorCode::kIo, "cannot open: no such file", path);
-  if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::kIo, "expected a file, found a folder", path);
+  if (std::filesystem::is_directory(path, ec))
+    return makeError(ErrorCode::kIo, "expected a file, found a folder", path);
   std::ifstream stream(path, std::ios::binary);
   if (!stream) return makeError(ErrorCode::kIo, "cannot open: permission denied or unreadable", path);
   std::string head(4096, '\0');
   stream.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<size_t>(stream.gcount()));
-  if (head.empty()) return makeError(ErrorCode::kParse, "expected a character or motion file, found an empty file", path);
+  if (head.empty())
+    return makeError(ErrorCode::kParse, "expected a character or motion file, found an empty file", path);
 
   const FileFormat found = sniff(head);
   const std::string extension = lowerExtension(path);
@@ -89,16 +92,12 @@ Result<FileFormat> detectFormat(const std::string& path) {
 Result<Character> loadCharacter(const std::string& path, const ImportOptions& options) {
   Result<FileFormat> format = detectFormat(path);
   if (!format) return format.error();
-  switch (*format) {
-    case FileFormat::kGltf:
-    case FileFormat::kGlb:
-      return readGltf(path, options);
-    case FileFormat::kBvh:
-      return readBvh(path, options);
-    case FileFormat::kAssimp:
-      return readWithAssimp(path, options);
-  }
-  return makeError(ErrorCode::kUnsupported, "unknown format", path);
+  Result<Character> character = *format == FileFormat::kBvh      ? readBvh(path, options)
+                                : *format == FileFormat::kAssimp ? readWithAssimp(path, options)
+                                                                 : readGltf(path, options);
+  if (!character) return character;
+  if (Status status = io_detail::checkCharacterHasShape(*character, path); !status) return status.error();
+  return character;
 }
 
 Status saveCharacter(const Character& character, const std::string& path, const SaveOptions& options) {
@@ -106,8 +105,8 @@ Status saveCharacter(const Character& character, const std::string& path, const 
   if (extension == ".glb") return writeGltf(character, path, GltfWriteOptions{.binary = true});
   if (extension == ".gltf") return writeGltf(character, path, GltfWriteOptions{.binary = false});
   if (extension == ".bvh") return writeBvh(character, path, options.bvh);
-  return makeError(ErrorCode::kUsage, "expected an output extension .glb, .gltf or .bvh, found '" + extension + "'",
-                   path);
+  return makeError(ErrorCode::kUsage,
+                   "expected an output extension .glb, .gltf or .bvh, found '" + extension + "'", path);
 }
 
 }  // namespace rigforge

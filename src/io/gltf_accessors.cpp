@@ -8,7 +8,7 @@
 #include <cstring>
 #include <type_traits>
 
-#include "rigforge/core/math.hpp"
+#include "rigforge/core/coordinate_limit.hpp"
 
 namespace rigforge::gltf {
 
@@ -297,7 +297,7 @@ Result<AccessorData<Value>> readAccessor(const tinygltf::Model& model, int index
     for (size_t v = 0; v < out.values.size(); ++v) {
       if (!std::isfinite(out.values[v]) || std::abs(out.values[v]) > kMaxCoordinate) {
         return makeError(ErrorCode::kInvalidData,
-                         "expected finite values within ±1e9 in " + where + ", found " +
+                         "expected finite values within ±1e15 in " + where + ", found " +
                              std::to_string(out.values[v]) + " in element " +
                              std::to_string(v / static_cast<size_t>(components)),
                          file, usedAs);

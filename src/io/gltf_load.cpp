@@ -101,6 +101,24 @@ bool isSupportedRequiredExtension(const std::string& name) {
 
 bool isDataUri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
 
+// A buffer whose base64 data URI holds fewer bytes than its byteLength says (tinygltf refuses it quoting the
+// whole URI, without saying which buffer).
+Status checkDataUriLength(const nlohmann::json& buffer, size_t index, const std::string& file) {
+  const auto length = buffer.find("byteLength");
+  if (length == buffer.end() || !length->is_number_unsigned()) return {};
+  const std::string& uri = buffer["uri"].get_ref<const std::string&>();
+  const size_t comma = uri.find(',');
+  if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos) return {};
+  std::string_view payload = std::string_view(uri).substr(comma + 1);
+  while (payload.ends_with("=")) payload.remove_suffix(1);
+  const std::uint64_t holds = payload.size() / 4 * 3 + (payload.size() % 4 == 0 ? 0 : payload.size() % 4 - 1);
+  if (length->get<std::uint64_t>() <= holds) return {};
+  return makeError(ErrorCode::kInvalidData,
+                   "expected a byteLength of at most " + std::to_string(holds) +
+                       " bytes, as many as the data URI holds, found " + length->dump(),
+                   file, "buffers[" + std::to_string(index) + "].byteLength");
+}
+
 bool isUint(const nlohmann::json& value) {
   return value.is_number_unsigned() || (value.is_number_integer() && value.get<std::int64_t>() >= 0);
 }
@@ -253,7 +271,11 @@ Status checkDocument(const nlohmann::json& document, const std::string& file, co
   if (const auto buffers = document.find("buffers"); buffers != document.end()) {
     for (size_t i = 0; i < buffers->size(); ++i) {
       const auto uri = (*buffers)[i].find("uri");
-      if (uri == (*buffers)[i].end() || !uri->is_string() || isDataUri(uri->get<std::string>())) continue;
+      if (uri == (*buffers)[i].end() || !uri->is_string()) continue;
+      if (isDataUri(uri->get<std::string>())) {
+        if (Status status = checkDataUriLength((*buffers)[i], i, file); !status) return status;
+        continue;
+      }
       const std::string where = "buffers[" + std::to_string(i) + "].uri";
       if (baseDir.empty()) {
         return makeError(

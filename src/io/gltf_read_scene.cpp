@@ -4,6 +4,7 @@
 
 #include "gltf_accessors.hpp"
 #include "gltf_read.hpp"
+#include "rigforge/core/coordinate_limit.hpp"
 
 namespace rigforge::gltf {
 
@@ -64,7 +65,7 @@ Status readVector(const std::vector<double>& numbers, size_t expected, const std
     out[i] = static_cast<float>(numbers[i]);
     if (!std::isfinite(out[i]) || std::abs(out[i]) > kMaxCoordinate) {
       return makeError(ErrorCode::kInvalidData,
-                       "expected finite numbers within ±1e9, found " + std::to_string(numbers[i]), file,
+                       "expected finite numbers within ±1e15, found " + std::to_string(numbers[i]), file,
                        where);
     }
   }

@@ -69,9 +69,13 @@ TEST(AssimpErrors, TruncatedFilesGiveErrorsWithAssimpsMessage) {
       continue;
     }
     EXPECT_EQ(result.error().file, path) << model;
-    // A PLY cut inside its header is caught before Assimp, whose PLY reader would loop forever on it.
+    // A PLY cut inside its header is caught before Assimp, whose PLY reader would loop forever on it, and one
+    // cut in its body by the element counts its header declares, which Assimp would read past the end.
     const bool ply = fs::path(model).extension() == ".ply";
-    EXPECT_NE(result.error().message.find(ply ? "end_header" : "Assimp"), std::string::npos)
+    const std::string& message = result.error().message;
+    EXPECT_TRUE(ply ? message.find("end_header") != std::string::npos ||
+                          message.find("element counts") != std::string::npos
+                    : message.find("Assimp") != std::string::npos)
         << result.error().toString();
   }
   // The binary FBX cut short is rejected, not half-read.

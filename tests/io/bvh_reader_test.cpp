@@ -382,8 +382,11 @@ TEST(BvhTokenizer, NumbersParseExactlyLikeFromChars) {
   EXPECT_TRUE(bvh::parseFloat("+.5", &value, &problem));
   EXPECT_EQ(value, 0.5f);
   EXPECT_TRUE(bvh::parseFloat("-0.0000000000000000000000001", &value, &problem));
-  EXPECT_TRUE(bvh::parseFloat("1234567890123456789", &value, &problem));
-  EXPECT_EQ(value, 1234567890123456789.0f);
+  EXPECT_TRUE(bvh::parseFloat("123456789012345", &value, &problem));
+  EXPECT_EQ(value, 123456789012345.0f);
+  // Beyond kMaxCoordinate (1e15) a number is refused, even one that float holds.
+  EXPECT_FALSE(bvh::parseFloat("1234567890123456789", &value, &problem));
+  EXPECT_STREQ(problem, "a number within ±1e15");
 }
 
 }  // namespace

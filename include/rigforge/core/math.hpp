@@ -12,17 +12,12 @@ using Quat = Eigen::Quaternionf;
 using Mat3 = Eigen::Matrix3f;
 using Mat4 = Eigen::Matrix4f;
 
-// The largest coordinate magnitude readers and Character::validate accept, in the file's units (a million
-// kilometres in metres, a thousand in millimetres): no character or motion is larger, and products of two
-// such numbers (squared lengths) stay finite in float.
-inline constexpr float kMaxCoordinate = 1e9f;
-
 // A rigid transform with scale, stored as translation, unit quaternion and per-axis scale and applied as
 // T·R·S to column vectors (glTF's convention). This is how joints store local rest and pose transforms.
 struct Transform {
-  Vec3 translation = Vec3::Zero();   // in the parent's space, metres
-  Quat rotation = Quat::Identity();  // unit quaternion
-  Vec3 scale = Vec3::Ones();         // per-axis scale factors, applied before the rotation
+  Vec3 translation = Vec3::Zero();    // in the parent's space, metres
+  Quat rotation = Quat::Identity();   // unit quaternion
+  Vec3 scale = Vec3::Ones();          // per-axis scale factors, applied before the rotation
 
   static Transform identity() { return {}; }
 
