@@ -4,6 +4,7 @@
 # Usage: scripts/fuzz-long.sh [SECONDS] [TARGET...]   e.g. scripts/fuzz-long.sh 600 fuzz_bvh fuzz_gltf
 # Each run's log is build/fuzz-long/<target>.log; its last lines (executions, exec/s, cov, ft, corpus size)
 # are the figures for docs/RELIABILITY.md. Crashing inputs are kept as build/fuzz-long/<target>-crash-*.
+# Leaks inside libassimp are suppressed (tests/lsan.supp), as in the test suite.
 # Exits non-zero when a target found a crash.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -23,12 +24,12 @@ for name in "${targets[@]}"; do
   mkdir -p "$work"
   cp -r "$root/fuzz/corpus/${name#fuzz_}"/. "$work"/ 2>/dev/null || true
   echo "-- $name for $seconds s (log: $out/$name.log)"
-  if ! nice -n 10 "$fuzzer" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -timeout=30 \
+  if ! LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" nice -n 10 "$fuzzer" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -timeout=30 \
       -print_final_stats=1 -artifact_prefix="$out/$name-" "$work" >"$out/$name.log" 2>&1; then
     failed=1
     echo "   $name FAILED: see $out/$name.log" >&2
   fi
-  grep -E '^#[0-9]+ +(DONE|pulse|NEW|REDUCE)' "$out/$name.log" | tail -n 1 || true
+  grep -E '^#[0-9]+[[:space:]]+(DONE|pulse|NEW|REDUCE)' "$out/$name.log" | tail -n 1 || true
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$out/$name.log" || true
 done
 exit "$failed"

@@ -31,8 +31,9 @@ for fuzzer in "$root"/build/sanitize/fuzz/fuzz_*; do
   work=$(mktemp -d)
   cp -r "$corpus"/. "$work"/ 2>/dev/null || true
   echo "-- $name"
-  "$fuzzer" -max_total_time="$fuzz_seconds" -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
-    -artifact_prefix="$root/build/sanitize/$name-" "$work" 2>&1 | tail -n 12
+  LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$fuzzer" -max_total_time="$fuzz_seconds" -max_len=65536 \
+    -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 -artifact_prefix="$root/build/sanitize/$name-" "$work" \
+    2>&1 | tail -n 12
   rm -rf "$work"
 done
 echo "all test stages passed"
