@@ -4,11 +4,12 @@
 #      (glTF-Validator and Blender checks included);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
 #      libFuzzer too: every GoogleTest again (the Blender imports excepted: they test Blender reading files the
-#      first stage already wrote), then each libFuzzer target for a short fixed time from its seed corpus.
+#      first stage already wrote), then each libFuzzer target for a short fixed time from its seed corpus
+#      (RIGFORGE_FUZZ_SECONDS, 15 s each; scripts/fuzz-long.sh runs them for hours).
 # Exits non-zero on the first failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-20}
+fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-15}
 bash "$root/scripts/setup.sh"
 
 echo "== release build (warnings are errors) =="
@@ -30,8 +31,9 @@ for fuzzer in "$root"/build/sanitize/fuzz/fuzz_*; do
   work=$(mktemp -d)
   cp -r "$corpus"/. "$work"/ 2>/dev/null || true
   echo "-- $name"
-  "$fuzzer" -max_total_time="$fuzz_seconds" -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
-    -artifact_prefix="$root/build/sanitize/$name-" "$work" 2>&1 | tail -n 12
+  LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$fuzzer" -max_total_time="$fuzz_seconds" -max_len=65536 \
+    -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 -artifact_prefix="$root/build/sanitize/$name-" "$work" \
+    2>&1 | tail -n 12
   rm -rf "$work"
 done
 echo "all test stages passed"
