@@ -1,0 +1,156 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "rigforge/armature/skeleton_matching.hpp"
+#include "rigforge/eval/retarget_metrics.hpp"
+#include "rigforge/io/character_file.hpp"
+#include "rigforge/kinematics/forward_kinematics.hpp"
+#include "rigforge/kinematics/skinning.hpp"
+#include "rigforge/retarget/retarget_side.hpp"
+#include "rigforge/retarget/retargeter.hpp"
+#include "rigforge/rig/synthetic_humanoid.hpp"
+#include "rigforge/rig/weights_character.hpp"
+#include "support/test_paths.hpp"
+
+// The floor as a user sees it: the target posed by its own skin, its lowest vertices against its floor (the
+// lowest vertex at rest).
+namespace rigforge {
+namespace {
+
+Character loadFile(const std::string& relative) {
+  Result<Character> character = loadCharacter(testing::modelPath(relative));
+  EXPECT_TRUE(character.ok()) << character.error().toString();
+  return *character;
+}
+
+// The first `frames` keys of every track.
+Character firstFrames(Character character, int frames) {
+  for (JointTracks& tracks : character.clips[0].tracks) {
+    for (auto* times : {&tracks.translation.times, &tracks.rotation.times}) {
+      if (static_cast<int>(times->size()) > frames) times->resize(static_cast<size_t>(frames));
+    }
+    if (static_cast<int>(tracks.translation.values.size()) > frames)
+      tracks.translation.values.resize(static_cast<size_t>(frames));
+    if (static_cast<int>(tracks.rotation.values.size()) > frames)
+      tracks.rotation.values.resize(static_cast<size_t>(frames));
+  }
+  return character;
+}
+
+// A generated humanoid with nearest-bone weights, feet on y = 0.
+Character skinnedHumanoid(float armRatio) {
+  SyntheticHumanoidParams params = aPose();
+  params.armRatio = armRatio;
+  params.voxelSize = 0.02f;
+  Result<SyntheticHumanoid> humanoid = generateHumanoid(params);
+  EXPECT_TRUE(humanoid.ok()) << humanoid.error().toString();
+  Character character = toCharacter(*humanoid);
+  CharacterWeightsOptions options;
+  options.weights.method = WeightsMethod::kNearest;
+  EXPECT_TRUE(recomputeCharacterWeights(character, options).ok());
+  return character;
+}
+
+// Lowest skinned vertex height (+Y) of `character` posed by `pose`: over every vertex, and over those whose
+// strongest joint is in `joints` (when not empty).
+float lowestVertex(const Character& character, int skeleton, std::span<const Transform> pose,
+                   const std::set<int>& joints = {}) {
+  const Skeleton& bones = character.skeletons[static_cast<size_t>(skeleton)];
+  const std::vector<Mat4> model = computeModelMatrices(bones, Pose{{pose.begin(), pose.end()}});
+  float lowest = std::numeric_limits<float>::max();
+  for (const MeshInstance& instance : character.instances) {
+    if (instance.skin < 0 || instance.skeleton != skeleton) continue;
+    const Skin& skin = character.skins[static_cast<size_t>(instance.skin)];
+    std::vector<Mat4> skinMatrices(skin.joints.size());
+    computeSkinMatrices(skin, model, skinMatrices);
+    for (const Primitive& primitive : character.meshes[static_cast<size_t>(instance.mesh)].primitives) {
+      Primitive posed;
+      EXPECT_TRUE(skinPrimitive(primitive, skinMatrices, posed).ok());
+      for (int v = 0; v < primitive.vertexCount(); ++v) {
+        const int strongest =
+            skin.joints[primitive.influences.joints[static_cast<size_t>(v * primitive.influences.perVertex)]];
+        if (!joints.empty() && !joints.count(strongest)) continue;
+        lowest = std::min(lowest, posed.positions[static_cast<size_t>(v)].y());
+      }
+    }
+  }
+  return lowest;
+}
+
+struct FloorRun {
+  Retargeter retargeter;
+  RetargetResult result;
+  int skeleton = 0;
+};
+
+FloorRun retargetOnto(const Character& source, const Character& target) {
+  Result<RetargetSide> sourceSide = prepareRetargetSide(source, 0, &source.clips[0], {}, "source");
+  EXPECT_TRUE(sourceSide.ok()) << sourceSide.error().toString();
+  Result<RetargetSide> targetSide = prepareRetargetSide(target, -1, nullptr, {}, "target");
+  EXPECT_TRUE(targetSide.ok()) << targetSide.error().toString();
+  Result<Retargeter> retargeter = Retargeter::create(
+      sourceSide->reference, targetSide->reference,
+      matchSkeletons(sourceSide->reference.analysis, targetSide->reference.analysis), {}, targetSide->hull);
+  EXPECT_TRUE(retargeter.ok()) << retargeter.error().toString();
+  Result<RetargetResult> result = retargeter->run(source.clips[0], targetSide->skeleton);
+  EXPECT_TRUE(result.ok()) << result.error().toString();
+  return {*retargeter, *result, targetSide->skeleton};
+}
+
+std::span<const Transform> frameOf(const RetargetRecord& record, int frame) {
+  return {record.finalLocal.data() + static_cast<size_t>(frame * record.joints), static_cast<size_t>(record.joints)};
+}
+
+// On every contact frame of every foot, |lowest vertex of that foot − floor|, sorted, metres.
+std::vector<float> plantedFootGaps(const Character& target, const FloorRun& run) {
+  const Skeleton& skeleton = target.skeletons[static_cast<size_t>(run.skeleton)];
+  const float floor = lowestVertex(target, run.skeleton, skeleton.restPose);
+  std::vector<float> gaps;
+  const RetargetRecord& record = run.result.record;
+  for (size_t k = 0; k < run.retargeter.feet().size(); ++k) {
+    const std::vector<int>& joints = run.retargeter.feet()[k].targetJoints;
+    const std::set<int> foot(joints.begin(), joints.end());
+    for (int f = 0; f < record.frames; f += 3) {
+      if (!record.feet[k].contact[static_cast<size_t>(f)]) continue;
+      gaps.push_back(std::abs(lowestVertex(target, run.skeleton, frameOf(record, f), foot) - floor));
+    }
+  }
+  std::sort(gaps.begin(), gaps.end());
+  return gaps;
+}
+
+TEST(RetargetFloor, PlantedFeetStandOnTheTargetsFloor) {
+  const Character walk = firstFrames(loadFile("BVH/01_01.bvh"), 900);
+  for (const Character& target : {loadFile("X/BCN_Epileptic.X"), skinnedHumanoid(0.31f)}) {
+    const FloorRun run = retargetOnto(walk, target);
+    const std::vector<float> gaps = plantedFootGaps(target, run);
+    ASSERT_GT(gaps.size(), 20u);
+    std::cout << "planted foot gap median " << gaps[gaps.size() / 2] << " p90 " << gaps[gaps.size() * 9 / 10] << " max " << gaps.back() << "\n";
+    EXPECT_LT(gaps[gaps.size() / 2], 0.01f);
+    EXPECT_LT(gaps[gaps.size() * 9 / 10], 0.01f);
+  }
+}
+
+// The boxer falls and gets up: hands and body reach the floor. On targets with longer and shorter arms than
+// the source's, no vertex goes through the floor and the hands are held on it.
+TEST(RetargetFloor, AFallKeepsTheWholeBodyAboveTheFloor) {
+  const Character boxer = loadFile("BVH/Boxing_Toes.bvh");
+  for (float arms : {0.35f, 0.28f}) {
+    const Character target = skinnedHumanoid(arms);
+    const FloorRun run = retargetOnto(boxer, target);
+    const RetargetMetrics metrics = computeRetargetMetrics(run.retargeter, run.result.record);
+    EXPECT_GT(metrics.handContactFrames, 0);
+    const float floor = lowestVertex(target, run.skeleton, target.skeletons[0].restPose);
+    std::vector<float> depths;
+    for (int f = 0; f < run.result.record.frames; f += 5)
+      depths.push_back(std::max(0.0f, floor - lowestVertex(target, run.skeleton, frameOf(run.result.record, f))));
+    std::sort(depths.begin(), depths.end());
+    std::cout << "arms " << arms << " depth p99 " << depths[depths.size() * 99 / 100] << " max " << depths.back() << " hand frames " << metrics.handContactFrames << " lift " << metrics.liftMax << "\n";
+    EXPECT_LT(depths.back(), 0.02f) << "arm ratio " << arms;
+  }
+}
+
+}  // namespace
+}  // namespace rigforge
