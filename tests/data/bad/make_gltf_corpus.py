@@ -101,6 +101,8 @@ def main():
     write("gltf_index_beyond_vertex_count.gltf", gltf_text(*triangle(indices=(0, 1, 7))))
     write("gltf_node_translation_overflows.gltf",
           gltf_text(*damaged(lambda d: d["nodes"][1].update(translation=[0, 1e39, 0]))).replace("1e+39", "1e39"))
+    write("gltf_number_overflows_double.gltf",
+          gltf_text(*damaged(lambda d: d["nodes"][1].update(translation=[0, 1e39, 0]))).replace("1e+39", "1e999"))
     write("gltf_skin_joint_out_of_range.gltf",
           gltf_text(*damaged(lambda d: (d.update(skins=[{"joints": [0, 9]}]), d["nodes"][2].update(skin=0)))))
     write("gltf_nan_key_time.gltf", gltf_text(*triangle(times=(0.0, NAN))))
