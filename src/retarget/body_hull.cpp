@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "rigforge/kinematics/skinning.hpp"
 #include "rigforge/retarget/pose_world.hpp"
 
 namespace rigforge {
@@ -23,23 +24,38 @@ std::vector<Vec3> supportDirections() {
   return directions;
 }
 
-// The points of `cloud` extreme along each support direction, without repeats.
-std::vector<Vec3> extremes(const std::vector<Vec3>& cloud) {
-  static const std::vector<Vec3> directions = supportDirections();
-  std::vector<Vec3> kept;
+// The indices of the points of `cloud` (in a joint's space) extreme along each support direction of the
+// joint's frame and of the model's (`toJoint`: model → joint rotation), without repeats.
+std::vector<size_t> extremes(const std::vector<Vec3>& cloud, const Quat& toJoint) {
+  static const std::vector<Vec3> axes = supportDirections();
+  std::vector<Vec3> directions = axes;
+  for (const Vec3& axis : axes) directions.push_back(toJoint * axis);
+  std::vector<size_t> kept;
   for (const Vec3& direction : directions) {
-    const auto best = std::max_element(cloud.begin(), cloud.end(), [&](const Vec3& a, const Vec3& b) {
-      return a.dot(direction) < b.dot(direction);
-    });
-    if (std::none_of(kept.begin(), kept.end(),
-                     [&](const Vec3& p) { return (p - *best).squaredNorm() < 1e-12f; }))
-      kept.push_back(*best);
+    size_t best = 0;
+    for (size_t i = 1; i < cloud.size(); ++i) {
+      if (cloud[i].dot(direction) > cloud[best].dot(direction)) best = i;
+    }
+    if (std::find(kept.begin(), kept.end(), best) == kept.end()) kept.push_back(best);
   }
   return kept;
 }
 
 Vec3 apply(const Transform& transform, const Vec3& point) {
   return transform.translation + transform.rotation * transform.scale.cwiseProduct(point);
+}
+
+Vec3 toLocal(const Transform& transform, const Vec3& point) {
+  return (transform.rotation.conjugate() * (point - transform.translation)).cwiseQuotient(transform.scale);
+}
+
+Vec3 place(const BodyHull::Point& point, std::span<const Transform> world) {
+  Vec3 sum = Vec3::Zero();
+  for (size_t i = 0; i < 4; ++i) {
+    if (point.weights[i] > 0.0f)
+      sum += point.weights[i] * apply(world[static_cast<size_t>(point.joints[i])], point.local[i]);
+  }
+  return sum;
 }
 
 }  // namespace
@@ -50,26 +66,55 @@ BodyHull makeBodyHull(const Character& character, int skeletonIndex, std::span<c
   const size_t joints = static_cast<size_t>(skeleton.jointCount());
   std::vector<Transform> world(joints);
   computeWorldTransforms(skeleton.parents, pose, world);
-  // Per joint, its vertices in joint space.
+  std::vector<Mat4> model(joints);
+  for (size_t j = 0; j < joints; ++j) model[j] = world[j].matrix();
+  // Per joint, the vertices it carries most: in its own space (for choosing extremes) and as hull points.
   std::vector<std::vector<Vec3>> clouds(joints);
+  std::vector<std::vector<BodyHull::Point>> candidates(joints);
   for (const MeshInstance& instance : character.instances) {
     if (instance.skeleton != skeletonIndex || instance.mesh < 0) continue;
     const Mesh& mesh = character.meshes[static_cast<size_t>(instance.mesh)];
     const Skin* skin = instance.skin >= 0 ? &character.skins[static_cast<size_t>(instance.skin)] : nullptr;
+    std::vector<Mat4> skinMatrices;
+    if (skin) {
+      skinMatrices.resize(skin->joints.size());
+      computeSkinMatrices(*skin, model, skinMatrices);
+    }
     for (const Primitive& primitive : mesh.primitives) {
       const VertexInfluences& influences = primitive.influences;
+      Primitive posed;
+      const bool skinned = skin && !influences.empty() && skinPrimitive(primitive, skinMatrices, posed).ok();
       for (int v = 0; v < primitive.vertexCount(); ++v) {
         const Vec3& position = primitive.positions[static_cast<size_t>(v)];
-        if (skin && !influences.empty()) {
+        BodyHull::Point point;
+        int strongest = -1;
+        Vec3 placed = position;
+        if (skinned) {
           const size_t first = static_cast<size_t>(v * influences.perVertex);
-          const size_t entry = influences.joints[first];
-          if (influences.weights[first] <= 0.0f || entry >= skin->joints.size()) continue;
-          const int joint = skin->joints[entry];
-          const Vec4 local = skin->inverseBindMatrices[entry] * position.homogeneous();
-          clouds[static_cast<size_t>(joint)].push_back(local.head<3>());
+          for (size_t i = 0; i < 4 && i < static_cast<size_t>(influences.perVertex); ++i) {
+            const size_t entry = influences.joints[first + i];
+            if (entry >= skin->joints.size()) break;
+            const Vec4 local = skin->inverseBindMatrices[entry] * position.homogeneous();
+            point.joints[i] = skin->joints[entry];
+            point.weights[i] = influences.weights[first + i];
+            point.local[i] = local.head<3>();
+          }
+          const float total = point.weights[0] + point.weights[1] + point.weights[2] + point.weights[3];
+          if (total <= 0.0f) continue;
+          for (float& weight : point.weights) weight /= total;
+          strongest = point.joints[0];
+          placed = posed.positions[static_cast<size_t>(v)];
         } else if (!skin && instance.node >= 0) {
-          clouds[static_cast<size_t>(instance.node)].push_back(position);
+          strongest = instance.node;
+          point.joints[0] = instance.node;
+          point.local[0] = position;
+          placed = apply(world[static_cast<size_t>(instance.node)], position);
+        } else {
+          continue;
         }
+        clouds[static_cast<size_t>(strongest)].push_back(
+            toLocal(world[static_cast<size_t>(strongest)], placed));
+        candidates[static_cast<size_t>(strongest)].push_back(point);
       }
     }
   }
@@ -78,10 +123,16 @@ BodyHull makeBodyHull(const Character& character, int skeletonIndex, std::span<c
   hull.offsets.push_back(0);
   float lowest = std::numeric_limits<float>::max();
   for (size_t j = 0; j < joints; ++j) {
-    const std::vector<Vec3> kept = clouds[j].empty() ? std::vector<Vec3>{Vec3::Zero()} : extremes(clouds[j]);
-    for (const Vec3& point : kept) {
-      hull.points.push_back(point);
-      if (hull.fromSkin == !clouds[j].empty()) lowest = std::min(lowest, apply(world[j], point).dot(up));
+    if (clouds[j].empty()) {
+      BodyHull::Point origin;
+      origin.joints[0] = static_cast<int>(j);
+      hull.points.push_back(origin);
+      if (!hull.fromSkin) lowest = std::min(lowest, world[j].translation.dot(up));
+    } else {
+      for (size_t index : extremes(clouds[j], world[j].rotation.conjugate())) {
+        hull.points.push_back(candidates[j][index]);
+        lowest = std::min(lowest, place(candidates[j][index], world).dot(up));
+      }
     }
     hull.offsets.push_back(static_cast<int>(hull.points.size()));
   }
@@ -89,9 +140,10 @@ BodyHull makeBodyHull(const Character& character, int skeletonIndex, std::span<c
   return hull;
 }
 
-float lowestHullPoint(const BodyHull& hull, int joint, const Transform& world, const Vec3& up) {
+float lowestHullPoint(const BodyHull& hull, int joint, std::span<const Transform> world, const Vec3& up) {
   float lowest = std::numeric_limits<float>::max();
-  for (const Vec3& point : hull.pointsOf(joint)) lowest = std::min(lowest, apply(world, point).dot(up));
+  for (const BodyHull::Point& point : hull.pointsOf(joint))
+    lowest = std::min(lowest, place(point, world).dot(up));
   return lowest;
 }
 

@@ -31,6 +31,8 @@ Mat3 basis(const BodyFrame& frame, bool snapToAxes) {
 
 }  // namespace
 
+Vec3 snappedUp(const BodyFrame& frame) { return snapped(frame.up); }
+
 Quat alignBodyFrames(const BodyFrame& source, const BodyFrame& target, bool snapToAxes) {
   const Mat3 rotation = basis(target, snapToAxes) * basis(source, snapToAxes).transpose();
   return Quat(rotation).normalized();

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "rigforge/armature/joint_usage.hpp"
+#include "rigforge/retarget/rest_alignment.hpp"
 
 namespace rigforge {
 
@@ -73,7 +74,7 @@ Result<RetargetSide> prepareRetargetSide(const Character& character, int skeleto
     return status.error();
   side.reference = std::move(*reference);
   side.hull = makeBodyHull(character, side.skeleton, side.reference.skeleton.restPose,
-                           side.reference.analysis.frame.up.normalized());
+                           snappedUp(side.reference.analysis.frame));
   return side;
 }
 

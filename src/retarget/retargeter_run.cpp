@@ -38,7 +38,23 @@ struct RunContext {
   IkCleanup ik;
 };
 
-Vec3 unitUp(const BodyFrame& frame) { return frame.up.normalized(); }
+// The source's floor height: the median of its feet's lowest joints over the frames they are planted in
+// (`feet`, `footLowest` frames × feet), else the floor under the lowest foot joints of every frame
+// (`lowest`, estimateFloorHeight); 0 without feet.
+float sourceFloorHeight(const std::vector<FootContactTrack>& feet, std::span<const float> footLowest,
+                        std::span<const float> lowest) {
+  if (feet.empty()) return 0.0f;
+  std::vector<float> planted;
+  for (size_t k = 0; k < feet.size(); ++k) {
+    for (size_t f = 0; f < feet[k].contact.size(); ++f) {
+      if (feet[k].contact[f]) planted.push_back(footLowest[f * feet.size() + k]);
+    }
+  }
+  if (planted.empty()) return estimateFloorHeight(lowest);
+  std::nth_element(planted.begin(), planted.begin() + static_cast<std::ptrdiff_t>(planted.size() / 2),
+                   planted.end());
+  return planted[planted.size() / 2];
+}
 
 // Moves `goal` along `up` towards height `height` by `weight` (0 keeps it, 1 puts it there).
 void holdAtHeight(Vec3& goal, const Vec3& up, float height, float weight) {
@@ -57,8 +73,8 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   const size_t nc = chains_.size();
   const size_t nf = feet_.size();
   const size_t nh = hands_.size();
-  const Vec3 sourceUp = unitUp(sourceAnalysis_.frame);
-  const Vec3 targetUp = unitUp(targetAnalysis_.frame);
+  const Vec3 sourceUp = snappedUp(sourceAnalysis_.frame);
+  const Vec3 targetUp = snappedUp(targetAnalysis_.frame);
 
   RunContext context;
   context.sourcePose = Pose::rest(source_);
@@ -117,12 +133,21 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   const int pelvisParent = target_.parents[static_cast<size_t>(targetPelvis_)];
   const Vec3 targetRestPelvis = targetAnalysis_.restPositions[static_cast<size_t>(targetPelvis_)];
 
+  // Moves the pelvis (its local transform `pelvis`) by `shift`, target model space.
+  const auto raisePelvis = [&](Transform& pelvis, const Vec3& shift) {
+    if (pelvisParent == kNoParent) {
+      pelvis.translation += shift;
+    } else {
+      const Transform& parent = targetRestWorld_[static_cast<size_t>(pelvisParent)];
+      pelvis.translation += (parent.rotation.conjugate() * shift).cwiseQuotient(parent.scale);
+    }
+  };
+
   // Height of `top` over the lowest hull point of `joints` in the current target pose.
   const auto clearanceOf = [&](int top, const std::vector<int>& joints) {
     float lowest = std::numeric_limits<float>::max();
     for (int joint : joints)
-      lowest = std::min(
-          lowest, lowestHullPoint(hull_, joint, context.targetWorld[static_cast<size_t>(joint)], targetUp));
+      lowest = std::min(lowest, lowestHullPoint(hull_, joint, context.targetWorld, targetUp));
     return context.targetWorld[static_cast<size_t>(top)].translation.dot(targetUp) - lowest;
   };
 
@@ -187,8 +212,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     }
     float body = std::numeric_limits<float>::max();
     for (int joint : bodyJoints_)
-      body = std::min(
-          body, lowestHullPoint(hull_, joint, context.targetWorld[static_cast<size_t>(joint)], targetUp));
+      body = std::min(body, lowestHullPoint(hull_, joint, context.targetWorld, targetUp));
     context.bodyLowest[f] = body;
   }
 
@@ -196,7 +220,14 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   // target's lowest foot joint at rest, and the body is raised where it would go through the target's floor
   // (its soles at rest). A bare skeleton has no soles and its rest pose may hang anywhere: it keeps the
   // source's heights, scaled, and its floor is the source's. Either way the body is raised off the floor.
-  const float sourceFloor = nf > 0 ? estimateFloorHeight(context.sourceLowest) : 0.0f;
+  // Contacts on the source's feet (detected even when they are not pinned, so that sliding is reported
+  // either way); the source's floor is where its feet stand in them.
+  std::vector<Vec3> ankles(frames);
+  for (size_t k = 0; k < nf; ++k) {
+    for (size_t f = 0; f < frames; ++f) ankles[f] = context.sourceAnkles[f * nf + k];
+    record.feet.push_back(detectFootContacts(ankles, times, sourceUp, sourceHeight_, options_.contacts));
+  }
+  const float sourceFloor = sourceFloorHeight(record.feet, context.sourceFootLowest, context.sourceLowest);
   const bool mapFloor = nf > 0 && options_.contacts.mapFloor && hull_.fromSkin;
   const float offset = mapFloor ? targetJointFloor_ - rootScale_ * sourceFloor : 0.0f;
   record.floorHeight = mapFloor ? hull_.floor : sourceFloor * rootScale_;
@@ -204,13 +235,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     if (options_.contacts.mapFloor && nf > 0)
       record.lifts[f] = std::max(0.0f, record.floorHeight - (context.bodyLowest[f] + offset));
     const Vec3 shift = (offset + record.lifts[f]) * targetUp;
-    Transform& pelvis = record.imitatedLocal[f * nt + static_cast<size_t>(targetPelvis_)];
-    if (pelvisParent == kNoParent) {
-      pelvis.translation += shift;
-    } else {
-      const Transform& parent = targetRestWorld_[static_cast<size_t>(pelvisParent)];
-      pelvis.translation += (parent.rotation.conjugate() * shift).cwiseQuotient(parent.scale);
-    }
+    raisePelvis(record.imitatedLocal[f * nt + static_cast<size_t>(targetPelvis_)], shift);
     for (size_t c = 0; c < nc; ++c) {
       record.freeTargets[f * nc + c] += shift;
       context.chainRoots[f * nc + c] += shift;
@@ -221,19 +246,20 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   // Step 6: contacts on the source, pins and the floor on the target.
   std::copy(record.freeTargets.begin(), record.freeTargets.end(), record.goals.begin());
   std::vector<Vec3> footGoals(frames);
-  std::vector<Vec3> ankles(frames);
   for (size_t k = 0; k < nf; ++k) {
     const RetargetFoot& foot = feet_[k];
-    for (size_t f = 0; f < frames; ++f) ankles[f] = context.sourceAnkles[f * nf + k];
-    // Contacts are detected even when they are not pinned, so that sliding can be reported either way.
-    FootContactTrack track = detectFootContacts(ankles, times, sourceUp, sourceHeight_, options_.contacts);
+    const FootContactTrack& track = record.feet[k];
     const size_t c = static_cast<size_t>(foot.chain);
     for (size_t f = 0; f < frames; ++f) footGoals[f] = record.goals[f * nc + c];
     if (options_.contacts.enabled) {
       pinFootTargets(track, footGoals);
-      // A planted foot stands on the floor: its lowest point at the floor plus the source foot's lift.
+      // A planted foot stands on the floor (its lowest point on it); around a contact it leaves the floor as
+      // the source's foot does.
       for (size_t f = 0; f < frames; ++f) {
-        const float lift = std::max(0.0f, context.sourceFootLowest[f * nf + k] - sourceFloor) * rootScale_;
+        const float lift =
+            track.contact[f]
+                ? 0.0f
+                : std::max(0.0f, context.sourceFootLowest[f * nf + k] - sourceFloor) * rootScale_;
         holdAtHeight(footGoals[f], targetUp, record.floorHeight + lift + context.clearance[f * nf + k],
                      track.weight[f]);
       }
@@ -250,7 +276,6 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
         footGoals[f] = hip + (footGoals[f] - hip).normalized() * reach;
       record.goals[f * nc + c] = footGoals[f];
     }
-    record.feet.push_back(std::move(track));
   }
   // Hands resting on the floor (the source's hand within contact height of the source's floor) are held
   // there; the pins are made of the free targets and applied in pass 2, where arm goals follow the spine.
@@ -353,14 +378,12 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     for (size_t j = 0; j < nt; ++j) record.finalPositions[f * nt + j] = context.targetWorld[j].translation;
     float lowest = std::numeric_limits<float>::max();
     for (size_t j = 0; j < nt; ++j)
-      lowest =
-          std::min(lowest, lowestHullPoint(hull_, static_cast<int>(j), context.targetWorld[j], targetUp));
+      lowest = std::min(lowest, lowestHullPoint(hull_, static_cast<int>(j), context.targetWorld, targetUp));
     record.lowestPoints[f] = lowest;
     for (size_t k = 0; k < nf; ++k) {
       float sole = std::numeric_limits<float>::max();
       for (int joint : feet_[k].targetJoints)
-        sole = std::min(
-            sole, lowestHullPoint(hull_, joint, context.targetWorld[static_cast<size_t>(joint)], targetUp));
+        sole = std::min(sole, lowestHullPoint(hull_, joint, context.targetWorld, targetUp));
       record.soleHeights[f * nf + k] = sole;
     }
     for (size_t c = 0; c < nc; ++c)

@@ -253,7 +253,7 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   for (int j = 0; j < target.jointCount(); ++j) {
     if (!limbEnd[static_cast<size_t>(j)]) r.bodyJoints_.push_back(j);
   }
-  const Vec3 targetUp = targetAnalysis.frame.up.normalized();
+  const Vec3 targetUp = snappedUp(targetAnalysis.frame);
   r.targetJointFloor_ = std::numeric_limits<float>::max();
   for (const RetargetFoot& foot : r.feet_) {
     for (int joint : foot.targetJoints)

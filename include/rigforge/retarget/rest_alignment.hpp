@@ -17,6 +17,11 @@ namespace rigforge {
 // (identity for two +Y-up, +Z-facing files) instead of a few degrees of detection noise.
 Quat alignBodyFrames(const BodyFrame& source, const BodyFrame& target, bool snapToAxes = true);
 
+// The body's unit up (model space) as the retargeter measures heights along it: `frame.up`, snapped onto the
+// principal axis within 25° of it (so an imported +Y-up character's floor is y = const, whatever few degrees
+// the detection leans), else as detected.
+Vec3 snappedUp(const BodyFrame& frame);
+
 // The rest "bone direction" of every joint of a skeleton: model-space unit direction from the joint to the
 // next joint of its limb, or to the limb's tip for an effector; zero for joints outside limbs and for
 // effectors without a tip. `restPositions` are model space, metres, one per joint.
