@@ -37,6 +37,59 @@ TEST(RetargetVerb, TestwusonWalkOntoBcnWithAJsonReport) {
   EXPECT_EQ(written->clips[0].name, "Wuson_Walk");
 }
 
+// A static mesh (two nodes, no skin) and a spider are no targets: exit 1, a message saying what was expected
+// and found, and no output file.
+TEST(RetargetVerb, RefusesTargetsThatAreNoHumanoid) {
+  const std::string dir = testing::outputDir("cli_retarget_refuse");
+  for (const char* file : {"glTF2/BoxTextured-glTF/BoxTextured.gltf", "OBJ/spider.obj"}) {
+    const std::string out = dir + "/out.glb";
+    const CliRun run = runCli({"retarget", "--source", testing::modelPath("BVH/01_01.bvh"), "--target",
+                               testing::modelPath(file), "-o", out});
+    EXPECT_EQ(run.exitCode, cli::kExitBadInput) << file;
+    EXPECT_NE(run.err.find("expected a humanoid target skeleton (two legs and a spine)"), std::string::npos)
+        << run.err;
+    EXPECT_NE(run.err.find("rig it first with `rigforge rig`"), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << file;
+  }
+}
+
+// The report names each side's reference pose; --source-pose picks another and rejects what is no pose.
+TEST(RetargetVerb, ReportsAndTakesReferencePoses) {
+  const std::string dir = testing::outputDir("cli_retarget_pose");
+  const std::vector<std::string> common = {"retarget",
+                                           "--source",
+                                           testing::modelPath("BVH/01_01.bvh"),
+                                           "--target",
+                                           testing::modelPath("X/BCN_Epileptic.X"),
+                                           "--json",
+                                           "--fps",
+                                           "10"};
+  std::vector<std::string> automatic = common;
+  automatic.insert(automatic.end(), {"-o", dir + "/auto.glb"});
+  const CliRun run = runCli(automatic);
+  ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
+  const nlohmann::json report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report[0]["sourcePose"]["frame"], -1);
+  EXPECT_NE(report[0]["sourcePose"]["reason"].get<std::string>().find("the rest pose stands"),
+            std::string::npos);
+
+  std::vector<std::string> framed = common;
+  framed.insert(framed.end(), {"-o", dir + "/frame.glb", "--source-pose", "40"});
+  const CliRun fromFrame = runCli(framed);
+  ASSERT_EQ(fromFrame.exitCode, cli::kExitSuccess) << fromFrame.err;
+  EXPECT_EQ(nlohmann::json::parse(fromFrame.out)[0]["sourcePose"]["frame"], 40);
+
+  std::vector<std::string> wrong = common;
+  wrong.insert(wrong.end(), {"-o", dir + "/wrong.glb", "--source-pose", "sitting"});
+  const CliRun bad = runCli(wrong);
+  EXPECT_NE(bad.exitCode, cli::kExitSuccess);
+  EXPECT_NE(bad.err.find("--source-pose: expected auto, rest, first or a frame number, found 'sitting'"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/wrong.glb"));
+}
+
 TEST(RetargetVerb, SeveralSourcesGoToAFolderAsBvh) {
   const std::string dir = testing::outputDir("cli_retarget_batch");
   const CliRun run =
