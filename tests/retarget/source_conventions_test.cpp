@@ -6,6 +6,7 @@
 #include "retarget/maya_style_bvh.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/io/bvh.hpp"
+#include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
@@ -168,6 +169,51 @@ TEST(MayaStyleSources, RetargetLikeTheOriginalFromTheirOwnReferences) {
       EXPECT_LT(distances.back(), 0.025f) << variant.name;
       EXPECT_LT(distances[distances.size() * 999 / 1000], 0.01f) << variant.name;
     }
+  }
+}
+
+// `character` with every joint's frame turned by a seeded rotation (rest pose and clip re-expressed), so its
+// joint axes are anybody's while its world motion stays the same.
+Character withTurnedJointFrames(Character character, unsigned seed) {
+  Skeleton& skeleton = character.skeletons[0];
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::vector<Quat> turns(static_cast<size_t>(skeleton.jointCount()));
+  for (Quat& turn : turns) turn = Quat(unit(random), unit(random), unit(random), unit(random)).normalized();
+  const auto parentTurn = [&](int joint) {
+    const int parent = skeleton.parents[static_cast<size_t>(joint)];
+    return parent == kNoParent ? Quat::Identity() : turns[static_cast<size_t>(parent)];
+  };
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    Transform& rest = skeleton.restPose[static_cast<size_t>(j)];
+    rest.translation = parentTurn(j).conjugate() * rest.translation;
+    rest.rotation = (parentTurn(j).conjugate() * rest.rotation * turns[static_cast<size_t>(j)]).normalized();
+  }
+  for (JointTracks& tracks : character.clips[0].tracks) {
+    const Quat parent = parentTurn(tracks.joint);
+    for (Vec3& value : tracks.translation.values) value = parent.conjugate() * value;
+    for (Quat& value : tracks.rotation.values)
+      value = (parent.conjugate() * value * turns[static_cast<size_t>(tracks.joint)]).normalized();
+  }
+  return character;
+}
+
+// A glTF character with `mixamorig:` names playing its own clip as the source: turning its joint frames
+// (glTF keeps rest rotations, so its rest pose still stands) changes nothing of what its motion retargets to.
+TEST(MayaStyleSources, AGltfSourcesJointAxesChangeNothing) {
+  Character source = mixamoCharacter(3, 1.05f);
+  const AnimationClip clip = retargetOnto(readVariant({"plain", {.frames = kFrames}}), source).clip;
+  source.clips = {clip};
+  const std::string dir = testing::outputDir("mixamo_gltf_source");
+  ASSERT_TRUE(saveCharacter(source, dir + "/plain.glb").ok());
+  ASSERT_TRUE(saveCharacter(withTurnedJointFrames(source, 11), dir + "/turned.glb").ok());
+  Result<Character> plain = loadCharacter(dir + "/plain.glb");
+  Result<Character> turned = loadCharacter(dir + "/turned.glb");
+  ASSERT_TRUE(plain.ok() && turned.ok());
+  for (const Character& target : mixamoTargets()) {
+    const std::vector<float> distances =
+        differences(retargetOnto(*turned, target).record, retargetOnto(*plain, target).record);
+    EXPECT_LT(distances.back(), 1e-3f);
   }
 }
 
