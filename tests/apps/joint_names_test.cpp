@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_run.hpp"
+#include "apps/joint_turn.hpp"
 #include "apps/mixamo_character.hpp"
 #include "cli.hpp"
 #include "rigforge/ik/armature_file.hpp"
@@ -174,22 +175,6 @@ TEST(JointNames, BadMixamoChainsAreOneLineUsageErrorsWithCloseMatches) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-// The largest angle (radians) between joint `name`'s local rotation and its rest rotation over the first
-// two seconds of the character's first clip, sampled every 5 frames at 30 fps.
-float largestTurn(const Character& character, const std::string& name) {
-  const Skeleton& skeleton = character.skeletons.at(0);
-  const int joint = skeleton.findJoint(name);
-  EXPECT_GE(joint, 0) << name;
-  if (joint < 0) return -1.0f;
-  float largest = 0.0f;
-  for (int frame = 0; frame < 60; frame += 5) {
-    const Pose pose = samplePose(skeleton, character.clips.at(0), static_cast<float>(frame) / 30.0f);
-    largest =
-        std::max(largest, pose.local[joint].rotation.angularDistance(skeleton.restPose[joint].rotation));
-  }
-  return largest;
-}
-
 // match writes a chain map naming the Mixamo joints; edited (the left arm dropped) and given back with
 // --map, retarget follows it onto the Mixamo walk: the left arm keeps its rest pose, the right arm swings.
 TEST(JointNames, ChainMapsFromMatchCarryMixamoNamesIntoRetarget) {
@@ -227,9 +212,9 @@ TEST(JointNames, ChainMapsFromMatchCarryMixamoNamesIntoRetarget) {
   ASSERT_TRUE(walking.ok()) << walking.error().toString();
   ASSERT_EQ(walking->clips.size(), 1u);
   EXPECT_EQ(walking->clips[0].name, "01_03");
-  EXPECT_LT(largestTurn(*walking, "mixamorig:LeftArm"), 1e-3f);
-  EXPECT_LT(largestTurn(*walking, "mixamorig:LeftForeArm"), 1e-3f);
-  EXPECT_GT(largestTurn(*walking, "mixamorig:RightArm"), 0.1f);
+  EXPECT_LT(testing::largestTurnFromRest(*walking, "mixamorig:LeftArm", 60, 30.0f, 5), 1e-3f);
+  EXPECT_LT(testing::largestTurnFromRest(*walking, "mixamorig:LeftForeArm", 60, 30.0f, 5), 1e-3f);
+  EXPECT_GT(testing::largestTurnFromRest(*walking, "mixamorig:RightArm", 60, 30.0f, 5), 0.1f);
   EXPECT_TRUE(testing::passesGltfValidator(out));
 }
 

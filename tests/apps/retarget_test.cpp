@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/cli_run.hpp"
+#include "apps/joint_turn.hpp"
 #include "cli.hpp"
 #include "rigforge/io/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
@@ -108,22 +109,6 @@ TEST(RetargetVerb, SeveralSourcesGoToAFolderAsBvh) {
   EXPECT_NE(run.out.find("foot sliding"), std::string::npos);
 }
 
-// The largest angle (radians) between joint `name`'s sampled local rotation and its rest rotation over the
-// clip's first 400 frames at 120 fps.
-float largestTurnFromRest(const Character& character, const std::string& name) {
-  const Skeleton& skeleton = character.skeletons.at(0);
-  const int joint = skeleton.findJoint(name);
-  EXPECT_GE(joint, 0) << name;
-  if (joint < 0) return -1.0f;
-  float largest = 0.0f;
-  for (int frame = 0; frame < 400; frame += 10) {
-    const Pose pose = samplePose(skeleton, character.clips.at(0), static_cast<float>(frame) / 120.0f);
-    largest =
-        std::max(largest, pose.local[joint].rotation.angularDistance(skeleton.restPose[joint].rotation));
-  }
-  return largest;
-}
-
 // The chain map `rigforge match` writes for CMU 01_01 onto BCN_Epileptic, as JSON (null when match failed).
 nlohmann::json cmuOntoBcnMap(const std::string& dir) {
   const CliRun match = runCli({"match", testing::modelPath("BVH/01_01.bvh"),
@@ -155,9 +140,9 @@ TEST(RetargetVerb, AnEditedMapFromMatchIsFollowed) {
   ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
   Result<Character> walking = loadCharacter(out);
   ASSERT_TRUE(walking.ok()) << walking.error().toString();
-  EXPECT_LT(largestTurnFromRest(*walking, "B_UpperArm_Left"), 1e-3f);
-  EXPECT_LT(largestTurnFromRest(*walking, "B_ForeArm_Left"), 1e-3f);
-  EXPECT_GT(largestTurnFromRest(*walking, "B_UpperArm_Right"), 0.1f);
+  EXPECT_LT(testing::largestTurnFromRest(*walking, "B_UpperArm_Left", 400, 120.0f, 10), 1e-3f);
+  EXPECT_LT(testing::largestTurnFromRest(*walking, "B_ForeArm_Left", 400, 120.0f, 10), 1e-3f);
+  EXPECT_GT(testing::largestTurnFromRest(*walking, "B_UpperArm_Right", 400, 120.0f, 10), 0.1f);
 }
 
 TEST(RetargetVerb, AMapNamingAMissingJointIsRejectedWithItsPlace) {
