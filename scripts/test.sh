@@ -3,9 +3,11 @@
 #   1. a Release build with warnings as errors (library, CLI, benchmarks, tests) and every GoogleTest
 #      (glTF-Validator and Blender checks included);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
-#      libFuzzer too: every GoogleTest again (the Blender imports excepted: they test Blender reading files the
-#      first stage already wrote), then each libFuzzer target for a short fixed time from its seed corpus
-#      (RIGFORGE_FUZZ_SECONDS, 15 s each; scripts/fuzz-long.sh runs them for hours).
+#      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
+#      first stage already wrote) and the whole-pipeline tests listed in tests/sanitizer-long-tests.txt
+#      (scripts/test-sanitizer-long.sh runs those under the sanitizers), then each libFuzzer target for a short
+#      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 15 s each; scripts/fuzz-long.sh runs them for
+#      hours).
 # Exits non-zero on the first failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,7 +24,7 @@ bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CX
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200 \
-  --exclude-regex '^BlenderImport\.'
+  --exclude-regex "^BlenderImport\\.|$(bash "$root/scripts/sanitizer-long-tests.sh")"
 
 echo "== fuzz smoke runs (${fuzz_seconds} s each) =="
 for fuzzer in "$root"/build/sanitize/fuzz/fuzz_*; do
