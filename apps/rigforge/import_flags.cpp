@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "rigforge/core/length_unit.hpp"
+
 namespace rigforge::cli {
 
 void ImportFlags::addTo(CLI::App& command) {
@@ -19,11 +21,8 @@ Result<ImportOptions> ImportFlags::toOptions() const {
   ImportOptions options;
   options.convertToMetresYUp = !keepUnits;
   if (!unit.empty()) {
-    static const std::map<std::string, float> kNamedUnits = {
-        {"m", 1.0f},       {"cm", 0.01f},   {"mm", 0.001f},  {"dm", 0.1f},
-        {"inch", 0.0254f}, {"in", 0.0254f}, {"ft", 0.3048f}, {"cmu", 0.056444f}};
-    if (const auto named = kNamedUnits.find(unit); named != kNamedUnits.end()) {
-      options.metresPerUnit = named->second;
+    if (const LengthUnit* named = findLengthUnit(unit)) {
+      options.metresPerUnit = named->metres;
     } else {
       float value = 0.0f;
       const auto [end, ec] = std::from_chars(unit.data(), unit.data() + unit.size(), value);

@@ -65,7 +65,7 @@ std::string describeSide(const char* role, const std::string& path, const Armatu
                           : std::string("unknown"))
       << ")\n";
   out << "  up " << vector(analysis.frame.up) << (analysis.frame.upDetected ? "" : " (assumed)")
-      << ", facing " << vector(analysis.frame.forward) << (analysis.frame.forwardDetected ? "" : " (assumed)")
+      << ", facing " << vector(analysis.frame.facing) << (analysis.frame.facingDetected ? "" : " (assumed)")
       << ", height " << fixed(analysis.frame.height) << " m\n";
   return out.str();
 }

@@ -130,9 +130,7 @@ int trunkLimb(const LimbSet& set, const SubtreeStats& stats, const LimbPair& leg
 
 Vec3 BodyFrame::toBody(const Vec3& point) const { return directionToBody(point - origin) / height; }
 
-Vec3 BodyFrame::directionToBody(const Vec3& direction) const {
-  return Vec3(left.dot(direction), up.dot(direction), forward.dot(direction));
-}
+Vec3 BodyFrame::directionToBody(const Vec3& direction) const { return directionToCanonical(direction); }
 
 BodyFrame detectBodyFrame(const Skeleton& skeleton, const std::vector<Vec3>& positions, const LimbSet& set,
                           const std::vector<int>& leftHint) {
@@ -242,14 +240,14 @@ BodyFrame detectBodyFrame(const Skeleton& skeleton, const std::vector<Vec3>& pos
   float sign = 0.0f;
   if (std::abs(toes) > kClearToes * extent || (namedSign == 0.0f && std::abs(toes) > kFaintToes * extent)) {
     sign = toes > 0.0f ? 1.0f : -1.0f;
-    frame.forwardDetected = true;
+    frame.facingDetected = true;
   } else {
     sign = namedSign;
   }
   if (sign == 0.0f) sign = forward.z() >= 0.0f ? 1.0f : -1.0f;
   frame.up = up;
-  frame.forward = sign * forward;
-  frame.left = frame.up.cross(frame.forward).normalized();
+  frame.facing = sign * forward;
+  frame.left = frame.up.cross(frame.facing).normalized();
 
   float low = std::numeric_limits<float>::max(), high = -std::numeric_limits<float>::max();
   for (const Limb& limb : set.limbs) {

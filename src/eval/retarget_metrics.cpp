@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "rigforge/eval/motion_metrics.hpp"
-#include "rigforge/retarget/pose_world.hpp"
+#include "rigforge/kinematics/forward_kinematics.hpp"
 
 namespace rigforge {
 

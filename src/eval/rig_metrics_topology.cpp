@@ -4,8 +4,8 @@
 #include <string_view>
 
 #include "rigforge/armature/name_profile.hpp"
+#include "rigforge/core/humanoid_joint.hpp"
 #include "rigforge/eval/rig_metrics_joints.hpp"
-#include "rigforge/rig/synthetic_humanoid.hpp"
 
 namespace rigforge {
 

@@ -1,33 +1,15 @@
 #include "rigforge/io/unit_detection.hpp"
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+
+#include "rigforge/core/length_unit.hpp"
 
 namespace rigforge {
 
 namespace {
 
-// A length unit an importer may meet, with its size in metres.
-struct CandidateUnit {
-  const char* name;
-  float metres;
-};
-
-constexpr std::array<CandidateUnit, 7> kCandidates = {{
-    {"m", 1.0f},
-    {"cm", 0.01f},
-    {"mm", 0.001f},
-    {"inch", 0.0254f},
-    {"cmu", 0.0254f / 0.45f},  // CMU mocap: the ASF's inches scaled by 0.45, about 0.0564 m
-    {"dm", 0.1f},
-    {"ft", 0.3048f},
-}};
-
-constexpr float kMinHumanHeight = 1.4f;  // metres
-constexpr float kMaxHumanHeight = 2.1f;  // metres
-constexpr float kTypicalHeight = 1.7f;   // metres
 // Joints stop short of the top of the head and of the soles: the figure is about this much taller than the
 // extent of its joints.
 constexpr float kJointExtentToHeight = 1.08f;
@@ -64,37 +46,26 @@ float extentAlong(const Vec3& extent, UpAxis axis) {
   return extent.y();
 }
 
-// The candidate whose height is a plausible human height, closest to 1.7 m; when none is plausible, the one
-// closest to 1.7 m by ratio.
-const CandidateUnit& pickUnit(float heightUnits, bool* plausible) {
-  const CandidateUnit* best = nullptr;
-  float bestDistance = std::numeric_limits<float>::infinity();
-  for (const CandidateUnit& candidate : kCandidates) {
-    const float metres = heightUnits * candidate.metres;
-    if (metres < kMinHumanHeight || metres > kMaxHumanHeight) continue;
-    const float distance = std::abs(metres - kTypicalHeight);
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = &candidate;
-    }
-  }
+// The unit giving a plausible human height closest to 1.7 m; when none is plausible, the one closest to
+// 1.7 m by ratio.
+const LengthUnit& pickUnit(float heightUnits, bool* plausible) {
+  const LengthUnit* best = humanHeightUnit(heightUnits, true);
   *plausible = best != nullptr;
   if (best != nullptr) return *best;
-  for (const CandidateUnit& candidate : kCandidates) {
-    const float distance = std::abs(std::log(heightUnits * candidate.metres / kTypicalHeight));
+  float bestDistance = std::numeric_limits<float>::infinity();
+  for (const LengthUnit& unit : lengthUnits()) {
+    const float distance = std::abs(std::log(heightUnits * unit.metres / kTypicalHumanHeight));
     if (distance < bestDistance) {
       bestDistance = distance;
-      best = &candidate;
+      best = &unit;
     }
   }
   return *best;
 }
 
-const char* unitNameFor(float metresPerUnit) {
-  for (const CandidateUnit& candidate : kCandidates) {
-    if (std::abs(candidate.metres - metresPerUnit) <= 1e-4f * candidate.metres) return candidate.name;
-  }
-  return "custom";
+std::string unitNameFor(float metresPerUnit) {
+  const LengthUnit* unit = lengthUnitOfSize(metresPerUnit);
+  return unit != nullptr ? std::string(unit->name) : "custom";
 }
 
 }  // namespace
@@ -129,7 +100,7 @@ UnitDetection detectUnitsAndUp(std::span<const Vec3> points, bool pointsAreJoint
     unitReason = "unit m kept because the figure has no height to measure";
   } else {
     bool plausible = false;
-    const CandidateUnit& unit = pickUnit(heightUnits, &plausible);
+    const LengthUnit& unit = pickUnit(heightUnits, &plausible);
     detection.metresPerUnit = unit.metres;
     detection.unit = unit.name;
     unitReason = "unit " + detection.unit + " because a height of " + formatFloat(heightUnits) + " units (" +

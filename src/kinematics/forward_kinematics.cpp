@@ -45,6 +45,14 @@ void ForwardKinematicsJob::run() const {
   }
 }
 
+void computeWorldTransforms(std::span<const int> parents, std::span<const Transform> local,
+                            std::span<Transform> world) {
+  for (size_t j = 0; j < parents.size(); ++j) {
+    const int parent = parents[j];
+    world[j] = parent == kNoParent ? local[j] : world[static_cast<size_t>(parent)] * local[j];
+  }
+}
+
 std::vector<Mat4> computeModelMatrices(const Skeleton& skeleton, const Pose& pose) {
   std::vector<Mat4> model(static_cast<size_t>(skeleton.jointCount()), Mat4::Identity());
   const ForwardKinematicsJob job{skeleton.parents, pose.local, model};

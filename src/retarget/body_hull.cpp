@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/kinematics/skinning.hpp"
-#include "rigforge/retarget/pose_world.hpp"
 
 namespace rigforge {
 

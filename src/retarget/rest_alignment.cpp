@@ -18,7 +18,7 @@ Vec3 snapped(const Vec3& axis) {
 // Columns left, up, forward of an orthonormal right-handed basis built from up and forward.
 Mat3 basis(const BodyFrame& frame, bool snapToAxes) {
   Vec3 up = snapToAxes ? snapped(frame.up) : Vec3(frame.up.normalized());
-  Vec3 forward = frame.forward - frame.forward.dot(up) * up;
+  Vec3 forward = frame.facing - frame.facing.dot(up) * up;
   if (forward.squaredNorm() < 1e-12f) forward = up.unitOrthogonal();
   forward = snapToAxes ? snapped(forward) : Vec3(forward.normalized());
   forward = (forward - forward.dot(up) * up).normalized();

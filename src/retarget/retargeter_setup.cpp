@@ -3,9 +3,9 @@
 #include <string>
 
 #include "rigforge/armature/name_profile.hpp"
+#include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/retarget/ik_cleanup.hpp"
 #include "rigforge/retarget/joint_indexing.hpp"
-#include "rigforge/retarget/pose_world.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 #include "rigforge/retarget/root_motion.hpp"
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <random>
 
+#include "rigforge/core/length_unit.hpp"
 #include "rigforge/rig/mesh_point_grid.hpp"
 
 namespace rigforge {
@@ -80,22 +81,13 @@ float centreOccupancy(const std::vector<Vec3>& samples, const Vec3& centre, cons
          float(xs.size());
 }
 
-struct Unit {
-  const char* name;
-  float metres;
-};
-
 }  // namespace
 
-Transform MeshBodyFrame::toCanonical() const {
-  Mat3 rotation;
-  rotation.row(0) = left;
-  rotation.row(1) = up;
-  rotation.row(2) = facing;
+Transform MeshBodyFrame::meshToCanonical() const {
   Transform change;
-  change.rotation = Quat(rotation).normalized();
+  change.rotation = toCanonical();
   change.scale = Vec3::Constant(metresPerUnit);
-  change.translation = -metresPerUnit * (rotation * origin);
+  change.translation = -metresPerUnit * (change.rotation * origin);
   return change;
 }
 
@@ -281,18 +273,12 @@ Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
   frame.origin = centre + low * up;
   frame.height = range;
   frame.symmetryError = mirrorError(queries, targets, centre, left) / range;
-  static constexpr std::array<Unit, 6> kUnits{
-      {{"m", 1.0f}, {"cm", 0.01f}, {"mm", 0.001f}, {"inch", 0.0254f}, {"dm", 0.1f}, {"ft", 0.3048f}}};
-  float bestMiss = 1e30f;
-  for (const Unit& unit : kUnits) {
-    const float metres = range * unit.metres;
-    if (metres >= 1.4f && metres <= 2.1f && std::abs(metres - 1.7f) < bestMiss) {
-      bestMiss = std::abs(metres - 1.7f);
-      frame.unit = unit.name;
-      frame.metresPerUnit = unit.metres;
-    }
+  const LengthUnit* unit = humanHeightUnit(range, false);
+  if (unit != nullptr) {
+    frame.unit = unit->name;
+    frame.metresPerUnit = unit->metres;
   }
-  if (bestMiss > 1e29f) {
+  if (unit == nullptr) {
     frame.unit = "rescaled";
     frame.metresPerUnit = 1.75f / range;
     frame.notes.push_back(

@@ -39,7 +39,7 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
     if (error.file.empty()) error.file = input.source.file;
     return error;
   }
-  const Transform toCanonical = prepared->frame.toCanonical();
+  const Transform toCanonical = prepared->frame.meshToCanonical();
 
   // Rig the analysis mesh (the decimated copy when there is one) in the canonical frame.
   const bool decimated = prepared->analysis.has_value();

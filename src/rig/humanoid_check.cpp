@@ -6,9 +6,9 @@
 #include <limits>
 #include <random>
 
+#include "rigforge/core/humanoid_joint.hpp"
 #include "rigforge/rig/mesh_point_grid.hpp"
 #include "rigforge/rig/solid_field.hpp"
-#include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/voxel_paths.hpp"
 
 namespace rigforge {

@@ -7,12 +7,12 @@
 #include <optional>
 #include <sstream>
 
+#include "rigforge/core/humanoid_joint.hpp"
 #include "rigforge/rig/humanoid_arm.hpp"
 #include "rigforge/rig/humanoid_landmarks.hpp"
 #include "rigforge/rig/mesh_inside.hpp"
 #include "rigforge/rig/skeleton_from_positions.hpp"
 #include "rigforge/rig/surface_seams.hpp"
-#include "rigforge/rig/synthetic_humanoid.hpp"
 
 namespace rigforge {
 namespace {

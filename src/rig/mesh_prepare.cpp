@@ -27,7 +27,7 @@ struct TripleHash {
 }  // namespace
 
 std::vector<Vec3> PreparedMesh::canonicalPositions() const {
-  const Transform change = frame.toCanonical();
+  const Transform change = frame.meshToCanonical();
   std::vector<Vec3> out;
   out.reserve(positions.size());
   for (const Vec3& p : positions) out.push_back(change.apply(p));

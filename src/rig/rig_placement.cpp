@@ -55,7 +55,7 @@ RigPlacement placeRig(const MeshBodyFrame& frame, bool normalize) {
   placement.normalized = normalize;
   placement.axes = axisTurn(frame.up, placement.upAxis);
   placement.metresPerUnit = frame.metresPerUnit;
-  placement.toCanonical = frame.toCanonical();
+  placement.toCanonical = frame.meshToCanonical();
   Mat3 canonicalToConverted;
   canonicalToConverted.col(0) = placement.axes * frame.left;
   canonicalToConverted.col(1) = placement.axes * frame.up;

@@ -14,19 +14,7 @@ namespace {
 
 constexpr float kDegrees = 3.14159265358979323846f / 180.0f;
 
-constexpr std::array<std::string_view, kHumanoidJointCount> kJointNames{
-    "Hips",        "Spine",        "Spine1",    "Spine2",      "Neck",        "Head",
-    "HeadTop_End", "LeftShoulder", "LeftArm",   "LeftForeArm", "LeftHand",    "RightShoulder",
-    "RightArm",    "RightForeArm", "RightHand", "LeftUpLeg",   "LeftLeg",     "LeftFoot",
-    "LeftToeBase", "RightUpLeg",   "RightLeg",  "RightFoot",   "RightToeBase"};
-
 using J = HumanoidJoint;
-
-constexpr std::array<J, kHumanoidJointCount> kParents{
-    J::kCount,         J::kHips,     J::kSpine,        J::kSpine1,   J::kSpine2,      J::kNeck,
-    J::kHead,          J::kSpine2,   J::kLeftShoulder, J::kLeftArm,  J::kLeftForeArm, J::kSpine2,
-    J::kRightShoulder, J::kRightArm, J::kRightForeArm, J::kHips,     J::kLeftUpLeg,   J::kLeftLeg,
-    J::kLeftFoot,      J::kHips,     J::kRightUpLeg,   J::kRightLeg, J::kRightFoot};
 
 int idx(J joint) { return static_cast<int>(joint); }
 
@@ -222,10 +210,6 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
 
 }  // namespace
 
-std::string_view humanoidJointName(HumanoidJoint joint) { return kJointNames[idx(joint)]; }
-
-HumanoidJoint humanoidJointParent(HumanoidJoint joint) { return kParents[idx(joint)]; }
-
 SyntheticHumanoidParams tPose() {
   SyntheticHumanoidParams params;
   params.armAngle = 90.0f;
@@ -348,7 +332,7 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   for (int i = 0; i < kHumanoidJointCount; ++i) {
     const J child = mainChild[i];
     if (child == J::kCount) {
-      world[i] = world[idx(kParents[i])];
+      world[i] = world[idx(humanoidJointParent(J(i)))];
       continue;
     }
     const Vec3 along = joints[idx(child)] - joints[i];
@@ -357,7 +341,7 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   }
   humanoid.skeleton.name = "SyntheticHumanoid";
   for (int i = 0; i < kHumanoidJointCount; ++i) {
-    const J parent = kParents[i];
+    const J parent = humanoidJointParent(J(i));
     Transform local;
     if (parent == J::kCount) {
       local.translation = joints[i];
@@ -367,8 +351,8 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
       local.translation = inverse * (joints[i] - joints[idx(parent)]);
       local.rotation = (inverse * world[i]).normalized();
     }
-    humanoid.skeleton.addJoint(std::string(kJointNames[i]), parent == J::kCount ? kNoParent : idx(parent),
-                               local);
+    humanoid.skeleton.addJoint(std::string(humanoidJointName(J(i))),
+                               parent == J::kCount ? kNoParent : idx(parent), local);
   }
   humanoid.jointPositions = std::move(joints);
   return humanoid;

@@ -14,7 +14,7 @@ inline std::string describe(const ArmatureAnalysis& analysis) {
   out << "profile " << (analysis.profile.profile ? analysis.profile.profile->name : "none") << " (best "
       << analysis.profile.bestName << " " << analysis.profile.fraction << ")\n";
   const BodyFrame& f = analysis.frame;
-  out << "up " << f.up.transpose() << " forward " << f.forward.transpose() << " left " << f.left.transpose()
+  out << "up " << f.up.transpose() << " facing " << f.facing.transpose() << " left " << f.left.transpose()
       << " height " << f.height << "\n";
   for (size_t i = 0; i < analysis.limbs.limbs.size(); ++i) {
     const Limb& limb = analysis.limbs.limbs[i];

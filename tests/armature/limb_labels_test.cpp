@@ -74,9 +74,9 @@ TEST(LimbLabels, FrameDetectedForZUpAndOtherFacings) {
   zUp.orientation = testing::zUpOrientation();
   const ArmatureAnalysis a = analyze(zUp);
   EXPECT_GT(a.frame.up.dot(Vec3::UnitZ()), 0.99f) << testing::describe(a);
-  EXPECT_GT(a.frame.forward.dot(-Vec3::UnitY()), 0.99f) << testing::describe(a);
+  EXPECT_GT(a.frame.facing.dot(-Vec3::UnitY()), 0.99f) << testing::describe(a);
   EXPECT_TRUE(a.frame.upDetected);
-  EXPECT_TRUE(a.frame.forwardDetected);
+  EXPECT_TRUE(a.frame.facingDetected);
   expectStandardLabels(a);
 
   HumanoidSpec facing;
@@ -85,7 +85,7 @@ TEST(LimbLabels, FrameDetectedForZUpAndOtherFacings) {
   facing.naming = Naming::kMeaningless;
   const ArmatureAnalysis b = analyze(facing);
   EXPECT_EQ(b.profile.profile, nullptr);
-  EXPECT_GT(b.frame.forward.dot(-Vec3::UnitX()), 0.99f) << testing::describe(b);
+  EXPECT_GT(b.frame.facing.dot(-Vec3::UnitX()), 0.99f) << testing::describe(b);
   EXPECT_GT(b.frame.left.dot(Vec3::UnitZ()), 0.99f) << testing::describe(b);
   EXPECT_NEAR(b.frame.height, 1.87f, 0.2f);
 }
@@ -122,8 +122,8 @@ TEST(LimbLabels, FaintToesLeaveTheFacingToTheNames) {
   }
   Result<ArmatureAnalysis> analysis = analyzeSkeleton(skeleton);
   ASSERT_TRUE(analysis.ok());
-  EXPECT_GT(analysis->frame.forward.dot(Vec3::UnitZ()), 0.99f) << testing::describe(*analysis);
-  EXPECT_FALSE(analysis->frame.forwardDetected);
+  EXPECT_GT(analysis->frame.facing.dot(Vec3::UnitZ()), 0.99f) << testing::describe(*analysis);
+  EXPECT_FALSE(analysis->frame.facingDetected);
   expectStandardLabels(*analysis);
 }
 

@@ -55,8 +55,8 @@ TEST_F(RealFiles, CmuLimbsLabelsAndFrame) {
   ASSERT_NE(a.profile.profile, nullptr);
   EXPECT_EQ(a.profile.profile->name, "cmu");
   EXPECT_GT(a.frame.up.dot(Vec3::UnitY()), 0.99f);
-  EXPECT_GT(a.frame.forward.dot(Vec3::UnitZ()), 0.99f);
-  EXPECT_TRUE(a.frame.forwardDetected);
+  EXPECT_GT(a.frame.facing.dot(Vec3::UnitZ()), 0.99f);
+  EXPECT_TRUE(a.frame.facingDetected);
   EXPECT_NEAR(a.frame.height, 1.46f, 0.05f);
   ASSERT_EQ(a.limbs.limbs.size(), 11u) << testing::describe(a);
   const std::map<LimbLabel, std::vector<std::string>> expected = {

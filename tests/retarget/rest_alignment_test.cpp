@@ -8,7 +8,7 @@ namespace {
 BodyFrame frameWith(const Vec3& up, const Vec3& forward) {
   BodyFrame frame;
   frame.up = up;
-  frame.forward = forward;
+  frame.facing = forward;
   frame.left = up.cross(forward);
   return frame;
 }

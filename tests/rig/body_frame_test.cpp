@@ -71,7 +71,7 @@ TEST_P(BodyFrameCases, MatchesTheTruth) {
   EXPECT_GT(frame->facingConfidence, 0.2f);
   EXPECT_LT(frame->symmetryError, 0.01f);
   // Canonical space puts the feet on the floor, centred.
-  const Transform change = frame->toCanonical();
+  const Transform change = frame->meshToCanonical();
   float minY = 1e9f, maxY = -1e9f;
   for (const Vec3& p : placed.positions) {
     const Vec3 q = change.apply(p);

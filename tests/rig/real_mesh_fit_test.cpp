@@ -189,7 +189,7 @@ const RiggedBcn& riggedBcn() {
       bcn.rigged.error = prepared.error().toString();
       return bcn;
     }
-    const Transform toRig = prepared->frame.toCanonical();
+    const Transform toRig = prepared->frame.meshToCanonical();
     for (const Skin& skin : loaded->skins) {
       const Skeleton& skeleton = loaded->skeletons[skin.skeleton];
       for (size_t i = 0; i < skin.joints.size(); ++i) {

@@ -30,4 +30,19 @@ std::vector<Mat4> computeModelMatrices(const Skeleton& skeleton, const Pose& pos
 // Model-space positions of every joint (the translation column of each model matrix).
 std::vector<Vec3> computeJointPositions(const Skeleton& skeleton, const Pose& pose);
 
+// The same forward kinematics in TRS form, for frame loops that keep working on rotations (retargeting,
+// hulls, metrics): each joint's model-space transform (translation in metres, rotation, accumulated scale)
+// from local transforms, parents first. `world` has one entry per joint and is caller-owned, so a loop runs
+// it without allocating. Exact for uniform scales (every humanoid RigForge reads); non-uniform parent scales
+// follow Transform's composition rule, where the matrix job above is exact.
+void computeWorldTransforms(std::span<const int> parents, std::span<const Transform> local,
+                            std::span<Transform> world);
+
+// The model-space rotation of `joint`'s parent frame (identity for a root) when the world transforms of all
+// joints above it are already in `world`.
+inline Quat parentWorldRotation(std::span<const int> parents, std::span<const Transform> world, int joint) {
+  const int parent = parents[static_cast<size_t>(joint)];
+  return parent == kNoParent ? Quat::Identity() : world[static_cast<size_t>(parent)].rotation;
+}
+
 }  // namespace rigforge

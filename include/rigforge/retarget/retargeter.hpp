@@ -16,6 +16,8 @@
 
 namespace rigforge {
 
+class ClipSampler;
+
 // One chain the IK cleanup drives, with what its effector target is made of (steps 4 and 5).
 struct RetargetChain {
   int pair = -1;  // index into Retargeter::chainMap().pairs
@@ -124,7 +126,28 @@ class Retargeter {
   const ReferencePoseInfo& targetReference() const { return targetReference_; }
 
  private:
+  // The scratch and per-clip state of one run (src/retarget/retargeter_run_context.hpp).
+  struct RunContext;
+
   Retargeter() = default;
+
+  // The passes of `run`, in order, each over the whole clip (see the comments in retargeter_run.cpp).
+  Status startRun(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const;
+  void imitateFrames(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const;
+  void mapFloor(RunContext& context, RetargetRecord& record) const;
+  void pinFeet(RunContext& context, RetargetRecord& record) const;
+  void pinHands(RunContext& context, RetargetRecord& record) const;
+  void solveFrames(RunContext& context, RetargetRecord& record) const;
+  void smoothCorrections(RunContext& context, RetargetRecord& record) const;
+  void recordBakedPoses(RunContext& context, RetargetRecord& record) const;
+
+  // Helpers of the passes.
+  void imitateFrame(size_t frame, ClipSampler& sampler, RunContext& context, RetargetRecord& record) const;
+  void measureExtremities(size_t frame, RunContext& context, RetargetRecord& record) const;
+  void solveFrame(size_t frame, RunContext& context, RetargetRecord& record) const;
+  void raisePelvis(Transform& pelvis, const Vec3& shift) const;
+  float clearanceOf(int top, const std::vector<int>& joints, const RunContext& context) const;
+  Quat parentModel(int joint, const RunContext& context) const;
 
   Skeleton source_;
   Skeleton target_;      // with the target's reference pose as rest pose

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rigforge/core/body_axes.hpp"
 #include "rigforge/core/math.hpp"
 #include "rigforge/core/result.hpp"
 
@@ -20,13 +21,10 @@ struct MeshBodyFrameOptions {
 };
 
 // The body's own axes found on a static mesh, in the mesh's space and units: what a rigger needs to bring
-// any scan to RigForge's frame (metres, +Y up, facing +Z, left = +X, feet on y = 0). `toCanonical()` is that
-// change. Confidences are in [0, 1]: near 0 means the rule that picked the axis or its sign was close to a
+// any scan to RigForge's frame (metres, +Y up, facing +Z, left = +X, feet on y = 0). `meshToCanonical()` is
+// that change. Confidences are in [0, 1]: near 0 means the rule that picked the axis or its sign was close to a
 // tie, and the notes say which cue decided.
-struct MeshBodyFrame {
-  Vec3 up = Vec3::UnitY();         // unit, mesh space
-  Vec3 facing = Vec3::UnitZ();     // unit, mesh space, the direction the character looks
-  Vec3 left = Vec3::UnitX();       // unit, up × facing (the character's left)
+struct MeshBodyFrame : BodyAxes {
   Vec3 origin = Vec3::Zero();      // floor centre below the area centroid, mesh units
   float height = 0.0f;             // extent along `up`, mesh units
   float metresPerUnit = 1.0f;      // scale that brings the height into 1.4–2.1 m
@@ -38,7 +36,7 @@ struct MeshBodyFrame {
 
   // Mesh space → canonical space: x' = metresPerUnit · R · (x − origin), R taking (left, up, facing) to
   // (+X, +Y, +Z).
-  Transform toCanonical() const;
+  Transform meshToCanonical() const;
   // Height in metres.
   float heightMetres() const { return height * metresPerUnit; }
 };

@@ -6,48 +6,12 @@
 #include <vector>
 
 #include "rigforge/core/character.hpp"
+#include "rigforge/core/humanoid_joint.hpp"
 #include "rigforge/core/mesh.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/core/skeleton.hpp"
 
 namespace rigforge {
-
-// The ground-truth joints of a synthetic humanoid, in skeleton order (parent before child). Names follow
-// Mixamo without its "mixamorig:" prefix, so a fitted rig with the default profile compares name to name.
-enum class HumanoidJoint : int {
-  kHips,
-  kSpine,
-  kSpine1,
-  kSpine2,
-  kNeck,
-  kHead,
-  kHeadTop,
-  kLeftShoulder,
-  kLeftArm,
-  kLeftForeArm,
-  kLeftHand,
-  kRightShoulder,
-  kRightArm,
-  kRightForeArm,
-  kRightHand,
-  kLeftUpLeg,
-  kLeftLeg,
-  kLeftFoot,
-  kLeftToeBase,
-  kRightUpLeg,
-  kRightLeg,
-  kRightFoot,
-  kRightToeBase,
-  kCount
-};
-
-inline constexpr int kHumanoidJointCount = static_cast<int>(HumanoidJoint::kCount);
-
-// Name of a ground-truth joint ("Hips", "LeftForeArm", …).
-std::string_view humanoidJointName(HumanoidJoint joint);
-
-// Parent of a ground-truth joint, HumanoidJoint::kCount for the root.
-HumanoidJoint humanoidJointParent(HumanoidJoint joint);
 
 // What a synthetic humanoid looks like: size, proportions, girth and pose, and how finely it is meshed.
 // Lengths are fractions of the height unless a unit is given; angles in degrees. The defaults give an

@@ -1,0 +1,132 @@
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace rigforge {
+
+// The humanoid vocabulary, in one place for every layer: the canonical joints that name profiles, skeleton
+// matching and the retargeter speak (CanonicalJoint), and the joints of RigForge's own fitted and synthetic
+// humanoid skeleton (HumanoidJoint), which is a subset of them.
+
+// The humanoid joints every name profile maps onto (one shared vocabulary, so a Mixamo "LeftForeArm", a CMU
+// "LeftForeArm", a VRM "leftLowerArm" and an Unreal "lowerarm_l" are all kLowerArmL). Spine joints count up
+// from the hips (kSpine0 is the lowest); fingers count out from the palm (1 proximal … 3 distal). The text
+// form is the one profile files use: "hips", "spine0", "upperArm.L", "index2.R", …
+enum class CanonicalJoint {
+  kRoot,
+  kHips,
+  kSpine0,
+  kSpine1,
+  kSpine2,
+  kSpine3,
+  kNeck,
+  kNeck1,
+  kHead,
+  kHeadTop,
+  kJaw,
+  kEyeL,
+  kEyeR,
+  kHipL,
+  kUpperLegL,
+  kLowerLegL,
+  kFootL,
+  kToesL,
+  kShoulderL,
+  kUpperArmL,
+  kLowerArmL,
+  kHandL,
+  kPalmL,
+  kThumb1L,
+  kThumb2L,
+  kThumb3L,
+  kIndex1L,
+  kIndex2L,
+  kIndex3L,
+  kMiddle1L,
+  kMiddle2L,
+  kMiddle3L,
+  kRing1L,
+  kRing2L,
+  kRing3L,
+  kPinky1L,
+  kPinky2L,
+  kPinky3L,
+  kHipR,
+  kUpperLegR,
+  kLowerLegR,
+  kFootR,
+  kToesR,
+  kShoulderR,
+  kUpperArmR,
+  kLowerArmR,
+  kHandR,
+  kPalmR,
+  kThumb1R,
+  kThumb2R,
+  kThumb3R,
+  kIndex1R,
+  kIndex2R,
+  kIndex3R,
+  kMiddle1R,
+  kMiddle2R,
+  kMiddle3R,
+  kRing1R,
+  kRing2R,
+  kRing3R,
+  kPinky1R,
+  kPinky2R,
+  kPinky3R,
+  kCount,  // number of canonical joints, not a joint
+};
+
+inline constexpr int kCanonicalJointCount = static_cast<int>(CanonicalJoint::kCount);
+
+// Text form ("upperArm.L").
+const char* toString(CanonicalJoint joint);
+// Parses the text form, case-sensitively; nullopt for an unknown text.
+std::optional<CanonicalJoint> parseCanonicalJoint(std::string_view text);
+
+// The 23 joints of the humanoid skeleton RigForge fits to a mesh and generates with its synthetic humanoids,
+// in skeleton order (parent before child): a subset of the canonical joints (see canonicalJointOf). Names
+// follow Mixamo without its "mixamorig:" prefix, so a fitted rig with the default profile compares name to
+// name.
+enum class HumanoidJoint : int {
+  kHips,
+  kSpine,
+  kSpine1,
+  kSpine2,
+  kNeck,
+  kHead,
+  kHeadTop,
+  kLeftShoulder,
+  kLeftArm,
+  kLeftForeArm,
+  kLeftHand,
+  kRightShoulder,
+  kRightArm,
+  kRightForeArm,
+  kRightHand,
+  kLeftUpLeg,
+  kLeftLeg,
+  kLeftFoot,
+  kLeftToeBase,
+  kRightUpLeg,
+  kRightLeg,
+  kRightFoot,
+  kRightToeBase,
+  kCount
+};
+
+inline constexpr int kHumanoidJointCount = static_cast<int>(HumanoidJoint::kCount);
+
+// Name of a fitted-skeleton joint ("Hips", "LeftForeArm", …).
+std::string_view humanoidJointName(HumanoidJoint joint);
+
+// Parent of a fitted-skeleton joint, HumanoidJoint::kCount for the root.
+HumanoidJoint humanoidJointParent(HumanoidJoint joint);
+
+// The canonical joint a fitted-skeleton joint is (kLeftForeArm → kLowerArmL, kHeadTop → kHeadTop).
+CanonicalJoint canonicalJointOf(HumanoidJoint joint);
+
+}  // namespace rigforge

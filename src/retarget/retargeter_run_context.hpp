@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include "rigforge/retarget/ik_cleanup.hpp"
+#include "rigforge/retarget/joint_imitation.hpp"
+#include "rigforge/retarget/retargeter.hpp"
+
+namespace rigforge {
+
+// The scratch and per-clip state of one Retargeter::run, sized once by startRun: nothing in the frame loops
+// allocates. Per-frame tables are frames × chains, frames × feet or frames × hands, frame-major.
+struct Retargeter::RunContext {
+  std::vector<float> times;  // seconds, the frames the clip is sampled and baked at
+  size_t frames = 0;
+  size_t ns = 0;                  // source joints
+  size_t nt = 0;                  // target joints
+  size_t nc = 0;                  // chains
+  size_t nf = 0;                  // feet
+  size_t nh = 0;                  // hands
+  Vec3 sourceUp = Vec3::UnitY();  // source model space
+  Vec3 targetUp = Vec3::UnitY();  // target model space
+
+  Pose sourcePose;
+  std::vector<Transform> sourceWorld;
+  std::vector<Quat> sourceModel;
+  std::vector<Quat> sourceDelta;
+  Pose targetPose;
+  std::vector<Transform> targetWorld;
+  std::vector<Quat> targetModel;
+  ImitationJob imitation;            // steps 1-2, bound to the poses above
+  std::vector<Vec3> sourceVectors;   // frames × chains: source limb vectors in target model space
+  std::vector<float> clearance;      // frames × feet: ankle height over the foot's lowest hull point, metres
+  std::vector<float> handClearance;  // frames × hands: wrist height over the hand's lowest hull point
+  std::vector<float> sourceLowest;   // per frame: lowest source foot joint along the source's up
+  std::vector<float> sourceFootLowest;  // frames × feet: each source foot's lowest joint along up
+  std::vector<Vec3> sourceHandLowest;   // frames × hands: source wrist moved down to its hand's lowest joint
+  std::vector<float> bodyLowest;        // per frame: lowest hull point of the target's body joints (imitated)
+  std::vector<Vec3> sourceAnkles;       // frames × feet, source model space
+  std::vector<Vec3> chainRoots;         // frames × chains: target chain root positions after imitation
+  std::vector<Vec3> handPins;           // frames × hands: where a hand resting on the floor is held
+  float sourceFloor = 0.0f;             // source floor height along the source's up, metres
+  IkCleanup ik;
+};
+
+}  // namespace rigforge

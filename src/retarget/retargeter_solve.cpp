@@ -1,0 +1,96 @@
+#include <algorithm>
+
+#include "retargeter_run_context.hpp"
+#include "rigforge/kinematics/forward_kinematics.hpp"
+#include "rigforge/retarget/correction_smoothing.hpp"
+#include "rigforge/retarget/retargeter.hpp"
+#include "rigforge/retarget/target_rescale.hpp"
+
+namespace rigforge {
+
+// Step 5 for every frame, from its imitated pose into record.finalLocal.
+void Retargeter::solveFrames(RunContext& context, RetargetRecord& record) const {
+  const size_t nt = context.nt;
+  context.ik.reset();
+  for (size_t f = 0; f < context.frames; ++f) {
+    std::copy(record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>(f * nt),
+              record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>((f + 1) * nt),
+              context.targetPose.local.begin());
+    computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
+    solveFrame(f, context, record);
+    std::copy(context.targetPose.local.begin(), context.targetPose.local.end(),
+              record.finalLocal.begin() + static_cast<std::ptrdiff_t>(f * nt));
+  }
+}
+
+// IK cleanup of one frame, spine first (it moves the arms' roots): chains other than the spine and the feet
+// get their goals here, from their roots after the spine moved, pulled to a hand's pin while it rests.
+void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& record) const {
+  const size_t nc = context.nc, nh = context.nh;
+  for (size_t c = 0; c < nc; ++c) {
+    const RetargetChain& chain = chains_[c];
+    const bool spine = kindOf(chain.label) == LimbKind::kSpine;
+    if (c > 0 && spine != (kindOf(chains_[c - 1].label) == LimbKind::kSpine))
+      computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
+    if (!spine && chain.foot < 0) {
+      Vec3 goal = rescaleEffectorTarget(
+          context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation,
+          context.sourceVectors[f * nc + c], chain.sourceLength, chain.targetLength, options_.limbScale);
+      if (chain.hand >= 0) {
+        const size_t k = static_cast<size_t>(chain.hand);
+        if (options_.contacts.enabled)
+          goal = lerp(goal, context.handPins[f * nh + k], record.hands[k].weight[f]);
+        if (options_.contacts.clampToFloor)
+          clampAboveFloor(goal, context.targetUp, record.floorHeight, context.handClearance[f * nh + k]);
+      }
+      record.goals[f * nc + c] = goal;
+    }
+    context.ik.solve(static_cast<int>(c), context.targetPose, record.goals[f * nc + c],
+                     parentModel(chain.targetJoints.front(), context));
+  }
+}
+
+// Step 7: the IK corrections (final rotation against imitated rotation) of every chain joint smoothed over
+// time, then each planted foot solved again onto its goal, since smoothing moves it off its pin.
+void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) const {
+  const size_t frames = context.frames, nt = context.nt, nc = context.nc, nf = context.nf;
+  if (!options_.smoothing.enabled || nc == 0 || frames <= 1) return;
+  std::vector<Quat> corrections(frames);
+  std::vector<Quat> scratch(frames);
+  for (const RetargetChain& chain : chains_) {
+    for (int joint : chain.targetJoints) {
+      const size_t j = static_cast<size_t>(joint);
+      for (size_t f = 0; f < frames; ++f)
+        corrections[f] =
+            record.finalLocal[f * nt + j].rotation * record.imitatedLocal[f * nt + j].rotation.conjugate();
+      smoothRotations(corrections, scratch, options_.smoothing.sigma);
+      for (size_t f = 0; f < frames; ++f)
+        record.finalLocal[f * nt + j].rotation =
+            (corrections[f] * record.imitatedLocal[f * nt + j].rotation).normalized();
+    }
+  }
+  for (size_t k = 0; k < nf; ++k) {
+    const RetargetChain& chain = chains_[static_cast<size_t>(feet_[k].chain)];
+    for (size_t f = 0; f < frames; ++f) {
+      if (record.feet[k].weight[f] <= 0.0f) continue;
+      std::copy(record.finalLocal.begin() + static_cast<std::ptrdiff_t>(f * nt),
+                record.finalLocal.begin() + static_cast<std::ptrdiff_t>((f + 1) * nt),
+                context.targetPose.local.begin());
+      computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
+      context.ik.reset();
+      context.ik.solve(feet_[k].chain, context.targetPose,
+                       record.goals[f * nc + static_cast<size_t>(feet_[k].chain)],
+                       parentModel(chain.targetJoints.front(), context));
+      for (int joint : chain.targetJoints)
+        record.finalLocal[f * nt + static_cast<size_t>(joint)] =
+            context.targetPose.local[static_cast<size_t>(joint)];
+    }
+  }
+}
+
+// Model rotation of `joint`'s parent in the current target pose (identity for a root).
+Quat Retargeter::parentModel(int joint, const RunContext& context) const {
+  return parentWorldRotation(target_.parents, context.targetWorld, joint);
+}
+
+}  // namespace rigforge
