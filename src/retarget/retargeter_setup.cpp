@@ -65,6 +65,209 @@ std::vector<Quat> restModelRotations(const Skeleton& skeleton, std::vector<Trans
   return rotations;
 }
 
+// The limbs each pair of a chain map drives, one per pair on each side: the analysis' limbs, or limbs made of
+// the pair's resolved joint lists (a chain that is not a limb, from an edited map).
+struct ChainLimbs {
+  std::vector<Limb> source;
+  std::vector<Limb> target;
+};
+
+Result<Limb> chainLimb(const ChainPair& pair, size_t p, const LimbSet& limbs, int index,
+                       const std::vector<int>& joints, int jointCount, const char* side) {
+  if (index >= static_cast<int>(limbs.limbs.size())) {
+    return makeError(ErrorCode::kInvalidData,
+                     std::string("expected a ") + side + " limb index below " +
+                         std::to_string(limbs.limbs.size()) + ", found " + std::to_string(index),
+                     {}, "/chains/" + std::to_string(p));
+  }
+  if (index >= 0) return limbs.limbs[static_cast<size_t>(index)];
+  Limb limb;
+  limb.label = pair.label;
+  limb.joints = joints;
+  if (limb.joints.empty() ||
+      std::any_of(joints.begin(), joints.end(), [&](int j) { return j < 0 || j >= jointCount; })) {
+    return makeError(ErrorCode::kInvalidData,
+                     std::string("expected a resolved ") + side + " chain (see resolveChainMap), found " +
+                         std::to_string(joints.size()) + " joints",
+                     {}, "/chains/" + std::to_string(p));
+  }
+  return limb;
+}
+
+Result<ChainLimbs> resolveChainLimbs(const ChainMap& map, const Skeleton& source, const LimbSet& sourceLimbs,
+                                     const Skeleton& target, const LimbSet& targetLimbs) {
+  ChainLimbs chains;
+  for (size_t p = 0; p < map.pairs.size(); ++p) {
+    const ChainPair& pair = map.pairs[p];
+    Result<Limb> sourceChain =
+        chainLimb(pair, p, sourceLimbs, pair.sourceLimb, pair.sourceJoints, source.jointCount(), "source");
+    if (!sourceChain) return sourceChain.error();
+    Result<Limb> targetChain =
+        chainLimb(pair, p, targetLimbs, pair.targetLimb, pair.targetJoints, target.jointCount(), "target");
+    if (!targetChain) return targetChain.error();
+    if (targetChain->label == LimbLabel::kOther) targetChain->label = pair.label;
+    chains.source.push_back(std::move(*sourceChain));
+    chains.target.push_back(std::move(*targetChain));
+  }
+  return chains;
+}
+
+// One side of the setup: a skeleton, its analysis and the joint carrying its root motion.
+struct SetupSide {
+  const Skeleton& skeleton;
+  const ArmatureAnalysis& analysis;
+  int pelvis = -1;
+};
+
+// Steps 1-2 and the chains of step 5: which source sample every target joint imitates (`correspondences`,
+// rest corrections not yet applied), the two-bone core of every arm and leg, and the spine above the pelvis.
+struct JointMapping {
+  std::vector<JointCorrespondence> correspondences;  // per target joint
+  std::vector<RetargetChain> spineChains;
+  std::vector<RetargetChain> limbChains;
+};
+
+JointMapping mapJoints(const SetupSide& source, const SetupSide& target, const ChainLimbs& chains,
+                       const RetargetOptions& options) {
+  JointMapping mapping;
+  mapping.correspondences.assign(static_cast<size_t>(target.skeleton.jointCount()), {});
+  const std::span<const Vec3> sourceRest = source.analysis.restPositions;
+  const std::span<const Vec3> targetRest = target.analysis.restPositions;
+  const std::vector<std::optional<CanonicalJoint>> sourceNames = canonicalJointNames(source.analysis);
+  const std::vector<std::optional<CanonicalJoint>> targetNames = canonicalJointNames(target.analysis);
+  for (size_t p = 0; p < chains.source.size(); ++p) {
+    const Limb& sourceLimb = chains.source[p];
+    const Limb& targetLimb = chains.target[p];
+    const LimbKind kind = kindOf(targetLimb.label);
+    std::vector<std::pair<int, int>> anchors;
+    std::optional<std::array<int, 3>> sourceCore;
+    std::optional<std::array<int, 3>> targetCore;
+    if (kind == LimbKind::kArm || kind == LimbKind::kLeg) {
+      sourceCore = findTwoBoneCore(sourceLimb, sourceRest, sourceNames);
+      targetCore = findTwoBoneCore(targetLimb, targetRest, targetNames);
+      if (sourceCore && targetCore && options.keyJointAnchors) {
+        for (int i = 0; i < 3; ++i)
+          anchors.emplace_back((*sourceCore)[static_cast<size_t>(i)], (*targetCore)[static_cast<size_t>(i)]);
+      }
+    }
+    const std::vector<JointSample> samples =
+        mapChainJoints({&sourceLimb, sourceRest, &source.analysis.frame},
+                       {&targetLimb, targetRest, &target.analysis.frame}, options.indexing, anchors);
+    for (int i = 0; i < targetLimb.jointCount(); ++i) {
+      const int joint = targetLimb.joints[static_cast<size_t>(i)];
+      if (isAncestorOrSelf(target.skeleton, joint, target.pelvis)) continue;
+      mapping.correspondences[static_cast<size_t>(joint)].source = samples[static_cast<size_t>(i)];
+    }
+    RetargetChain chain;
+    chain.pair = static_cast<int>(p);
+    chain.label = targetLimb.label;
+    std::vector<int> sourceJoints;
+    if (sourceCore && targetCore) {
+      for (int i = (*targetCore)[0]; i <= (*targetCore)[2]; ++i)
+        chain.targetJoints.push_back(targetLimb.joints[static_cast<size_t>(i)]);
+      for (int i = (*sourceCore)[0]; i <= (*sourceCore)[2]; ++i)
+        sourceJoints.push_back(sourceLimb.joints[static_cast<size_t>(i)]);
+    } else if (kind == LimbKind::kSpine && options.ik.spine) {
+      for (int joint : targetLimb.joints) {
+        if (!isAncestorOrSelf(target.skeleton, joint, target.pelvis)) chain.targetJoints.push_back(joint);
+      }
+      for (int joint : sourceLimb.joints) {
+        if (!isAncestorOrSelf(source.skeleton, joint, source.pelvis)) sourceJoints.push_back(joint);
+      }
+      if (chain.targetJoints.size() < 2 || sourceJoints.size() < 2) continue;
+    } else {
+      continue;
+    }
+    chain.sourceRoot = sourceJoints.front();
+    chain.sourceEffector = sourceJoints.back();
+    chain.sourceLength = pathLength(sourceRest, sourceJoints);
+    (sourceCore && targetCore ? mapping.limbChains : mapping.spineChains).push_back(std::move(chain));
+  }
+  return mapping;
+}
+
+// Finishes the step-5 chains (target length, solver) and makes a foot of every leg chain: its ankle and the
+// joints below it on each side.
+std::vector<RetargetFoot> findFeet(std::vector<RetargetChain>& chains, const ChainLimbs& limbs,
+                                   std::span<const Vec3> targetRest, const RetargetOptions& options) {
+  std::vector<RetargetFoot> feet;
+  const auto below = [](const Limb& limb, int ankle, std::vector<int>& out) {
+    const auto at = std::find(limb.joints.begin(), limb.joints.end(), ankle);
+    out.assign(at, limb.joints.end());
+    if (limb.tip >= 0) out.push_back(limb.tip);
+  };
+  for (size_t c = 0; c < chains.size(); ++c) {
+    RetargetChain& chain = chains[c];
+    chain.targetLength = pathLength(targetRest, chain.targetJoints);
+    chain.solver =
+        cleanupSolverKind(kindOf(chain.label), static_cast<int>(chain.targetJoints.size()), options.ik);
+    if (kindOf(chain.label) != LimbKind::kLeg) continue;
+    RetargetFoot foot;
+    foot.chain = static_cast<int>(c);
+    foot.sourceAnkle = chain.sourceEffector;
+    foot.targetAnkle = chain.targetJoints.back();
+    below(limbs.target[static_cast<size_t>(chain.pair)], foot.targetAnkle, foot.targetJoints);
+    below(limbs.source[static_cast<size_t>(chain.pair)], foot.sourceAnkle, foot.sourceJoints);
+    chain.foot = static_cast<int>(feet.size());
+    feet.push_back(std::move(foot));
+  }
+  return feet;
+}
+
+std::vector<int> withDescendants(const Skeleton& skeleton, int top) {
+  std::vector<int> joints;
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    if (isAncestorOrSelf(skeleton, top, j)) joints.push_back(j);
+  }
+  return joints;
+}
+
+// A hand for every arm chain: its wrist with its descendants on each side.
+std::vector<RetargetHand> findHands(std::vector<RetargetChain>& chains, const Skeleton& source,
+                                    const Skeleton& target) {
+  std::vector<RetargetHand> hands;
+  for (size_t c = 0; c < chains.size(); ++c) {
+    if (kindOf(chains[c].label) != LimbKind::kArm) continue;
+    RetargetHand hand;
+    hand.chain = static_cast<int>(c);
+    hand.sourceWrist = chains[c].sourceEffector;
+    hand.targetWrist = chains[c].targetJoints.back();
+    hand.targetJoints = withDescendants(target, hand.targetWrist);
+    hand.sourceJoints = withDescendants(source, hand.sourceWrist);
+    chains[c].hand = static_cast<int>(hands.size());
+    hands.push_back(std::move(hand));
+  }
+  return hands;
+}
+
+// The body raised off the floor with the pelvis: every target joint that is no hand or foot (an arm's or a
+// leg's effector or below).
+std::vector<int> bodyJoints(const std::vector<RetargetChain>& chains, const Skeleton& target) {
+  std::vector<bool> limbEnd(static_cast<size_t>(target.jointCount()), false);
+  for (const RetargetChain& chain : chains) {
+    const LimbKind kind = kindOf(chain.label);
+    if (kind != LimbKind::kArm && kind != LimbKind::kLeg) continue;
+    for (int joint : withDescendants(target, chain.targetJoints.back()))
+      limbEnd[static_cast<size_t>(joint)] = true;
+  }
+  std::vector<int> body;
+  for (int j = 0; j < target.jointCount(); ++j) {
+    if (!limbEnd[static_cast<size_t>(j)]) body.push_back(j);
+  }
+  return body;
+}
+
+// The lowest target foot joint at rest along `up` (0 without feet).
+float jointFloor(const std::vector<RetargetFoot>& feet, std::span<const Vec3> targetRest, const Vec3& up) {
+  if (feet.empty()) return 0.0f;
+  float floor = std::numeric_limits<float>::max();
+  for (const RetargetFoot& foot : feet) {
+    for (int joint : foot.targetJoints)
+      floor = std::min(floor, targetRest[static_cast<size_t>(joint)].dot(up));
+  }
+  return floor;
+}
+
 }  // namespace
 
 Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnalysis& sourceAnalysis,
@@ -74,42 +277,8 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   if (Status status = checkAnalysis(target, targetAnalysis, "target"); !status) return status.error();
   const LimbSet& sourceLimbs = sourceAnalysis.limbs;
   const LimbSet& targetLimbs = targetAnalysis.limbs;
-  // The chains each pair drives: its limbs, or limbs made of its resolved joint lists.
-  std::vector<Limb> sourceChains;
-  std::vector<Limb> targetChains;
-  for (size_t p = 0; p < map.pairs.size(); ++p) {
-    const ChainPair& pair = map.pairs[p];
-    const auto chainOf = [&](const LimbSet& limbs, int index, const std::vector<int>& joints, int jointCount,
-                             const char* side) -> Result<Limb> {
-      if (index >= static_cast<int>(limbs.limbs.size())) {
-        return makeError(ErrorCode::kInvalidData,
-                         std::string("expected a ") + side + " limb index below " +
-                             std::to_string(limbs.limbs.size()) + ", found " + std::to_string(index),
-                         {}, "/chains/" + std::to_string(p));
-      }
-      if (index >= 0) return limbs.limbs[static_cast<size_t>(index)];
-      Limb limb;
-      limb.label = pair.label;
-      limb.joints = joints;
-      if (limb.joints.empty() ||
-          std::any_of(joints.begin(), joints.end(), [&](int j) { return j < 0 || j >= jointCount; })) {
-        return makeError(ErrorCode::kInvalidData,
-                         std::string("expected a resolved ") + side + " chain (see resolveChainMap), found " +
-                             std::to_string(joints.size()) + " joints",
-                         {}, "/chains/" + std::to_string(p));
-      }
-      return limb;
-    };
-    Result<Limb> sourceChain =
-        chainOf(sourceLimbs, pair.sourceLimb, pair.sourceJoints, source.jointCount(), "source");
-    if (!sourceChain) return sourceChain.error();
-    Result<Limb> targetChain =
-        chainOf(targetLimbs, pair.targetLimb, pair.targetJoints, target.jointCount(), "target");
-    if (!targetChain) return targetChain.error();
-    if (targetChain->label == LimbLabel::kOther) targetChain->label = pair.label;
-    sourceChains.push_back(std::move(*sourceChain));
-    targetChains.push_back(std::move(*targetChain));
-  }
+  Result<ChainLimbs> chains = resolveChainLimbs(map, source, sourceLimbs, target, targetLimbs);
+  if (!chains) return chains.error();
 
   Retargeter r;
   r.source_ = source;
@@ -135,132 +304,22 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   r.sourceRestModel_ = restModelRotations(source);
   r.targetRestModel_ = restModelRotations(target, &r.targetRestWorld_);
 
-  // Steps 1-2: which source sample every target joint imitates, and its rest correction.
-  r.correspondences_.assign(static_cast<size_t>(target.jointCount()), {});
-  std::vector<RetargetChain> limbChains;
-  std::vector<RetargetChain> spineChains;
-  const std::vector<std::optional<CanonicalJoint>> sourceNames = canonicalJointNames(sourceAnalysis);
-  const std::vector<std::optional<CanonicalJoint>> targetNames = canonicalJointNames(targetAnalysis);
-  for (size_t p = 0; p < r.map_.pairs.size(); ++p) {
-    const Limb& sourceLimb = sourceChains[p];
-    const Limb& targetLimb = targetChains[p];
-    const LimbKind kind = kindOf(targetLimb.label);
-    std::vector<std::pair<int, int>> anchors;
-    std::optional<std::array<int, 3>> sourceCore;
-    std::optional<std::array<int, 3>> targetCore;
-    if (kind == LimbKind::kArm || kind == LimbKind::kLeg) {
-      sourceCore = findTwoBoneCore(sourceLimb, sourceRest, sourceNames);
-      targetCore = findTwoBoneCore(targetLimb, targetRest, targetNames);
-      if (sourceCore && targetCore && options.keyJointAnchors) {
-        for (int i = 0; i < 3; ++i)
-          anchors.emplace_back((*sourceCore)[static_cast<size_t>(i)], (*targetCore)[static_cast<size_t>(i)]);
-      }
-    }
-    const std::vector<JointSample> samples =
-        mapChainJoints({&sourceLimb, sourceRest, &sourceAnalysis.frame},
-                       {&targetLimb, targetRest, &targetAnalysis.frame}, options.indexing, anchors);
-    for (int i = 0; i < targetLimb.jointCount(); ++i) {
-      const int joint = targetLimb.joints[static_cast<size_t>(i)];
-      if (isAncestorOrSelf(target, joint, r.targetPelvis_)) continue;
-      r.correspondences_[static_cast<size_t>(joint)].source = samples[static_cast<size_t>(i)];
-    }
-    // Step 5's chains: the two-bone core of arms and legs, the spine above the pelvis.
-    RetargetChain chain;
-    chain.pair = static_cast<int>(p);
-    chain.label = targetLimb.label;
-    if (sourceCore && targetCore) {
-      for (int i = (*targetCore)[0]; i <= (*targetCore)[2]; ++i)
-        chain.targetJoints.push_back(targetLimb.joints[static_cast<size_t>(i)]);
-      std::vector<int> sourceJoints;
-      for (int i = (*sourceCore)[0]; i <= (*sourceCore)[2]; ++i)
-        sourceJoints.push_back(sourceLimb.joints[static_cast<size_t>(i)]);
-      chain.sourceRoot = sourceJoints.front();
-      chain.sourceEffector = sourceJoints.back();
-      chain.sourceLength = pathLength(sourceRest, sourceJoints);
-      limbChains.push_back(chain);
-    } else if (kind == LimbKind::kSpine && options.ik.spine) {
-      for (int joint : targetLimb.joints) {
-        if (!isAncestorOrSelf(target, joint, r.targetPelvis_)) chain.targetJoints.push_back(joint);
-      }
-      std::vector<int> sourceJoints;
-      for (int joint : sourceLimb.joints) {
-        if (!isAncestorOrSelf(source, joint, r.sourcePelvis_)) sourceJoints.push_back(joint);
-      }
-      if (chain.targetJoints.size() < 2 || sourceJoints.size() < 2) continue;
-      chain.sourceRoot = sourceJoints.front();
-      chain.sourceEffector = sourceJoints.back();
-      chain.sourceLength = pathLength(sourceRest, sourceJoints);
-      spineChains.push_back(chain);
-    }
-  }
-  const std::vector<Vec3> sourceDirections = restBoneDirections(sourceLimbs, sourceRest);
-  const std::vector<Vec3> targetDirections = restBoneDirections(targetLimbs, targetRest);
-  computeRestCorrections(target.parents, targetDirections, sourceDirections, r.alignment_,
-                         options.restAlignment, r.correspondences_);
-
+  JointMapping mapping = mapJoints({source, sourceAnalysis, r.sourcePelvis_},
+                                   {target, targetAnalysis, r.targetPelvis_}, *chains, options);
+  r.correspondences_ = std::move(mapping.correspondences);
+  computeRestCorrections(target.parents, restBoneDirections(targetLimbs, targetRest),
+                         restBoneDirections(sourceLimbs, sourceRest), r.alignment_, options.restAlignment,
+                         r.correspondences_);
   // Spine chains first: solving them moves the roots of the arms.
   if (options.ik.enabled) {
-    r.chains_ = spineChains;
-    r.chains_.insert(r.chains_.end(), limbChains.begin(), limbChains.end());
+    r.chains_ = std::move(mapping.spineChains);
+    r.chains_.insert(r.chains_.end(), mapping.limbChains.begin(), mapping.limbChains.end());
   }
-  for (size_t c = 0; c < r.chains_.size(); ++c) {
-    RetargetChain& chain = r.chains_[c];
-    chain.targetLength = pathLength(targetRest, chain.targetJoints);
-    chain.solver =
-        cleanupSolverKind(kindOf(chain.label), static_cast<int>(chain.targetJoints.size()), options.ik);
-    if (kindOf(chain.label) != LimbKind::kLeg) continue;
-    RetargetFoot foot;
-    foot.chain = static_cast<int>(c);
-    foot.sourceAnkle = chain.sourceEffector;
-    foot.targetAnkle = chain.targetJoints.back();
-    const Limb& sourceLimb = sourceChains[static_cast<size_t>(chain.pair)];
-    const Limb& targetLimb = targetChains[static_cast<size_t>(chain.pair)];
-    const auto below = [](const Limb& limb, int ankle, std::vector<int>& out) {
-      const auto at = std::find(limb.joints.begin(), limb.joints.end(), ankle);
-      out.assign(at, limb.joints.end());
-      if (limb.tip >= 0) out.push_back(limb.tip);
-    };
-    below(targetLimb, foot.targetAnkle, foot.targetJoints);
-    below(sourceLimb, foot.sourceAnkle, foot.sourceJoints);
-    chain.foot = static_cast<int>(r.feet_.size());
-    r.feet_.push_back(std::move(foot));
-  }
-  // Hands: each arm chain's wrist with its descendants; the body: every joint that is no hand or foot.
-  const auto withDescendants = [](const Skeleton& skeleton, int top) {
-    std::vector<int> joints;
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-      if (isAncestorOrSelf(skeleton, top, j)) joints.push_back(j);
-    }
-    return joints;
-  };
-  std::vector<bool> limbEnd(static_cast<size_t>(target.jointCount()), false);
-  for (size_t c = 0; c < r.chains_.size(); ++c) {
-    const RetargetChain chain = r.chains_[c];
-    const LimbKind kind = kindOf(chain.label);
-    if (kind != LimbKind::kArm && kind != LimbKind::kLeg) continue;
-    for (int joint : withDescendants(target, chain.targetJoints.back()))
-      limbEnd[static_cast<size_t>(joint)] = true;
-    if (kind != LimbKind::kArm) continue;
-    RetargetHand hand;
-    hand.chain = static_cast<int>(c);
-    hand.sourceWrist = chain.sourceEffector;
-    hand.targetWrist = chain.targetJoints.back();
-    hand.targetJoints = withDescendants(target, hand.targetWrist);
-    hand.sourceJoints = withDescendants(source, hand.sourceWrist);
-    r.chains_[c].hand = static_cast<int>(r.hands_.size());
-    r.hands_.push_back(std::move(hand));
-  }
-  for (int j = 0; j < target.jointCount(); ++j) {
-    if (!limbEnd[static_cast<size_t>(j)]) r.bodyJoints_.push_back(j);
-  }
+  r.feet_ = findFeet(r.chains_, *chains, targetRest, options);
+  r.hands_ = findHands(r.chains_, source, target);
+  r.bodyJoints_ = bodyJoints(r.chains_, target);
   const Vec3 targetUp = snappedUp(targetAnalysis.frame);
-  r.targetJointFloor_ = std::numeric_limits<float>::max();
-  for (const RetargetFoot& foot : r.feet_) {
-    for (int joint : foot.targetJoints)
-      r.targetJointFloor_ =
-          std::min(r.targetJointFloor_, targetRest[static_cast<size_t>(joint)].dot(targetUp));
-  }
-  if (r.feet_.empty()) r.targetJointFloor_ = 0.0f;
+  r.targetJointFloor_ = jointFloor(r.feet_, targetRest, targetUp);
   if (r.hull_.jointCount() != target.jointCount()) {
     Character bare;
     bare.skeletons.push_back(target);

@@ -91,9 +91,9 @@ Transform MeshBodyFrame::meshToCanonical() const {
   return change;
 }
 
-Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
-                                          std::span<const std::uint32_t> indices,
-                                          const MeshBodyFrameOptions& options) {
+namespace {
+
+Status checkTriangles(std::span<const Vec3> positions, std::span<const std::uint32_t> indices) {
   if (indices.size() < 3 || indices.size() % 3 != 0) {
     return makeError(ErrorCode::kInvalidData,
                      "expected at least one triangle (a multiple of 3 indices), found " +
@@ -112,9 +112,24 @@ Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
                        {}, "positions[" + std::to_string(indices[i]) + "]");
     }
   }
-  // Area-weighted moments: ∫x dA and ∫x xᵀ dA = A/12 (Σ vᵢvᵢᵀ + s sᵀ) per triangle, s = Σ vᵢ.
+  return {};
+}
+
+// The surface's area-weighted moments: its centroid, covariance and principal axes (thinnest first).
+struct SurfaceMoments {
+  std::vector<double> cumulativeArea;  // per triangle, the area of it and every triangle before it
+  Vec3 centre = Vec3::Zero();          // area centroid, mesh space
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  std::array<Vec3, 3> axes;   // unit principal axes, by increasing spread
+  Eigen::Vector3d variances;  // along each axis
+};
+
+// ∫x dA and ∫x xᵀ dA = A/12 (Σ vᵢvᵢᵀ + s sᵀ) per triangle, s = Σ vᵢ.
+Result<SurfaceMoments> surfaceMoments(std::span<const Vec3> positions,
+                                      std::span<const std::uint32_t> indices) {
   const size_t triangles = indices.size() / 3;
-  std::vector<double> cumulative(triangles);
+  SurfaceMoments moments;
+  moments.cumulativeArea.resize(triangles);
   double area = 0.0;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
@@ -126,7 +141,7 @@ Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
     const double triangleArea = 0.5 * (b - a).cross(c - a).norm();
     const Eigen::Vector3d s = a + b + c;
     area += triangleArea;
-    cumulative[t] = area;
+    moments.cumulativeArea[t] = area;
     first += triangleArea * s / 3.0;
     second +=
         triangleArea / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
@@ -136,160 +151,217 @@ Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
                      "indices");
   }
   const Eigen::Vector3d mean = first / area;
-  const Eigen::Matrix3d covariance = second / area - mean * mean.transpose();
-  const Vec3 centre = (mean + shift).cast<float>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  std::array<Vec3, 3> axes;
-  for (int i = 0; i < 3; ++i) axes[i] = solver.eigenvectors().col(i).cast<float>().normalized();
+  moments.covariance = second / area - mean * mean.transpose();
+  moments.centre = (mean + shift).cast<float>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(moments.covariance);
+  for (int i = 0; i < 3; ++i) moments.axes[i] = solver.eigenvectors().col(i).cast<float>().normalized();
+  moments.variances = solver.eigenvalues();
+  return moments;
+}
 
-  const std::vector<Vec3> queries =
-      sampleSurface(positions, indices, cumulative, options.samples, options.seed);
-  const PointGrid targets(
-      sampleSurface(positions, indices, cumulative, 4 * options.samples, options.seed + 1));
-  MeshBodyFrame frame;
-  Vec3 up, left, facing;
-  float axisConfidence = 1.0f;
-  if (options.up == UpHint::kAuto) {
-    facing = axes[0];
-    const float e1 = mirrorError(queries, targets, centre, axes[1]);
-    const float e2 = mirrorError(queries, targets, centre, axes[2]);
-    left = e1 <= e2 ? axes[1] : axes[2];
-    up = e1 <= e2 ? axes[2] : axes[1];
-    axisConfidence = 1.0f - std::min(e1, e2) / std::max({e1, e2, 1e-12f});
-    frame.notes.push_back(
-        format("Front-back is the thinnest principal axis (spread %.3g against %.3g and %.3g); ",
-               std::sqrt(solver.eigenvalues()[0]), std::sqrt(solver.eigenvalues()[1]),
-               std::sqrt(solver.eigenvalues()[2])) +
-        format("of the other two, the mirror test picks left-right (error %.3g against %.3g).",
-               std::min(e1, e2), std::max(e1, e2)));
-  } else {
-    up = options.up == UpHint::kY ? Vec3::UnitY() : Vec3::UnitZ();
-    // In-plane principal axes of the surface, then the mirror test.
-    const Eigen::Vector3d u = up.cast<double>();
-    const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - u * u.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> planar(projector * covariance * projector);
-    // Eigenvalue 0 belongs to `up`; the other two span the horizontal plane.
-    std::array<Vec3, 2> horizontal;
-    int n = 0;
-    for (int i = 0; i < 3 && n < 2; ++i) {
-      const Vec3 axis = planar.eigenvectors().col(i).cast<float>().normalized();
-      if (std::abs(axis.dot(up)) < 0.5f) horizontal[n++] = axis;
-    }
-    const float e1 = mirrorError(queries, targets, centre, horizontal[0]);
-    const float e2 = mirrorError(queries, targets, centre, horizontal[1]);
-    left = e1 <= e2 ? horizontal[0] : horizontal[1];
-    facing = e1 <= e2 ? horizontal[1] : horizontal[0];
-    frame.notes.push_back(std::string("Up is +") + (options.up == UpHint::kY ? "Y" : "Z") +
-                          format(" as requested; the mirror test picks left-right (error %.3g against %.3g).",
-                                 std::min(e1, e2), std::max(e1, e2)));
+// The state of one detection, step by step: the axes found so far and the body's extent along up.
+struct FrameSearch {
+  const SurfaceMoments& moments;
+  const std::vector<Vec3>& queries;  // surface samples that are mirrored
+  const PointGrid& targets;          // denser surface samples the mirrored ones are compared with
+  MeshBodyFrame& frame;              // notes and confidences as they are decided
+  Vec3 up = Vec3::Zero();
+  Vec3 left = Vec3::Zero();
+  Vec3 facing = Vec3::Zero();
+  float axisConfidence = 1.0f;  // of the choice of the up axis among the principal axes
+  float low = 0.0f;             // lowest and highest extent along up from the centre, mesh units
+  float high = 0.0f;
+  float range = 0.0f;
+};
+
+// Steps 1-2 without a hint: front-back is the thinnest principal axis, left-right the one of the other two
+// with the better mirror plane, up the last.
+void chooseAxes(FrameSearch& search) {
+  const SurfaceMoments& m = search.moments;
+  search.facing = m.axes[0];
+  const float e1 = mirrorError(search.queries, search.targets, m.centre, m.axes[1]);
+  const float e2 = mirrorError(search.queries, search.targets, m.centre, m.axes[2]);
+  search.left = e1 <= e2 ? m.axes[1] : m.axes[2];
+  search.up = e1 <= e2 ? m.axes[2] : m.axes[1];
+  search.axisConfidence = 1.0f - std::min(e1, e2) / std::max({e1, e2, 1e-12f});
+  search.frame.notes.push_back(
+      format("Front-back is the thinnest principal axis (spread %.3g against %.3g and %.3g); ",
+             std::sqrt(m.variances[0]), std::sqrt(m.variances[1]), std::sqrt(m.variances[2])) +
+      format("of the other two, the mirror test picks left-right (error %.3g against %.3g).",
+             std::min(e1, e2), std::max(e1, e2)));
+}
+
+// Step 2 with a hint: up is the hinted mesh axis; of the surface's principal axes in the horizontal plane,
+// left-right is the one with the better mirror plane.
+void chooseAxesAround(FrameSearch& search, UpHint hint) {
+  const SurfaceMoments& m = search.moments;
+  search.up = hint == UpHint::kY ? Vec3::UnitY() : Vec3::UnitZ();
+  const Eigen::Vector3d u = search.up.cast<double>();
+  const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - u * u.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> planar(projector * m.covariance * projector);
+  // Eigenvalue 0 belongs to `up`; the other two span the horizontal plane.
+  std::array<Vec3, 2> horizontal;
+  int n = 0;
+  for (int i = 0; i < 3 && n < 2; ++i) {
+    const Vec3 axis = planar.eigenvectors().col(i).cast<float>().normalized();
+    if (std::abs(axis.dot(search.up)) < 0.5f) horizontal[n++] = axis;
   }
-  // Extent along up, ignoring the outermost 0.05% of the vertices at each end (fins and spikes of a scan).
+  const float e1 = mirrorError(search.queries, search.targets, m.centre, horizontal[0]);
+  const float e2 = mirrorError(search.queries, search.targets, m.centre, horizontal[1]);
+  search.left = e1 <= e2 ? horizontal[0] : horizontal[1];
+  search.facing = e1 <= e2 ? horizontal[1] : horizontal[0];
+  search.frame.notes.push_back(
+      std::string("Up is +") + (hint == UpHint::kY ? "Y" : "Z") +
+      format(" as requested; the mirror test picks left-right (error %.3g against %.3g).", std::min(e1, e2),
+             std::max(e1, e2)));
+}
+
+// Extent along up, ignoring the outermost 0.05% of the vertices at each end (fins and spikes of a scan).
+void measureAlongUp(FrameSearch& search, std::span<const Vec3> positions) {
   std::vector<float> heights;
   heights.reserve(positions.size());
-  for (const Vec3& p : positions) heights.push_back((p - centre).dot(up));
+  for (const Vec3& p : positions) heights.push_back((p - search.moments.centre).dot(search.up));
   const size_t skip = heights.size() / 2000;
   std::nth_element(heights.begin(), heights.begin() + skip, heights.end());
-  float low = heights[skip];
+  search.low = heights[skip];
   std::nth_element(heights.begin(), heights.end() - 1 - skip, heights.end());
-  float high = heights[heights.size() - 1 - skip];
-  float range = std::max(high - low, 1e-12f);
-  if (options.up == UpHint::kAuto) {
-    const float bottom = centreOccupancy(queries, centre, up, left, low, range, 0.03f, 0.15f);
-    const float top = centreOccupancy(queries, centre, up, left, low, range, 0.85f, 0.97f);
-    const float strength =
-        (bottom < 0 || top < 0) ? 0.0f : std::abs(top - bottom) / std::max({top, bottom, 1e-6f});
-    bool flip = false;
-    float signConfidence = 0.0f;
-    if (strength >= 0.3f) {
-      flip = bottom > top;
-      signConfidence = std::min(1.0f, strength);
-      frame.notes.push_back(
-          format("Up's sign: the middle of the slab near the feet is %.0f%% occupied against %.0f%% "
-                 "near the head (two legs against one head).",
-                 100.0 * std::min(top, bottom), 100.0 * std::max(top, bottom)));
-    } else {
-      const float centroidHeight = -low / range;
-      flip = centroidHeight < 0.5f;
-      signConfidence = std::min(1.0f, std::abs(centroidHeight - 0.5f) * 10.0f) * 0.5f;
-      frame.notes.push_back(
-          format("Up's sign from the area centroid (at %.0f%% of the height): the slab test was "
-                 "inconclusive (%.0f%% against %.0f%% central occupancy).",
-                 100.0 * std::max(centroidHeight, 1.0f - centroidHeight), 100.0 * bottom, 100.0 * top));
-    }
-    if (flip) {
-      up = -up;
-      std::swap(low, high);
-      low = -low;
-      high = -high;
-    }
-    frame.upConfidence = std::min(axisConfidence, signConfidence);
+  search.high = heights[heights.size() - 1 - skip];
+  search.range = std::max(search.high - search.low, 1e-12f);
+}
+
+// Step 3: two legs leave the middle of a slab near the feet empty while the head fills the middle of the
+// slab near the top; when that is inconclusive, the area centroid lies above mid-height.
+void chooseUpSign(FrameSearch& search) {
+  const Vec3& centre = search.moments.centre;
+  const float bottom =
+      centreOccupancy(search.queries, centre, search.up, search.left, search.low, search.range, 0.03f, 0.15f);
+  const float top =
+      centreOccupancy(search.queries, centre, search.up, search.left, search.low, search.range, 0.85f, 0.97f);
+  const float strength =
+      (bottom < 0 || top < 0) ? 0.0f : std::abs(top - bottom) / std::max({top, bottom, 1e-6f});
+  bool flip = false;
+  float signConfidence = 0.0f;
+  if (strength >= 0.3f) {
+    flip = bottom > top;
+    signConfidence = std::min(1.0f, strength);
+    search.frame.notes.push_back(
+        format("Up's sign: the middle of the slab near the feet is %.0f%% occupied against %.0f%% "
+               "near the head (two legs against one head).",
+               100.0 * std::min(top, bottom), 100.0 * std::max(top, bottom)));
   } else {
-    frame.upConfidence = 1.0f;
+    const float centroidHeight = -search.low / search.range;
+    flip = centroidHeight < 0.5f;
+    signConfidence = std::min(1.0f, std::abs(centroidHeight - 0.5f) * 10.0f) * 0.5f;
+    search.frame.notes.push_back(
+        format("Up's sign from the area centroid (at %.0f%% of the height): the slab test was "
+               "inconclusive (%.0f%% against %.0f%% central occupancy).",
+               100.0 * std::max(centroidHeight, 1.0f - centroidHeight), 100.0 * bottom, 100.0 * top));
   }
-  range = high - low;
-  // Facing's sign: feet forward of the shins.
+  if (flip) {
+    search.up = -search.up;
+    std::swap(search.low, search.high);
+    search.low = -search.low;
+    search.high = -search.high;
+  }
+  search.frame.upConfidence = std::min(search.axisConfidence, signConfidence);
+}
+
+// Step 4: the feet reach forward of the shins; when that is inconclusive, the front of the head slab (nose
+// and face) sticks out further from its mean than the back.
+void chooseFacingSign(FrameSearch& search) {
+  const Vec3& centre = search.moments.centre;
+  const Vec3& up = search.up;
+  const float low = search.low, range = search.range;
   double feet = 0.0, shins = 0.0;
   int feetCount = 0, shinCount = 0;
-  forSlab(queries, centre, up, low, range, 0.0f, 0.05f, [&](const Vec3& d) {
-    feet += d.dot(facing);
+  forSlab(search.queries, centre, up, low, range, 0.0f, 0.05f, [&](const Vec3& d) {
+    feet += d.dot(search.facing);
     ++feetCount;
   });
-  forSlab(queries, centre, up, low, range, 0.12f, 0.25f, [&](const Vec3& d) {
-    shins += d.dot(facing);
+  forSlab(search.queries, centre, up, low, range, 0.12f, 0.25f, [&](const Vec3& d) {
+    shins += d.dot(search.facing);
     ++shinCount;
   });
   const float reach = feetCount > 5 && shinCount > 5 ? float(feet / feetCount - shins / shinCount) : 0.0f;
   const float reachStrength = std::abs(reach) / (0.02f * range);
   if (reachStrength >= 0.25f) {
-    if (reach < 0) facing = -facing;
-    frame.facingConfidence = std::min(1.0f, reachStrength);
-    frame.notes.push_back(format("Facing: the feet reach %.2g%% of the height ahead of the shins.",
-                                 100.0 * std::abs(reach) / range));
-  } else {
-    // The face: the front of the head slab sticks out further from its mean than the back.
-    float lo = 1e30f, hi = -1e30f;
-    double sum = 0.0;
-    int count = 0;
-    forSlab(queries, centre, up, low, range, 0.86f, 0.96f, [&](const Vec3& d) {
-      const float z = d.dot(facing);
-      lo = std::min(lo, z);
-      hi = std::max(hi, z);
-      sum += z;
-      ++count;
-    });
-    const float meanZ = count > 0 ? float(sum / count) : 0.0f;
-    const float skew = count > 5 ? (hi - meanZ) - (meanZ - lo) : 0.0f;
-    if (skew < 0) facing = -facing;
-    frame.facingConfidence = std::min(1.0f, std::abs(skew) / (0.02f * range)) * 0.5f;
-    frame.notes.push_back(
-        format("Facing from the head's profile (nose side %.2g%% of the height further out): the "
-               "feet test was inconclusive.",
-               100.0 * std::abs(skew) / range));
+    if (reach < 0) search.facing = -search.facing;
+    search.frame.facingConfidence = std::min(1.0f, reachStrength);
+    search.frame.notes.push_back(format("Facing: the feet reach %.2g%% of the height ahead of the shins.",
+                                        100.0 * std::abs(reach) / range));
+    return;
   }
-  left = up.cross(facing).normalized();
-  frame.up = up;
-  frame.facing = facing;
-  frame.left = left;
-  frame.origin = centre + low * up;
-  frame.height = range;
-  frame.symmetryError = mirrorError(queries, targets, centre, left) / range;
-  const LengthUnit* unit = humanHeightUnit(range, false);
-  if (unit != nullptr) {
+  float lo = 1e30f, hi = -1e30f;
+  double sum = 0.0;
+  int count = 0;
+  forSlab(search.queries, centre, up, low, range, 0.86f, 0.96f, [&](const Vec3& d) {
+    const float z = d.dot(search.facing);
+    lo = std::min(lo, z);
+    hi = std::max(hi, z);
+    sum += z;
+    ++count;
+  });
+  const float meanZ = count > 0 ? float(sum / count) : 0.0f;
+  const float skew = count > 5 ? (hi - meanZ) - (meanZ - lo) : 0.0f;
+  if (skew < 0) search.facing = -search.facing;
+  search.frame.facingConfidence = std::min(1.0f, std::abs(skew) / (0.02f * range)) * 0.5f;
+  search.frame.notes.push_back(
+      format("Facing from the head's profile (nose side %.2g%% of the height further out): the "
+             "feet test was inconclusive.",
+             100.0 * std::abs(skew) / range));
+}
+
+// Step 5: the unit that makes the height human, else a rescale to 1.75 m.
+void chooseUnit(MeshBodyFrame& frame) {
+  const float range = frame.height;
+  if (const LengthUnit* unit = humanHeightUnit(range, false)) {
     frame.unit = unit->name;
     frame.metresPerUnit = unit->metres;
-  }
-  if (unit == nullptr) {
-    frame.unit = "rescaled";
-    frame.metresPerUnit = 1.75f / range;
-    frame.notes.push_back(
-        format("Rescaled: a height of %.4g units is no human height in m, cm, mm, inch, dm or ft, "
-               "so it is scaled by %.4g to 1.75 m.",
-               range, frame.metresPerUnit));
-  } else {
     frame.notes.push_back(
         format("Unit: a height of %.4g units is %.3g m in ", range, range * frame.metresPerUnit) +
         frame.unit + ".");
+    return;
   }
+  frame.unit = "rescaled";
+  frame.metresPerUnit = 1.75f / range;
+  frame.notes.push_back(
+      format("Rescaled: a height of %.4g units is no human height in m, cm, mm, inch, dm or ft, "
+             "so it is scaled by %.4g to 1.75 m.",
+             range, frame.metresPerUnit));
+}
+
+}  // namespace
+
+Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
+                                          std::span<const std::uint32_t> indices,
+                                          const MeshBodyFrameOptions& options) {
+  if (Status status = checkTriangles(positions, indices); !status) return status.error();
+  Result<SurfaceMoments> moments = surfaceMoments(positions, indices);
+  if (!moments) return moments.error();
+  const std::vector<Vec3> queries =
+      sampleSurface(positions, indices, moments->cumulativeArea, options.samples, options.seed);
+  const PointGrid targets(
+      sampleSurface(positions, indices, moments->cumulativeArea, 4 * options.samples, options.seed + 1));
+  MeshBodyFrame frame;
+  FrameSearch search{*moments, queries, targets, frame};
+  if (options.up == UpHint::kAuto) {
+    chooseAxes(search);
+    measureAlongUp(search, positions);
+    chooseUpSign(search);
+  } else {
+    chooseAxesAround(search, options.up);
+    measureAlongUp(search, positions);
+    frame.upConfidence = 1.0f;
+  }
+  search.range = search.high - search.low;
+  chooseFacingSign(search);
+  frame.up = search.up;
+  frame.facing = search.facing;
+  frame.left = search.up.cross(search.facing).normalized();
+  frame.origin = moments->centre + search.low * search.up;
+  frame.height = search.range;
+  frame.symmetryError = mirrorError(queries, targets, moments->centre, frame.left) / search.range;
+  chooseUnit(frame);
   return frame;
 }
 

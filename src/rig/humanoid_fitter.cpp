@@ -107,13 +107,36 @@ constexpr std::pair<J, J> kMirrorPairs[] = {
 
 }  // namespace
 
-Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
-                                const HumanoidFitOptions& options) {
-  // Closing holes also bridges narrow gaps between limbs (a hand hanging beside the thigh): when the
-  // extremities are not all found, the solid is built again with less closing.
+namespace {
+
+// The solids and landmarks a fit stands on. Closing holes also bridges narrow gaps between limbs (a hand
+// hanging beside the thigh), so the solid may be closed less than asked (`closing`); an arm resting on the
+// body may need a solid cut along surface seams (`armField`, `armMarks`), whose arm paths are used for the
+// side whose uncut path was the shorter.
+struct FitSolids {
+  SolidField field;                              // the solid the trunk and legs are fitted in
+  HumanoidLandmarks marks;                       // found in `field`
+  int closing = 0;                               // voxels of closing `field` was built with
+  int seamCells = 0;                             // voxels cut in `armField`, 0 when not cut
+  std::optional<SolidField> armField;            // the cut solid, when cutting found agreeing arms
+  std::optional<HumanoidLandmarks> armMarks;     // found in `armField`
+  std::array<bool, 2> cutSide = {false, false};  // per side (left, right): the arm is fitted in `armField`
+
+  const MedialPath& armPath(int side) const {
+    const HumanoidLandmarks& source = cutSide[side] ? *armMarks : marks;
+    return source.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm];
+  }
+  const SolidField& armSolid(int side) const { return cutSide[side] ? *armField : field; }
+};
+
+// The solid and landmarks, closing less when the extremities are not all found.
+Result<FitSolids> findLandmarksClosingLess(std::span<const Vec3> positions,
+                                           std::span<const std::uint32_t> indices,
+                                           const HumanoidFitOptions& options,
+                                           Result<HumanoidLandmarks>& found) {
   Result<SolidField> field = buildSolidField(positions, indices, options.resolution, options.closingRadius);
   if (!field) return field.error();
-  Result<HumanoidLandmarks> found = findHumanoidLandmarks(*field);
+  found = findHumanoidLandmarks(*field);
   int closing = options.closingRadius;
   while (!found && closing > 0) {
     --closing;
@@ -124,71 +147,62 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
     field = std::move(finer);
     found = std::move(retried);
   }
-  // An arm resting on the body (a forearm on the hip) merges with it in the voxels, so the path to its
-  // hand runs through the hip and the hand found is an elbow or a thigh: its path is then much shorter
-  // than the other arm's. The solid is cut where surfaces far apart along the surface meet, and searched
-  // again, from the closing reached so far down.
-  // The arms are fitted in the cut solid, the trunk and legs in the uncut one when it gave them (cutting
-  // also parts thighs pressed together, which moves the leg paths off the hip joints).
-  int seamCells = 0;
-  std::optional<SolidField> armField;
-  std::optional<HumanoidLandmarks> armMarks;
-  if (!found || !humanoidArmsAgree(*found)) {
-    float lowY = std::numeric_limits<float>::infinity(), highY = -lowY;
-    for (const Vec3& p : positions) {
-      lowY = std::min(lowY, p.y());
-      highY = std::max(highY, p.y());
-    }
-    const float meshHeight = highY - lowY;
-    for (int radius = closing; radius >= 0; --radius) {
-      Result<SolidField> closed = buildSolidField(positions, indices, options.resolution, radius);
-      if (!closed) break;
-      SeamCut cut = cutSurfaceSeams(*closed, positions, indices, kSeamJump * meshHeight);
-      if (cut.cutCells == 0) continue;
-      Result<HumanoidLandmarks> retried = findHumanoidLandmarks(cut.field);
-      if (!retried || !humanoidArmsAgree(*retried)) continue;
-      seamCells = cut.cutCells;
-      armField = std::move(cut.field);
-      armMarks = std::move(*retried);
-      if (!found) {
-        field = std::move(closed);
-        found = Result<HumanoidLandmarks>(*armMarks);
-        closing = radius;
-      }
-      break;
-    }
+  FitSolids solids;
+  solids.field = std::move(*field);
+  solids.closing = closing;
+  return solids;
+}
+
+// An arm resting on the body (a forearm on the hip) merges with it in the voxels, so the path to its hand
+// runs through the hip and the hand found is an elbow or a thigh: its path is then much shorter than the
+// other arm's. The solid is cut where surfaces far apart along the surface meet, and searched again, from
+// the closing reached so far down. The arms are fitted in the cut solid, the trunk and legs in the uncut one
+// when it gave them (cutting also parts thighs pressed together, which moves the leg paths off the hip
+// joints).
+void cutAlongSeams(FitSolids& solids, Result<HumanoidLandmarks>& found, std::span<const Vec3> positions,
+                   std::span<const std::uint32_t> indices, const HumanoidFitOptions& options) {
+  float lowY = std::numeric_limits<float>::infinity(), highY = -lowY;
+  for (const Vec3& p : positions) {
+    lowY = std::min(lowY, p.y());
+    highY = std::max(highY, p.y());
   }
+  const float meshHeight = highY - lowY;
+  for (int radius = solids.closing; radius >= 0; --radius) {
+    Result<SolidField> closed = buildSolidField(positions, indices, options.resolution, radius);
+    if (!closed) break;
+    SeamCut cut = cutSurfaceSeams(*closed, positions, indices, kSeamJump * meshHeight);
+    if (cut.cutCells == 0) continue;
+    Result<HumanoidLandmarks> retried = findHumanoidLandmarks(cut.field);
+    if (!retried || !humanoidArmsAgree(*retried)) continue;
+    solids.seamCells = cut.cutCells;
+    solids.armField = std::move(cut.field);
+    solids.armMarks = std::move(*retried);
+    if (!found) {
+      solids.field = std::move(*closed);
+      found = Result<HumanoidLandmarks>(*solids.armMarks);
+      solids.closing = radius;
+    }
+    return;
+  }
+}
+
+Result<FitSolids> findFitSolids(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                                const HumanoidFitOptions& options) {
+  Result<HumanoidLandmarks> found = makeError(ErrorCode::kInvalidData, "no landmarks searched");
+  Result<FitSolids> solids = findLandmarksClosingLess(positions, indices, options, found);
+  if (!solids) return solids;
+  if (!found || !humanoidArmsAgree(*found)) cutAlongSeams(*solids, found, positions, indices, options);
   if (!found) return found.error();
-  const HumanoidLandmarks& marks = *found;
-  // Per side (left, right), the solid and path an arm is fitted on: the cut ones for an arm whose uncut
-  // path was the shorter.
-  const float leftLength = marks.paths[HumanoidLandmarks::kLeftArm].length();
-  const float rightLength = marks.paths[HumanoidLandmarks::kRightArm].length();
-  const std::array<bool, 2> cutSide = {armMarks.has_value() && leftLength < rightLength,
-                                       armMarks.has_value() && rightLength < leftLength};
-  const auto armPath = [&](int side) -> const MedialPath& {
-    const HumanoidLandmarks& source = cutSide[side] ? *armMarks : marks;
-    return source.paths[side == 0 ? HumanoidLandmarks::kLeftArm : HumanoidLandmarks::kRightArm];
-  };
-  const auto armSolid = [&](int side) -> const SolidField& { return cutSide[side] ? *armField : *field; };
-  const float height = marks.height();
-  const float floorY = marks.floorY;
+  solids->marks = std::move(*found);
+  const float leftLength = solids->marks.paths[HumanoidLandmarks::kLeftArm].length();
+  const float rightLength = solids->marks.paths[HumanoidLandmarks::kRightArm].length();
+  solids->cutSide = {solids->armMarks.has_value() && leftLength < rightLength,
+                     solids->armMarks.has_value() && rightLength < leftLength};
+  return solids;
+}
 
-  HumanoidFit fit;
-  fit.height = height;
-  fit.detected = marks.notes;
-  if (closing != options.closingRadius) {
-    fit.assumptions.push_back("limbs touching after closing holes of " +
-                              std::to_string(options.closingRadius) + " voxels: the solid was closed by " +
-                              std::to_string(closing) + " instead");
-  }
-  if (seamCells > 0) {
-    fit.detected.push_back("an arm touching the body: " + std::to_string(seamCells) +
-                           " voxels cut where surfaces far apart along the surface meet");
-  }
-  std::vector<Vec3>& joints = fit.joints;
-  joints.assign(kHumanoidJointCount, Vec3::Zero());
-
+// Hips to head top at fixed fractions of the head-to-pelvis medial path.
+void placeTrunk(const HumanoidLandmarks& marks, std::vector<Vec3>& joints) {
   const MedialPath& trunk = marks.paths[HumanoidLandmarks::kTrunk];
   const TrunkFractions fractions;
   const float trunkLength = trunk.length();
@@ -199,22 +213,31 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   joints[idx(J::kNeck)] = trunk.at(fractions.neck * trunkLength);
   joints[idx(J::kHead)] = trunk.at(fractions.head * trunkLength);
   joints[idx(J::kHeadTop)] = Vec3(joints[idx(J::kHead)].x(), marks.topY, joints[idx(J::kHead)].z());
+}
 
-  // Both arms; a body is symmetric, so when one hand was found flat and the other not, the other takes its
-  // hand length.
-  const Vec3& neck = joints[idx(J::kNeck)];
+// Both arms; a body is symmetric, so when one hand was found flat and the other not, the other takes its
+// hand length.
+std::array<ArmFit, 2> fitArms(const FitSolids& solids, const Vec3& neck, float height) {
   const float shoulderY = neck.y() - kShoulderBelowNeck * height;
   std::array<ArmFit, 2> arms;
   for (int side = 0; side < 2; ++side) {
-    arms[side] = fitHumanoidArm(armSolid(side), armPath(side), height, shoulderY, neck.x());
+    arms[side] = fitHumanoidArm(solids.armSolid(side), solids.armPath(side), height, shoulderY, neck.x());
   }
   for (int side = 0; side < 2; ++side) {
     const ArmFit& other = arms[1 - side];
     if (arms[side].flatHand || !other.flatHand) continue;
-    arms[side] = fitHumanoidArm(armSolid(side), armPath(side), height, shoulderY, neck.x(), other.handLength);
+    arms[side] = fitHumanoidArm(solids.armSolid(side), solids.armPath(side), height, shoulderY, neck.x(),
+                                other.handLength);
   }
-  for (const ArmFit& each : arms) fit.detected.push_back(each.note);
+  return arms;
+}
 
+// The legs along their medial paths (hip below the hips joint, ankle at a fixed height, knee half way),
+// the arms where they were fitted, and each clavicle near the top of the sternum.
+void placeLimbs(const HumanoidLandmarks& marks, const std::array<ArmFit, 2>& arms,
+                std::vector<Vec3>& joints) {
+  const float height = marks.height();
+  const Vec3 neck = joints[idx(J::kNeck)];
   for (int side = 0; side < 2; ++side) {
     const int arm = side == 0 ? 0 : idx(J::kRightShoulder) - idx(J::kLeftShoulder);
     const int leg = side == 0 ? 0 : idx(J::kRightUpLeg) - idx(J::kLeftUpLeg);
@@ -225,7 +248,7 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
     const Vec3 thigh = legPath.at(arcWhereDescendsTo(legPath, hipY - 0.05f * height));
     const Vec3 hip(thigh.x(), hipY, thigh.z());
     const float hipArc = legPath.arcOfNearest(hip);
-    const float ankleArc = arcWhereDescendsTo(legPath, floorY + kAnkleHeight * height);
+    const float ankleArc = arcWhereDescendsTo(legPath, marks.floorY + kAnkleHeight * height);
     joints[idx(J::kLeftUpLeg) + leg] = hip;
     joints[idx(J::kLeftLeg) + leg] = legPath.at(0.5f * (hipArc + ankleArc));
     joints[idx(J::kLeftFoot) + leg] = legPath.at(ankleArc);
@@ -235,7 +258,6 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
     joints[idx(J::kLeftArm) + arm] = armFit.shoulder;
     joints[idx(J::kLeftForeArm) + arm] = armFit.elbow;
     joints[idx(J::kLeftHand) + arm] = armFit.wrist;
-    // The clavicle starts near the top of the sternum, on its own side of the neck.
     const float sideSign = side == 0 ? 1.0f : -1.0f;
     Vec3 clavicle =
         neck + kClavicleShare * (armFit.shoulder - neck) - Vec3(0.0f, kClavicleDrop * height, 0.0f);
@@ -243,62 +265,99 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
       clavicle.x() = neck.x() + sideSign * kClavicleSide * height;
     joints[idx(J::kLeftShoulder) + arm] = clavicle;
   }
+}
 
-  int movedInside = 0;
+// Joints outside the solid moved into it; returns how many moved.
+int moveIntoSolid(const SolidField& field, std::vector<Vec3>& joints) {
+  int moved = 0;
   for (Vec3& joint : joints) {
-    bool moved = false;
-    joint = moveInside(*field, joint, moved);
-    movedInside += moved ? 1 : 0;
+    bool movedThis = false;
+    joint = moveInside(field, joint, movedThis);
+    moved += movedThis ? 1 : 0;
   }
-  if (movedInside > 0) {
-    fit.warnings.push_back(std::to_string(movedInside) +
-                           " joints fell outside the volume and were moved inside");
-  }
+  return moved;
+}
 
-  if (options.symmetrize) {
-    const float centreX = joints[idx(J::kHips)].x();
-    const auto mirror = [centreX](const Vec3& p) { return Vec3(2.0f * centreX - p.x(), p.y(), p.z()); };
-    int symmetric = 0;
-    float worst = 0.0f;
-    for (const auto& [left, right] : kMirrorPairs) {
-      const float mismatch = (joints[idx(left)] - mirror(joints[idx(right)])).norm();
-      worst = std::max(worst, mismatch);
-      if (mismatch > options.symmetryTolerance * height) continue;
-      const Vec3 average = 0.5f * (joints[idx(left)] + mirror(joints[idx(right)]));
-      joints[idx(left)] = average;
-      joints[idx(right)] = mirror(average);
-      ++symmetric;
-    }
-    const int pairs = static_cast<int>(std::size(kMirrorPairs));
-    if (symmetric == pairs) {
-      for (const J centre : {J::kSpine, J::kSpine1, J::kSpine2, J::kNeck, J::kHead, J::kHeadTop}) {
-        joints[idx(centre)].x() = centreX;
-      }
-    }
-    fit.detected.push_back(std::to_string(symmetric) + " of " + std::to_string(pairs) +
-                           " left/right joint pairs mirror each other within " +
-                           percent(options.symmetryTolerance) + " of the height (worst " +
-                           percent(worst / height) +
-                           "): made symmetric about x = " + std::to_string(centreX));
+// Left/right pairs that mirror each other about the hips within the tolerance are made exactly symmetric,
+// and the centre line straight when all do; returns the note saying so.
+std::string symmetrize(std::vector<Vec3>& joints, const HumanoidFitOptions& options, float height) {
+  const float centreX = joints[idx(J::kHips)].x();
+  const auto mirror = [centreX](const Vec3& p) { return Vec3(2.0f * centreX - p.x(), p.y(), p.z()); };
+  int symmetric = 0;
+  float worst = 0.0f;
+  for (const auto& [left, right] : kMirrorPairs) {
+    const float mismatch = (joints[idx(left)] - mirror(joints[idx(right)])).norm();
+    worst = std::max(worst, mismatch);
+    if (mismatch > options.symmetryTolerance * height) continue;
+    const Vec3 average = 0.5f * (joints[idx(left)] + mirror(joints[idx(right)]));
+    joints[idx(left)] = average;
+    joints[idx(right)] = mirror(average);
+    ++symmetric;
   }
-  // A joint in a voxel the surface passes through (a flat hand one or two voxels thick, or a joint the
-  // mirroring moved) may still lie outside the true surface: it is checked against the triangles and
-  // moved to the nearest point inside within a voxel.
-  int movedToSurface = 0;
+  const int pairs = static_cast<int>(std::size(kMirrorPairs));
+  if (symmetric == pairs) {
+    for (const J centre : {J::kSpine, J::kSpine1, J::kSpine2, J::kNeck, J::kHead, J::kHeadTop}) {
+      joints[idx(centre)].x() = centreX;
+    }
+  }
+  return std::to_string(symmetric) + " of " + std::to_string(pairs) +
+         " left/right joint pairs mirror each other within " + percent(options.symmetryTolerance) +
+         " of the height (worst " + percent(worst / height) +
+         "): made symmetric about x = " + std::to_string(centreX);
+}
+
+// A joint in a voxel the surface passes through (a flat hand one or two voxels thick, or a joint the
+// mirroring moved) may still lie outside the true surface: it is checked against the triangles and moved to
+// the nearest point inside within a voxel. Returns how many moved.
+int moveInsideSurface(const SolidField& field, std::span<const Vec3> positions,
+                      std::span<const std::uint32_t> indices, std::vector<Vec3>& joints) {
+  int moved = 0;
   for (int j = 0; j < kHumanoidJointCount; ++j) {
     if (j == idx(J::kHeadTop)) continue;  // an end point on the top of the head, not a joint
     Vec3& joint = joints[j];
-    const Eigen::Vector3i at = field->grid.cellOf(joint);
-    if (field->grid.cells[field->grid.index(at.x(), at.y(), at.z())] == VoxelGrid::kInside) continue;
-    bool moved = false;
-    const float voxel = field->grid.voxelSize;
+    const Eigen::Vector3i at = field.grid.cellOf(joint);
+    if (field.grid.cells[field.grid.index(at.x(), at.y(), at.z())] == VoxelGrid::kInside) continue;
+    bool movedThis = false;
+    const float voxel = field.grid.voxelSize;
     joint = nearestInsideMesh(joint, positions, indices, kInsideSearchStep * voxel,
-                              kInsideSearchRadius * voxel, moved);
-    movedToSurface += moved ? 1 : 0;
+                              kInsideSearchRadius * voxel, movedThis);
+    moved += movedThis ? 1 : 0;
   }
-  if (movedToSurface > 0) {
+  return moved;
+}
+
+}  // namespace
+
+Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                                const HumanoidFitOptions& options) {
+  Result<FitSolids> solids = findFitSolids(positions, indices, options);
+  if (!solids) return solids.error();
+  const HumanoidLandmarks& marks = solids->marks;
+  const float height = marks.height();
+  HumanoidFit fit;
+  fit.height = height;
+  fit.detected = marks.notes;
+  if (solids->closing != options.closingRadius) {
+    fit.assumptions.push_back("limbs touching after closing holes of " +
+                              std::to_string(options.closingRadius) + " voxels: the solid was closed by " +
+                              std::to_string(solids->closing) + " instead");
+  }
+  if (solids->seamCells > 0) {
+    fit.detected.push_back("an arm touching the body: " + std::to_string(solids->seamCells) +
+                           " voxels cut where surfaces far apart along the surface meet");
+  }
+  std::vector<Vec3>& joints = fit.joints;
+  joints.assign(kHumanoidJointCount, Vec3::Zero());
+  placeTrunk(marks, joints);
+  const std::array<ArmFit, 2> arms = fitArms(*solids, joints[idx(J::kNeck)], height);
+  for (const ArmFit& each : arms) fit.detected.push_back(each.note);
+  placeLimbs(marks, arms, joints);
+  if (const int moved = moveIntoSolid(solids->field, joints); moved > 0)
+    fit.warnings.push_back(std::to_string(moved) + " joints fell outside the volume and were moved inside");
+  if (options.symmetrize) fit.detected.push_back(symmetrize(joints, options, height));
+  if (const int moved = moveInsideSurface(solids->field, positions, indices, joints); moved > 0) {
     fit.warnings.push_back(
-        std::to_string(movedToSurface) +
+        std::to_string(moved) +
         " joints lay outside the surface in voxels it passes through and were moved inside");
   }
   fit.assumptions.push_back("upright body: +Y up, facing +Z, left +X");

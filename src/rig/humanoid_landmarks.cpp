@@ -116,151 +116,179 @@ float MedialPath::arcOfNearest(const Vec3& point) const {
   return arc;
 }
 
-Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
-  const int cells = field.grid.cellCount();
-  if (field.mainComponent < 0) {
-    return makeError(ErrorCode::kInvalidData,
-                     "expected a closed or nearly closed body, found no solid volume");
-  }
-  HumanoidLandmarks marks;
+namespace {
+
+// Floor, top and the deepest cell's depth of the main component, into `marks`; returns the depth.
+float measureSolid(const SolidField& field, HumanoidLandmarks& marks) {
   marks.floorY = std::numeric_limits<float>::infinity();
   marks.topY = -std::numeric_limits<float>::infinity();
   float maxDepth = 0.0f;
-  for (int cell = 0; cell < cells; ++cell) {
+  for (int cell = 0; cell < field.grid.cellCount(); ++cell) {
     if (!field.inMain(cell)) continue;
     const float y = centreOf(field, cell).y();
     marks.floorY = std::min(marks.floorY, y);
     marks.topY = std::max(marks.topY, y);
     maxDepth = std::max(maxDepth, field.depth[cell]);
   }
+  return maxDepth;
+}
+
+// The torso seed: the deepest cell between 40 % and 70 % of the height, or -1.
+int torsoSeed(const SolidField& field, const HumanoidLandmarks& marks) {
   const float height = marks.height();
   int seed = -1;
-  for (int cell = 0; cell < cells; ++cell) {
+  for (int cell = 0; cell < field.grid.cellCount(); ++cell) {
     if (!field.inMain(cell)) continue;
     const float y = centreOf(field, cell).y() - marks.floorY;
     if (y < 0.4f * height || y > 0.7f * height) continue;
     if (seed < 0 || field.depth[cell] > field.depth[seed]) seed = cell;
   }
-  if (seed < 0)
-    return makeError(ErrorCode::kInvalidData, "expected a torso at mid height, found no solid there");
-  marks.seed = centreOf(field, seed);
+  return seed;
+}
 
-  // Five extremities: the geodesically farthest points from the torso in the regions where an upright body
-  // has them (legs and arms may touch each other, so one region per extremity rather than one search).
-  const VoxelDistances geodesic = voxelShortestPaths(field, seed);
-  // Medial paths: shortest paths where a step through deep cells is cheap.
-  std::vector<float> weight(cells, 1.0f);
-  for (int cell = 0; cell < cells; ++cell) {
+// Per cell, the step weight of the medial paths: a step through deep cells is cheap.
+std::vector<float> medialWeights(const SolidField& field, float maxDepth) {
+  std::vector<float> weight(field.grid.cellCount(), 1.0f);
+  for (int cell = 0; cell < field.grid.cellCount(); ++cell) {
     if (!field.inMain(cell)) continue;
     const float relative = std::max(field.depth[cell], 0.5f * field.grid.voxelSize) / maxDepth;
     weight[cell] = std::min(1000.0f, 1.0f / (relative * relative));
   }
-  const VoxelDistances medial = voxelShortestPaths(field, seed, weight);
-  // Candidates are local maxima of a distance (no cell within kPeakRadius voxels is farther), so a region's
-  // boundary cutting through a limb (a thigh entering the hands' region) does not count.
+  return weight;
+}
+
+// True when no cell within kPeakRadius voxels of `cell` is farther: candidates are local maxima of a
+// distance, so a region's boundary cutting through a limb (a thigh entering the hands' region) does not
+// count.
+bool isPeak(const SolidField& field, const std::vector<float>& distance, int cell) {
   const Eigen::Vector3i& dims = field.grid.dims;
-  const auto isPeak = [&](const std::vector<float>& distance, int cell) {
-    const int x = cell % dims.x(), y = (cell / dims.x()) % dims.y(), z = cell / (dims.x() * dims.y());
-    for (int oz = std::max(0, z - kPeakRadius); oz <= std::min(dims.z() - 1, z + kPeakRadius); ++oz) {
-      for (int oy = std::max(0, y - kPeakRadius); oy <= std::min(dims.y() - 1, y + kPeakRadius); ++oy) {
-        for (int ox = std::max(0, x - kPeakRadius); ox <= std::min(dims.x() - 1, x + kPeakRadius); ++ox) {
-          const int other = field.grid.index(ox, oy, oz);
-          if (std::isfinite(distance[other]) && distance[other] > distance[cell]) return false;
-        }
+  const int x = cell % dims.x(), y = (cell / dims.x()) % dims.y(), z = cell / (dims.x() * dims.y());
+  for (int oz = std::max(0, z - kPeakRadius); oz <= std::min(dims.z() - 1, z + kPeakRadius); ++oz) {
+    for (int oy = std::max(0, y - kPeakRadius); oy <= std::min(dims.y() - 1, y + kPeakRadius); ++oy) {
+      for (int ox = std::max(0, x - kPeakRadius); ox <= std::min(dims.x() - 1, x + kPeakRadius); ++ox) {
+        const int other = field.grid.index(ox, oy, oz);
+        if (std::isfinite(distance[other]) && distance[other] > distance[cell]) return false;
       }
     }
-    return true;
-  };
-  const auto farthestIn = [&](const std::vector<float>& distance, auto&& inRegion) {
-    int best = -1;
-    for (int cell = 0; cell < cells; ++cell) {
-      if (!std::isfinite(distance[cell])) continue;
-      if (best >= 0 && distance[cell] <= distance[best]) continue;
-      if (!inRegion(centreOf(field, cell)) || !isPeak(distance, cell)) continue;
-      best = cell;
-    }
-    return best;
-  };
+  }
+  return true;
+}
+
+// The farthest peak of `distance` whose cell centre satisfies `inRegion`, or -1.
+template <typename Region>
+int farthestIn(const SolidField& field, const std::vector<float>& distance, Region&& inRegion) {
+  int best = -1;
+  for (int cell = 0; cell < field.grid.cellCount(); ++cell) {
+    if (!std::isfinite(distance[cell])) continue;
+    if (best >= 0 && distance[cell] <= distance[best]) continue;
+    if (!inRegion(centreOf(field, cell)) || !isPeak(field, distance, cell)) continue;
+    best = cell;
+  }
+  return best;
+}
+
+// The cells of the five extremities.
+struct Extremities {
+  int leftFoot = -1;
+  int rightFoot = -1;
+  int leftHand = -1;
+  int rightHand = -1;
+  int head = -1;
+};
+
+// Five extremities: the geodesically farthest points from the torso in the regions where an upright body
+// has them (legs and arms may touch each other, so one region per extremity rather than one search).
+Result<Extremities> findExtremities(const SolidField& field, const VoxelDistances& geodesic,
+                                    const HumanoidLandmarks& marks) {
+  const float height = marks.height();
   const float centreX = marks.seed.x();
   const float lowBand = marks.floorY + kFeetBand * height;
-  const int leftFoot =
-      farthestIn(geodesic.distance, [&](const Vec3& p) { return p.y() < lowBand && p.x() > centreX; });
-  const int rightFoot =
-      farthestIn(geodesic.distance, [&](const Vec3& p) { return p.y() < lowBand && p.x() <= centreX; });
   const auto inHeadRegion = [&](const Vec3& p) {
     return p.y() > marks.floorY + kHeadBand * height && std::abs(p.x() - centreX) < kHeadHalfWidth * height;
   };
+  Extremities ends;
+  ends.leftFoot =
+      farthestIn(field, geodesic.distance, [&](const Vec3& p) { return p.y() < lowBand && p.x() > centreX; });
+  ends.rightFoot = farthestIn(field, geodesic.distance,
+                              [&](const Vec3& p) { return p.y() < lowBand && p.x() <= centreX; });
   // Hands anywhere from hanging beside the thighs to raised: the farthest extremity off the mid-plane that
   // is not a foot or the head.
-  const int leftHand = farthestIn(geodesic.distance, [&](const Vec3& p) {
+  ends.leftHand = farthestIn(field, geodesic.distance, [&](const Vec3& p) {
     return p.y() >= lowBand && p.x() > centreX + kHandsOutside * height && !inHeadRegion(p);
   });
-  const int rightHand = farthestIn(geodesic.distance, [&](const Vec3& p) {
+  ends.rightHand = farthestIn(field, geodesic.distance, [&](const Vec3& p) {
     return p.y() >= lowBand && p.x() < centreX - kHandsOutside * height && !inHeadRegion(p);
   });
-  const int head = farthestIn(geodesic.distance, inHeadRegion);
+  ends.head = farthestIn(field, geodesic.distance, inHeadRegion);
   const std::pair<int, const char*> found[] = {
-      {leftFoot, "a left foot (x > the torso's, in the lowest quarter)"},
-      {rightFoot, "a right foot (x < the torso's, in the lowest quarter)"},
-      {leftHand, "a left hand (an extremity to the +X side)"},
-      {rightHand, "a right hand (an extremity to the -X side)"},
-      {head, "a head (an extremity at the top, above the torso)"}};
+      {ends.leftFoot, "a left foot (x > the torso's, in the lowest quarter)"},
+      {ends.rightFoot, "a right foot (x < the torso's, in the lowest quarter)"},
+      {ends.leftHand, "a left hand (an extremity to the +X side)"},
+      {ends.rightHand, "a right hand (an extremity to the -X side)"},
+      {ends.head, "a head (an extremity at the top, above the torso)"}};
   for (const auto& [cell, what] : found) {
     if (cell < 0 || geodesic.distance[cell] < kMinimumReach * height) {
       return makeError(ErrorCode::kInvalidData, std::string("expected ") + what +
                                                     ", found none; is the body upright (+Y), facing +Z?");
     }
   }
+  return ends;
+}
 
-  const std::vector<int> headCells = tracePath(medial, head);
-  const std::vector<int> leftLegCells = tracePath(medial, leftFoot);
-  const std::vector<int> rightLegCells = tracePath(medial, rightFoot);
-  const std::vector<int> leftArmCells = tracePath(medial, leftHand);
-  const std::vector<int> rightArmCells = tracePath(medial, rightHand);
+// The medial paths from the torso seed to each extremity, as cells, extremity first.
+struct ExtremityPaths {
+  std::vector<int> head;
+  std::vector<int> leftLeg;
+  std::vector<int> rightLeg;
+  std::vector<int> leftArm;
+  std::vector<int> rightArm;
+};
 
-  // The crotch: the highest height below the torso where the two legs' medial paths are separated, i.e. the
-  // point midway between them is outside the body or much shallower than either leg (thighs that touch).
-  const MedialPath fullLeft = smoothPath(field, leftLegCells, static_cast<int>(leftLegCells.size()) - 1);
-  const MedialPath fullRight = smoothPath(field, rightLegCells, static_cast<int>(rightLegCells.size()) - 1);
+// The crotch: the highest height below the torso where the two legs' medial paths are separated, i.e. the
+// point midway between them is outside the body or much shallower than either leg (thighs that touch).
+Vec3 findCrotch(const SolidField& field, const ExtremityPaths& paths, const HumanoidLandmarks& marks) {
+  const MedialPath fullLeft = smoothPath(field, paths.leftLeg, static_cast<int>(paths.leftLeg.size()) - 1);
+  const MedialPath fullRight = smoothPath(field, paths.rightLeg, static_cast<int>(paths.rightLeg.size()) - 1);
   const float step = field.grid.voxelSize;
-  marks.crotch = 0.5f * (fullLeft.points.front() + fullRight.points.front());
-  for (float y = marks.seed.y(); y > marks.floorY + kLowestCrotch * height; y -= step) {
+  for (float y = marks.seed.y(); y > marks.floorY + kLowestCrotch * marks.height(); y -= step) {
     const Vec3 left = pointAtHeight(fullLeft, y);
     const Vec3 right = pointAtHeight(fullRight, y);
     const Vec3 middle = 0.5f * (left + right);
     const float legDepth = std::min(field.depthAt(left), field.depthAt(right));
-    if ((left - right).norm() > 2.0f * step && field.depthAt(middle) < kCrotchDepthRatio * legDepth) {
-      marks.crotch = middle;
-      break;
-    }
+    if ((left - right).norm() > 2.0f * step && field.depthAt(middle) < kCrotchDepthRatio * legDepth)
+      return middle;
   }
-  // The pelvis: where the two legs' medial paths merge when that is at a usual hip height (a narrow pelvis),
-  // else just above the crotch (a wide pelvis, where the leg paths run apart up into the torso): whichever
-  // lies closer to the usual hip height.
-  const int leftLegEnd = firstShared(leftLegCells, rightLegCells);
-  const int rightLegEnd = firstShared(rightLegCells, leftLegCells);
-  const Vec3 merge = centreOf(field, leftLegCells[leftLegEnd]);
+  return 0.5f * (fullLeft.points.front() + fullRight.points.front());
+}
+
+// The pelvis: where the two legs' medial paths merge when that is at a usual hip height (a narrow pelvis),
+// else just above the crotch (a wide pelvis, where the leg paths run apart up into the torso): whichever
+// lies closer to the usual hip height. Sets the pelvis and the trunk, leg and arm paths.
+void placePelvisAndPaths(const SolidField& field, const ExtremityPaths& paths, HumanoidLandmarks& marks) {
+  const float height = marks.height();
+  const int leftLegEnd = firstShared(paths.leftLeg, paths.rightLeg);
+  const int rightLegEnd = firstShared(paths.rightLeg, paths.leftLeg);
+  const Vec3 merge = centreOf(field, paths.leftLeg[leftLegEnd]);
   const Vec3 aboveCrotch = marks.crotch + Vec3(0.0f, kPelvisAboveCrotch * height, 0.0f);
   const float usualY = marks.floorY + kUsualPelvisHeight * height;
   const bool byMerge = std::abs(merge.y() - usualY) <= std::abs(aboveCrotch.y() - usualY);
-  MedialPath trunk = smoothPath(field, headCells, static_cast<int>(headCells.size()) - 1);
+  MedialPath trunk = smoothPath(field, paths.head, static_cast<int>(paths.head.size()) - 1);
   if (byMerge) {
     marks.pelvis = merge;
-    marks.paths[HumanoidLandmarks::kLeftLeg] = smoothPath(field, leftLegCells, leftLegEnd);
-    marks.paths[HumanoidLandmarks::kRightLeg] = smoothPath(field, rightLegCells, rightLegEnd);
-    std::vector<int> down;
-    for (int i = static_cast<int>(leftLegCells.size()) - 2; i >= leftLegEnd; --i)
-      down.push_back(leftLegCells[i]);
-    for (const int cell : down) appendPoint(trunk, centreOf(field, cell));
+    marks.paths[HumanoidLandmarks::kLeftLeg] = smoothPath(field, paths.leftLeg, leftLegEnd);
+    marks.paths[HumanoidLandmarks::kRightLeg] = smoothPath(field, paths.rightLeg, rightLegEnd);
+    for (int i = static_cast<int>(paths.leftLeg.size()) - 2; i >= leftLegEnd; --i)
+      appendPoint(trunk, centreOf(field, paths.leftLeg[i]));
     marks.notes.push_back("pelvis where the leg paths merge, " + describe(merge));
   } else {
     marks.pelvis = aboveCrotch;
     const float legTop = aboveCrotch.y() + kLegAboveCrotch * height;
     marks.paths[HumanoidLandmarks::kLeftLeg] =
-        smoothPath(field, leftLegCells, lastBelow(field, leftLegCells, legTop));
+        smoothPath(field, paths.leftLeg, lastBelow(field, paths.leftLeg, legTop));
     marks.paths[HumanoidLandmarks::kRightLeg] =
-        smoothPath(field, rightLegCells, lastBelow(field, rightLegCells, legTop));
+        smoothPath(field, paths.rightLeg, lastBelow(field, paths.rightLeg, legTop));
     const Vec3 seedPoint = trunk.points.back();
+    const float step = field.grid.voxelSize;
     const int segments = std::max(1, static_cast<int>((aboveCrotch - seedPoint).norm() / step));
     for (int i = 1; i <= segments; ++i) {
       appendPoint(trunk, seedPoint + (aboveCrotch - seedPoint) * (float(i) / float(segments)));
@@ -270,24 +298,49 @@ Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
   }
   marks.paths[HumanoidLandmarks::kTrunk] = std::move(trunk);
   marks.paths[HumanoidLandmarks::kLeftArm] =
-      smoothPath(field, leftArmCells, firstShared(leftArmCells, headCells));
+      smoothPath(field, paths.leftArm, firstShared(paths.leftArm, paths.head));
   marks.paths[HumanoidLandmarks::kRightArm] =
-      smoothPath(field, rightArmCells, firstShared(rightArmCells, headCells));
-  const Vec3 feet = 0.5f * (centreOf(field, leftFoot) + centreOf(field, rightFoot));
-  const Vec3 trunkDirection = (centreOf(field, head) - marks.pelvis).normalized();
+      smoothPath(field, paths.rightArm, firstShared(paths.rightArm, paths.head));
+}
+
+}  // namespace
+
+Result<HumanoidLandmarks> findHumanoidLandmarks(const SolidField& field) {
+  if (field.mainComponent < 0) {
+    return makeError(ErrorCode::kInvalidData,
+                     "expected a closed or nearly closed body, found no solid volume");
+  }
+  HumanoidLandmarks marks;
+  const float maxDepth = measureSolid(field, marks);
+  const int seed = torsoSeed(field, marks);
+  if (seed < 0)
+    return makeError(ErrorCode::kInvalidData, "expected a torso at mid height, found no solid there");
+  marks.seed = centreOf(field, seed);
+  const VoxelDistances geodesic = voxelShortestPaths(field, seed);
+  const VoxelDistances medial = voxelShortestPaths(field, seed, medialWeights(field, maxDepth));
+  Result<Extremities> ends = findExtremities(field, geodesic, marks);
+  if (!ends) return ends.error();
+  const ExtremityPaths paths{tracePath(medial, ends->head), tracePath(medial, ends->leftFoot),
+                             tracePath(medial, ends->rightFoot), tracePath(medial, ends->leftHand),
+                             tracePath(medial, ends->rightHand)};
+  marks.crotch = findCrotch(field, paths, marks);
+  placePelvisAndPaths(field, paths, marks);
+  const Vec3 head = centreOf(field, ends->head);
+  const Vec3 feet = 0.5f * (centreOf(field, ends->leftFoot) + centreOf(field, ends->rightFoot));
+  const Vec3 trunkDirection = (head - marks.pelvis).normalized();
   const Vec3 legDirection = (marks.pelvis - feet).normalized();
   if (!(trunkDirection.y() > kUprightCosine) || !(legDirection.y() > kUprightCosine)) {
     return makeError(
         ErrorCode::kInvalidData,
         "expected an upright body (pelvis above the feet, head above the pelvis along +Y), found the "
         "head at " +
-            describe(centreOf(field, head)) + ", the pelvis at " + describe(marks.pelvis) +
-            " and the feet at " + describe(feet));
+            describe(head) + ", the pelvis at " + describe(marks.pelvis) + " and the feet at " +
+            describe(feet));
   }
-  marks.notes.push_back("extremities: head top " + describe(centreOf(field, head)) + ", hands " +
-                        describe(centreOf(field, leftHand)) + " and " + describe(centreOf(field, rightHand)) +
-                        ", feet " + describe(centreOf(field, leftFoot)) + " and " +
-                        describe(centreOf(field, rightFoot)));
+  marks.notes.push_back(
+      "extremities: head top " + describe(head) + ", hands " + describe(centreOf(field, ends->leftHand)) +
+      " and " + describe(centreOf(field, ends->rightHand)) + ", feet " +
+      describe(centreOf(field, ends->leftFoot)) + " and " + describe(centreOf(field, ends->rightFoot)));
   return marks;
 }
 

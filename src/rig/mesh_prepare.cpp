@@ -34,8 +34,9 @@ std::vector<Vec3> PreparedMesh::canonicalPositions() const {
   return out;
 }
 
-Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
-                                 const MeshPrepareOptions& options) {
+namespace {
+
+Status checkIndices(std::span<const Vec3> positions, std::span<const std::uint32_t> indices) {
   if (positions.empty()) return invalid("expected at least 3 vertices, found 0", "positions");
   if (indices.empty() || indices.size() % 3 != 0) {
     return invalid(
@@ -49,11 +50,12 @@ Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<cons
                      "indices[" + std::to_string(i) + "]");
     }
   }
-  Result<WeldResult> welded = weldVertices(positions, options.weld);
-  if (!welded) return welded.error();
-  PreparedMesh prepared;
-  prepared.positions = std::move(welded->positions);
-  prepared.weld = std::move(welded->map);
+  return {};
+}
+
+// The input's triangles on the welded vertices, without the ones welding collapsed or repeated.
+Status keepDistinctTriangles(std::span<const std::uint32_t> indices, float tolerance,
+                             PreparedMesh& prepared) {
   const size_t inputTriangles = indices.size() / 3;
   std::unordered_set<std::array<std::uint32_t, 3>, TripleHash> seen;
   seen.reserve(inputTriangles);
@@ -79,11 +81,15 @@ Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<cons
   if (prepared.indices.empty()) {
     return invalid("expected triangles with three distinct vertices, found all " +
                        std::to_string(inputTriangles) + " collapsed by welding (tolerance " +
-                       std::to_string(welded->tolerance) + ")",
+                       std::to_string(tolerance) + ")",
                    "indices");
   }
   if (!(area > 0.0)) return invalid("expected triangles with a non-zero total area, found 0", "indices");
-  // Edge use counts from sorted undirected edge keys.
+  return {};
+}
+
+// Edge use counts from sorted undirected edge keys: boundary (one triangle) and non-manifold (three or more).
+void countOpenEdges(PreparedMesh& prepared) {
   std::vector<std::uint64_t> edges;
   edges.reserve(prepared.indices.size());
   for (size_t t = 0; t < prepared.indices.size(); t += 3) {
@@ -100,13 +106,14 @@ Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<cons
     prepared.nonManifoldEdges += j - i > 2;
     i = j;
   }
-  prepared.components = findComponents(prepared.positions, prepared.indices, options.mainComponentFraction);
-  const MeshComponents& components = prepared.components;
+}
 
+void reportCleanUp(size_t inputVertices, float tolerance, PreparedMesh& prepared) {
   std::vector<std::string>& report = prepared.report;
-  report.push_back("Welded " + count(positions.size(), "vertex", "vertices") + " into " +
-                   std::to_string(prepared.positions.size()) + " (tolerance " +
-                   std::to_string(welded->tolerance) + " units).");
+  const MeshComponents& components = prepared.components;
+  report.push_back("Welded " + count(inputVertices, "vertex", "vertices") + " into " +
+                   std::to_string(prepared.positions.size()) + " (tolerance " + std::to_string(tolerance) +
+                   " units).");
   if (prepared.collapsedTriangles > 0 || prepared.repeatedTriangles > 0) {
     report.push_back(
         "Removed " + count(prepared.collapsedTriangles, "collapsed triangle", "collapsed triangles") +
@@ -120,10 +127,19 @@ Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<cons
   report.push_back("Found " + count(components.count(), "connected component", "connected components") +
                    ", " + std::to_string(components.main.size()) + " of them body (the largest has " +
                    std::to_string(components.components[0].triangles) + " triangles).");
+}
 
-  // Analysis mesh and the body triangles on it.
+// The body triangles of the analysis mesh (decimated when the welded mesh is large), with their vertices
+// gathered into a mesh of their own: all frame detection sees.
+struct BodyMesh {
+  std::vector<Vec3> positions;
+  std::vector<std::uint32_t> indices;
+};
+
+Result<BodyMesh> analysisBody(const MeshPrepareOptions& options, PreparedMesh& prepared) {
+  const MeshComponents& components = prepared.components;
   std::span<const Vec3> analysisPositions = prepared.positions;
-  std::vector<std::uint32_t> body;
+  BodyMesh body;
   const int weldedTriangles = int(prepared.indices.size() / 3);
   if (weldedTriangles > options.decimateAbove) {
     Result<DecimatedMesh> decimated = decimateMesh(prepared.positions, prepared.indices, options.decimation);
@@ -133,42 +149,65 @@ Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<cons
     const DecimatedMesh& a = *prepared.analysis;
     for (size_t t = 0; t < a.indices.size(); t += 3) {
       if (components.isMain(components.vertexComponent[a.decimatedToSource[a.indices[t]]])) {
-        body.insert(body.end(), a.indices.begin() + t, a.indices.begin() + t + 3);
+        body.indices.insert(body.indices.end(), a.indices.begin() + t, a.indices.begin() + t + 3);
       }
     }
-    report.push_back("Decimated " + std::to_string(weldedTriangles) + " triangles to " +
-                     std::to_string(a.indices.size() / 3) + " for analysis (deviation " +
-                     std::to_string(a.error) + " units).");
+    prepared.report.push_back("Decimated " + std::to_string(weldedTriangles) + " triangles to " +
+                              std::to_string(a.indices.size() / 3) + " for analysis (deviation " +
+                              std::to_string(a.error) + " units).");
   } else {
     for (size_t t = 0; t < prepared.indices.size(); t += 3) {
       if (components.isMain(components.triangleComponent[t / 3])) {
-        body.insert(body.end(), prepared.indices.begin() + t, prepared.indices.begin() + t + 3);
+        body.indices.insert(body.indices.end(), prepared.indices.begin() + t,
+                            prepared.indices.begin() + t + 3);
       }
     }
   }
-  // Frame detection only sees vertices of the body triangles.
-  std::vector<Vec3> bodyPositions;
   std::vector<std::uint32_t> remap(analysisPositions.size(), std::uint32_t(-1));
-  for (std::uint32_t& v : body) {
+  for (std::uint32_t& v : body.indices) {
     if (remap[v] == std::uint32_t(-1)) {
-      remap[v] = std::uint32_t(bodyPositions.size());
-      bodyPositions.push_back(analysisPositions[v]);
+      remap[v] = std::uint32_t(body.positions.size());
+      body.positions.push_back(analysisPositions[v]);
     }
     v = remap[v];
   }
-  Result<MeshBodyFrame> frame = detectMeshBodyFrame(bodyPositions, body, options.frame);
-  if (!frame) return frame.error();
-  prepared.frame = std::move(*frame);
+  return body;
+}
+
+void reportFrame(PreparedMesh& prepared) {
+  const MeshBodyFrame& frame = prepared.frame;
   char line[256];
   std::snprintf(
       line, sizeof line,
       "Detected up (%.3f %.3f %.3f), facing (%.3f %.3f %.3f), height %.4g units = %.3g m; confidence: up "
       "%.2f, facing %.2f.",
-      prepared.frame.up.x(), prepared.frame.up.y(), prepared.frame.up.z(), prepared.frame.facing.x(),
-      prepared.frame.facing.y(), prepared.frame.facing.z(), prepared.frame.height,
-      prepared.frame.heightMetres(), prepared.frame.upConfidence, prepared.frame.facingConfidence);
-  report.push_back(line);
-  report.insert(report.end(), prepared.frame.notes.begin(), prepared.frame.notes.end());
+      frame.up.x(), frame.up.y(), frame.up.z(), frame.facing.x(), frame.facing.y(), frame.facing.z(),
+      frame.height, frame.heightMetres(), frame.upConfidence, frame.facingConfidence);
+  prepared.report.push_back(line);
+  prepared.report.insert(prepared.report.end(), frame.notes.begin(), frame.notes.end());
+}
+
+}  // namespace
+
+Result<PreparedMesh> prepareMesh(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                                 const MeshPrepareOptions& options) {
+  if (Status status = checkIndices(positions, indices); !status) return status.error();
+  Result<WeldResult> welded = weldVertices(positions, options.weld);
+  if (!welded) return welded.error();
+  PreparedMesh prepared;
+  prepared.positions = std::move(welded->positions);
+  prepared.weld = std::move(welded->map);
+  if (Status status = keepDistinctTriangles(indices, welded->tolerance, prepared); !status)
+    return status.error();
+  countOpenEdges(prepared);
+  prepared.components = findComponents(prepared.positions, prepared.indices, options.mainComponentFraction);
+  reportCleanUp(positions.size(), welded->tolerance, prepared);
+  Result<BodyMesh> body = analysisBody(options, prepared);
+  if (!body) return body.error();
+  Result<MeshBodyFrame> frame = detectMeshBodyFrame(body->positions, body->indices, options.frame);
+  if (!frame) return frame.error();
+  prepared.frame = std::move(*frame);
+  reportFrame(prepared);
   return prepared;
 }
 
