@@ -7,7 +7,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "../../tests/retarget/synthetic_skeletons.hpp"
+#include "../../tests/support/humanoid_skeleton.hpp"
+#include "../../tests/support/synthetic_motion.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/io/character_file.hpp"
@@ -25,12 +26,13 @@ struct Humanoids {
 
 Humanoids& humanoids() {
   static Humanoids* made = [] {
-    testing::HumanoidShape shape;
+    testing::HumanoidSpec shape;
+    shape.jitter = 0.0f;
     shape.spineJoints = 7;
-    shape.armJoints = 6;
-    shape.legJoints = 5;
-    shape.fingers = true;
-    testing::HumanoidShape other = shape;
+    shape.armTwistJoints = 2;
+    shape.hipJoints = true;
+    shape.naming = testing::Naming::kMeaningless;
+    testing::HumanoidSpec other = shape;
     other.scale = 0.85f;
     other.legLength = 1.15f;
     Skeleton source = testing::makeHumanoid(shape);

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "humanoid_builder.hpp"
+#include "support/humanoid_skeleton.hpp"
 
 namespace rigforge {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "humanoid_builder.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
+#include "support/humanoid_skeleton.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {

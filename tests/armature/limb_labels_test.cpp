@@ -3,8 +3,8 @@
 #include <map>
 
 #include "armature_print.hpp"
-#include "humanoid_builder.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
+#include "support/humanoid_skeleton.hpp"
 
 namespace rigforge {
 namespace {

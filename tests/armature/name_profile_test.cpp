@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "humanoid_builder.hpp"
 #include "rigforge/io/character_file.hpp"
+#include "support/humanoid_skeleton.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {

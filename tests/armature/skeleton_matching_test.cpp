@@ -5,7 +5,7 @@
 #include <map>
 
 #include "armature_print.hpp"
-#include "humanoid_builder.hpp"
+#include "support/humanoid_skeleton.hpp"
 
 namespace rigforge {
 namespace {

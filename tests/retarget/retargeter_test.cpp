@@ -2,18 +2,31 @@
 
 #include <gtest/gtest.h>
 
-#include "retarget/synthetic_skeletons.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "support/humanoid_skeleton.hpp"
+#include "support/synthetic_motion.hpp"
 
 namespace rigforge {
 namespace {
 
-using testing::HumanoidShape;
+using testing::humanoidJoint;
+using testing::HumanoidSpec;
 using testing::makeHumanoid;
 using testing::makeMotion;
+
+// The humanoid of these tests: exact proportions, no fingers, and names no profile knows, so that limbs are
+// found and labelled from geometry alone.
+HumanoidSpec plain(float scale = 1.0f) {
+  HumanoidSpec spec;
+  spec.jitter = 0.0f;
+  spec.fingers = false;
+  spec.scale = scale;
+  spec.naming = testing::Naming::kMeaningless;
+  return spec;
+}
 
 struct Pairing {
   Skeleton source;
@@ -72,7 +85,7 @@ float worstJointError(const Pairing& setup, const AnimationClip& clip, const Ret
 }
 
 TEST(Retargeter, OntoItselfReproducesTheMotion) {
-  const Skeleton skeleton = makeHumanoid({});
+  const Skeleton skeleton = makeHumanoid(plain());
   const Pairing setup = analyse(skeleton, skeleton);
   const AnimationClip clip = makeMotion(skeleton, 120, 7);
   const RetargetResult result = retarget(setup, clip, transferOnly());
@@ -80,8 +93,8 @@ TEST(Retargeter, OntoItselfReproducesTheMotion) {
 }
 
 TEST(Retargeter, OntoAScaledCopyReproducesTheScaledMotion) {
-  const Skeleton skeleton = makeHumanoid({});
-  HumanoidShape small;
+  const Skeleton skeleton = makeHumanoid(plain());
+  HumanoidSpec small = plain();
   small.scale = 0.6f;
   const Pairing setup = analyse(skeleton, makeHumanoid(small));
   const AnimationClip clip = makeMotion(skeleton, 120, 11);
@@ -95,11 +108,11 @@ TEST(Retargeter, OntoAScaledCopyReproducesTheScaledMotion) {
 }
 
 TEST(Retargeter, OntoItselfInAnAPoseRestReproducesTheWorldMotion) {
-  const Skeleton skeleton = makeHumanoid({});
+  const Skeleton skeleton = makeHumanoid(plain());
   Skeleton aPose = skeleton;
-  for (const char* arm : {"upper_a", "upper_b"}) {
-    const int joint = aPose.findJoint(arm);
-    const float sign = arm[6] == 'a' ? -1.0f : 1.0f;
+  for (const char* arm : {"LeftArm", "RightArm"}) {
+    const int joint = humanoidJoint(plain(), arm);
+    const float sign = arm[0] == 'L' ? -1.0f : 1.0f;
     aPose.restPose[static_cast<size_t>(joint)].rotation = Quat(Eigen::AngleAxisf(sign * 0.8f, Vec3::UnitZ()));
   }
   const Pairing setup = analyse(skeleton, aPose);
@@ -110,7 +123,7 @@ TEST(Retargeter, OntoItselfInAnAPoseRestReproducesTheWorldMotion) {
 }
 
 TEST(Retargeter, OntoAZUpCopyRotatesTheMotion) {
-  const Skeleton skeleton = makeHumanoid({});
+  const Skeleton skeleton = makeHumanoid(plain());
   Skeleton zUp = skeleton;
   const Quat yToZ(Eigen::AngleAxisf(1.5707963f, Vec3::UnitX()));  // +Y up → +Z up, +Z forward → −Y
   zUp.restPose[0].rotation = yToZ;
@@ -123,11 +136,11 @@ TEST(Retargeter, OntoAZUpCopyRotatesTheMotion) {
 }
 
 TEST(Retargeter, DifferentJointCountsKeepTheEffectorsOnTheirTargets) {
-  HumanoidShape many;
+  HumanoidSpec many = plain();
   many.spineJoints = 5;
-  many.armJoints = 6;
-  many.legJoints = 5;
-  HumanoidShape few;
+  many.armTwistJoints = 2;
+  many.hipJoints = true;
+  HumanoidSpec few = plain();
   few.spineJoints = 2;
   few.legLength = 1.2f;
   for (const auto& [from, to] : {std::pair{many, few}, std::pair{few, many}}) {
@@ -172,9 +185,9 @@ ChainMap pairsByLabel(const ArmatureAnalysis& source, const ArmatureAnalysis& ta
 }
 
 TEST(Retargeter, MissingArmAndTailLeaveTheirJointsAtRest) {
-  HumanoidShape oneArm;
+  HumanoidSpec oneArm = plain();
   oneArm.leftArm = false;
-  HumanoidShape withTail;
+  HumanoidSpec withTail = plain();
   withTail.tail = true;
   const Pairing setup = analyse(makeHumanoid(oneArm), makeHumanoid(withTail));
   const AnimationClip clip = makeMotion(setup.source, 60, 23);
@@ -182,8 +195,8 @@ TEST(Retargeter, MissingArmAndTailLeaveTheirJointsAtRest) {
       *Retargeter::create(setup.source, setup.sourceAnalysis, setup.target, setup.targetAnalysis,
                           pairsByLabel(setup.sourceAnalysis, setup.targetAnalysis), transferOnly())
            ->run(clip);
-  for (const char* name : {"tail1", "tail3", "upper_a", "fore_a"}) {
-    const int joint = setup.target.findJoint(name);
+  for (const char* name : {"Tail1", "Tail3", "LeftArm", "LeftForeArm"}) {
+    const int joint = humanoidJoint(withTail, name);
     ASSERT_GE(joint, 0) << name;
     for (int f = 0; f < result.record.frames; ++f) {
       const Transform& local =
@@ -194,12 +207,12 @@ TEST(Retargeter, MissingArmAndTailLeaveTheirJointsAtRest) {
     }
   }
   // The legs, which both have, move.
-  const int right = setup.target.findJoint("shin_b");
+  const int right = humanoidJoint(withTail, "RightLeg");
   EXPECT_NE(result.clip.findTracks(right), nullptr);
 }
 
 TEST(Retargeter, IsDeterministic) {
-  const Pairing setup = analyse(makeHumanoid({}), makeHumanoid({.scale = 0.8f}));
+  const Pairing setup = analyse(makeHumanoid(plain()), makeHumanoid(plain(0.8f)));
   const AnimationClip clip = makeMotion(setup.source, 60, 29);
   const RetargetResult a = retarget(setup, clip);
   const RetargetResult b = retarget(setup, clip);
@@ -210,7 +223,7 @@ TEST(Retargeter, IsDeterministic) {
 }
 
 TEST(Retargeter, RejectsAPairNamingNoLimb) {
-  const Pairing setup = analyse(makeHumanoid({}), makeHumanoid({}));
+  const Pairing setup = analyse(makeHumanoid(plain()), makeHumanoid(plain()));
   ChainMap map;
   map.pairs.emplace_back();
   map.pairs.back().sourceLimb = 0;

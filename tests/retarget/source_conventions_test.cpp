@@ -2,7 +2,6 @@
 
 #include <map>
 
-#include "armature/humanoid_builder.hpp"
 #include "retarget/maya_style_bvh.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/io/bvh.hpp"
@@ -10,6 +9,7 @@
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
+#include "support/humanoid_skeleton.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {

@@ -2,25 +2,31 @@
 
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigforge/core/skeleton.hpp"
 
-// A seeded synthetic humanoid skeleton for armature tests: Mixamo-style joints in a T-pose (+Y up, facing +Z,
-// left +X), proportions jittered per seed (the same for both sides), with options for the variations the
-// matching must survive: spine joint count, a missing arm, a tail, fingers, end sites, another up axis or
-// facing, a mirror image, swapped or meaningless names.
+// The one synthetic humanoid skeleton of the tests and benchmarks: Mixamo-style joints in a T-pose (+Y up,
+// facing +Z, left +X, toes about 2 cm above y = 0), bone lengths jittered per seed (the same for both
+// sides), with options for the variations matching and retargeting must survive: spine joint count, forearm
+// twist joints, hip-offset joints, a missing arm, a tail, fingers, end sites, longer legs, another up axis or
+// facing, a mirror image, swapped or meaningless names. (Meshes with ground truth come from the rig layer's
+// generateHumanoid.)
 namespace rigforge::testing {
 
 enum class Naming {
   kMixamo,       // "mixamorig:LeftArm", …
   kSwapped,      // Mixamo names with Left and Right exchanged
-  kMeaningless,  // "bone7": no name profile can help
+  kMeaningless,  // "bone7": no name profile can help; humanoidJoint() finds a joint by its Mixamo name
 };
 
 struct HumanoidSpec {
   unsigned seed = 1;
-  int spineJoints = 3;  // joints between the hips and the neck
+  float jitter = 0.1f;     // each bone's length varies by up to this fraction with the seed (0: exact)
+  int spineJoints = 3;     // joints between the hips and the neck
+  int armTwistJoints = 0;  // joints between the forearm and the hand ("LeftForeArmTwist1", …)
+  bool hipJoints = false;  // a hip-offset joint above each upper leg ("LeftHipJoint", as CMU files have)
   bool leftArm = true;
   bool rightArm = true;
   bool fingers = true;                  // five three-joint fingers per hand
@@ -29,6 +35,7 @@ struct HumanoidSpec {
   bool mirrored = false;                // every offset's x negated (left and right geometry exchanged)
   Quat orientation = Quat::Identity();  // applied to the whole body (e.g. Z-up, facing -X)
   float scale = 1.0f;                   // overall size factor
+  float legLength = 1.0f;               // extra factor on the thighs and shins
   Naming naming = Naming::kMixamo;
 };
 
@@ -37,10 +44,13 @@ class HumanoidBuilder {
   explicit HumanoidBuilder(const HumanoidSpec& spec) : spec_(spec), random_(spec.seed) {}
 
   Skeleton build() {
-    std::uniform_real_distribution<float> jitter(0.9f, 1.1f);
-    for (float& j : jitter_) j = jitter(random_);
+    if (spec_.jitter > 0.0f) {
+      std::uniform_real_distribution<float> jitter(1.0f - spec_.jitter, 1.0f + spec_.jitter);
+      for (float& j : jitter_) j = jitter(random_);
+    }
     skeleton_.name = "humanoid";
-    const Vec3 hipsPosition = spec_.orientation * Vec3(0.0f, 1.0f * spec_.scale, 0.0f);
+    const float hipsHeight = 1.0f + 0.87f * (spec_.legLength - 1.0f);
+    const Vec3 hipsPosition = spec_.orientation * Vec3(0.0f, hipsHeight * spec_.scale, 0.0f);
     const int hips =
         skeleton_.addJoint(nameOf("Hips"), kNoParent, Transform{hipsPosition, spec_.orientation});
     int spine = hips;
@@ -67,8 +77,11 @@ class HumanoidBuilder {
   void addArm(const std::string& side, float x, int chest) {
     const int shoulder = add(side + "Shoulder", chest, Vec3(0.06f * x, 0.05f, 0.0f), 5);
     const int arm = add(side + "Arm", shoulder, Vec3(0.12f * x, 0.0f, 0.0f), 6);
-    const int foreArm = add(side + "ForeArm", arm, Vec3(0.28f * x, 0.0f, 0.0f), 7);
-    const int hand = add(side + "Hand", foreArm, Vec3(0.25f * x, 0.0f, 0.0f), 8);
+    int foreArm = add(side + "ForeArm", arm, Vec3(0.28f * x, 0.0f, 0.0f), 7);
+    const float toHand = 0.25f / static_cast<float>(spec_.armTwistJoints + 1);
+    for (int t = 1; t <= spec_.armTwistJoints; ++t)
+      foreArm = add(side + "ForeArmTwist" + std::to_string(t), foreArm, Vec3(toHand * x, 0.0f, 0.0f), 8);
+    const int hand = add(side + "Hand", foreArm, Vec3(toHand * x, 0.0f, 0.0f), 8);
     if (!spec_.fingers) return;
     const char* names[] = {"Thumb", "Index", "Middle", "Ring", "Pinky"};
     const Vec3 bases[] = {Vec3(0.03f * x, -0.01f, 0.04f), Vec3(0.09f * x, 0.0f, 0.03f),
@@ -82,9 +95,15 @@ class HumanoidBuilder {
   }
 
   void addLeg(const std::string& side, float x, int hips) {
-    const int upLeg = add(side + "UpLeg", hips, Vec3(0.09f * x, -0.05f, 0.0f), 10);
-    const int leg = add(side + "Leg", upLeg, Vec3(0.0f, -0.45f, 0.0f), 11);
-    const int foot = add(side + "Foot", leg, Vec3(0.0f, -0.42f, 0.0f), 12);
+    int top = hips;
+    Vec3 toUpLeg(0.09f * x, -0.05f, 0.0f);
+    if (spec_.hipJoints) {
+      top = add(side + "HipJoint", hips, Vec3(0.02f * x, -0.02f, 0.0f), 10);
+      toUpLeg = Vec3(0.07f * x, -0.03f, 0.0f);
+    }
+    const int upLeg = add(side + "UpLeg", top, toUpLeg, 10);
+    const int leg = add(side + "Leg", upLeg, Vec3(0.0f, -0.45f * spec_.legLength, 0.0f), 11);
+    const int foot = add(side + "Foot", leg, Vec3(0.0f, -0.42f * spec_.legLength, 0.0f), 12);
     const int toe = add(side + "ToeBase", foot, Vec3(0.0f, -0.06f, 0.12f), 13);
     if (spec_.endSites) add(side + "Toe_End", toe, Vec3(0.0f, 0.0f, 0.06f), 14);
   }
@@ -115,11 +134,19 @@ class HumanoidBuilder {
 
   HumanoidSpec spec_;
   std::mt19937 random_;
-  float jitter_[15] = {};
+  float jitter_[15] = {1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f,
+                       1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
   Skeleton skeleton_;
 };
 
 inline Skeleton makeHumanoid(const HumanoidSpec& spec = {}) { return HumanoidBuilder(spec).build(); }
+
+// The index of the joint Mixamo would call `mixamoName` ("LeftForeArm", without the prefix) in the skeleton
+// `spec` builds, whatever its naming; -1 when it has no such joint.
+inline int humanoidJoint(HumanoidSpec spec, std::string_view mixamoName) {
+  spec.naming = Naming::kMixamo;
+  return makeHumanoid(spec).findJoint("mixamorig:" + std::string(mixamoName));
+}
 
 // Rotation taking +Y up to +Z up (a Z-up file's body).
 inline Quat zUpOrientation() {
