@@ -10,6 +10,7 @@
 #include "rigforge/ik/armature_solver.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
+#include "rigforge/kinematics/pose_clip.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -147,24 +148,6 @@ Result<Pose> startPose(const IkOptions& options, const Character& character, int
   return samplePose(character.skeletons[skeletonIndex], animation, time);
 }
 
-// The solved pose as the character's only clip: one key per joint at time 0.
-AnimationClip poseClip(const Pose& pose, int skeleton) {
-  AnimationClip clip;
-  clip.name = "ik";
-  clip.skeleton = skeleton;
-  for (int joint = 0; joint < pose.jointCount(); ++joint) {
-    JointTracks& tracks = clip.tracksFor(joint);
-    const Transform& local = pose.local[joint];
-    tracks.translation.times = {0.0f};
-    tracks.translation.values = {local.translation};
-    tracks.rotation.times = {0.0f};
-    tracks.rotation.values = {local.rotation};
-    tracks.scale.times = {0.0f};
-    tracks.scale.values = {local.scale};
-  }
-  return clip;
-}
-
 Status runIk(const IkOptions& options) {
   Result<ImportOptions> importOptions = options.import.toOptions();
   if (!importOptions) return importOptions.error();
@@ -218,7 +201,9 @@ Status runIk(const IkOptions& options) {
                   ? "passes"
                   : "iterations");
   character.clips.clear();
-  character.clips.push_back(poseClip(*pose, skeletonIndex));
+  // The solved pose as the character's only clip: one key per joint at time 0.
+  const std::vector<float> time = {0.0f};
+  character.clips.push_back(bakeClip(skeleton, pose->local, time, "ik", skeletonIndex, BakedTracks::kEvery));
   if (Status status = saveCharacter(character, options.output); !status) return status;
   std::printf("wrote %s\n", options.output.c_str());
   return {};

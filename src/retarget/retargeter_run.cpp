@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "rigforge/kinematics/clip_sampler.hpp"
+#include "rigforge/kinematics/pose_clip.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
 #include "rigforge/retarget/correction_smoothing.hpp"
 #include "rigforge/retarget/ik_cleanup.hpp"
