@@ -20,3 +20,4 @@ target_link_libraries(orocos_kdl_peer INTERFACE ${orocos_kdl_LIBRARIES})
 rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature
                    rigforge::retarget rigforge::rig
                    PRIVATE_DEPS rigforge::io orocos_kdl_peer)
+rigforge_embed_files(rigforge_eval NAME evalProfiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/eval/*.json)

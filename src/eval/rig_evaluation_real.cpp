@@ -1,5 +1,4 @@
 #include <filesystem>
-#include <nlohmann/json.hpp>
 
 #include "rigforge/armature/name_profile.hpp"
 #include "rigforge/eval/rig_evaluation.hpp"
@@ -11,6 +10,12 @@
 #include "rigforge/rig/mesh_gather.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/weights.hpp"
+
+namespace rigforge::embedded {
+extern const std::size_t evalProfilesCount;
+extern const char* const evalProfilesNames[];
+extern const char* const evalProfilesTexts[];
+}  // namespace rigforge::embedded
 
 namespace rigforge {
 
@@ -67,44 +72,17 @@ Character strippedMesh(const Character& rigged) {
   return stripped;
 }
 
-// The naming of BCN_Epileptic.X (B_Hip_Left, B_Knee_Left, …), which no built-in profile covers: its hips
-// are the joint both legs and the spine hang from (as Mixamo's Hips), its spine counts up from B_Spine1, and
-// B_Neck carries the head and face (there is no head joint).
-nlohmann::json bcnProfileDocument() {
-  const nlohmann::json joints = {{"hips", "B_Root_Pelvis_L"},
-                                 {"spine0", "B_Spine1"},
-                                 {"spine1", "B_Spine2"},
-                                 {"spine2", "B_Spine3"},
-                                 {"spine3", "B_Spine4"},
-                                 {"neck", "B_Neck"},
-                                 {"upperLeg.L", "B_Hip_Left"},
-                                 {"lowerLeg.L", "B_Knee_Left"},
-                                 {"foot.L", "B_Ankle_Left"},
-                                 {"toes.L", "B_Toe_Left"},
-                                 {"upperLeg.R", "B_Hip_Right"},
-                                 {"lowerLeg.R", "B_Knee_Right"},
-                                 {"foot.R", "B_Ankle_Right"},
-                                 {"toes.R", "B_Toe_Right"},
-                                 {"shoulder.L", "B_Clavicle_Left"},
-                                 {"upperArm.L", "B_UpperArm_Left"},
-                                 {"lowerArm.L", "B_ForeArm_Left"},
-                                 {"hand.L", "B_Hand_Left"},
-                                 {"shoulder.R", "B_Clavicle_Right"},
-                                 {"upperArm.R", "B_UpperArm_Right"},
-                                 {"lowerArm.R", "B_ForeArm_Right"},
-                                 {"hand.R", "B_Hand_Right"}};
-  return {{"rigforge", "name-profile"},
-          {"version", 1},
-          {"name", "bcn"},
-          {"description", "BCN_Epileptic.X (assimp test model)"},
-          {"joints", joints}};
-}
-
-// The built-in profiles and the BCN one, for pairing a fit with BCN_Epileptic's own joints.
-std::vector<NameProfile> profilesWithBcn() {
+// The built-in profiles and the evaluation's own (data/profiles/eval/: the naming of BCN_Epileptic.X,
+// B_Hip_Left, B_Knee_Left, …, which no built-in profile covers: its hips are the joint both legs and the
+// spine hang from, as Mixamo's Hips, its spine counts up from B_Spine1, and B_Neck carries the head and
+// face), for pairing a fit with a real file's own joints.
+std::vector<NameProfile> profilesWithEvaluationOnes() {
   std::vector<NameProfile> profiles(builtinNameProfiles().begin(), builtinNameProfiles().end());
-  if (Result<NameProfile> bcn = parseNameProfile(bcnProfileDocument().dump(), "bcn profile"))
-    profiles.push_back(std::move(*bcn));
+  for (size_t i = 0; i < embedded::evalProfilesCount; ++i) {
+    if (Result<NameProfile> profile =
+            parseNameProfile(embedded::evalProfilesTexts[i], embedded::evalProfilesNames[i]))
+      profiles.push_back(std::move(*profile));
+  }
   return profiles;
 }
 
@@ -191,7 +169,7 @@ RigCaseResult evaluateOwnRig(const std::string& path, const RigEvaluationOptions
   const Skeleton& fitted = rigged.skeletons.front();
   const std::vector<Vec3> joints = computeJointPositions(fitted, Pose::rest(fitted));
   result.hasReferenceJoints = true;
-  const std::vector<NameProfile> profiles = profilesWithBcn();
+  const std::vector<NameProfile> profiles = profilesWithEvaluationOnes();
   const std::vector<JointPairing> pairs = pairJointsByName(fitted, own, profiles);
   result.joints = jointPositionError(fitted, joints, own, reference, result.height, profiles);
   std::vector<Vec3> bodyJoints;
