@@ -30,24 +30,6 @@ struct RigOptions {
   bool normalize = false;
 };
 
-// Renames the native rigger's Mixamo-style joints into another built-in profile's names; joints the profile
-// lacks keep their name.
-Status renameJoints(Skeleton& skeleton, const std::string& profile) {
-  if (profile == "mixamo") return {};
-  const NameProfile* mixamo = findNameProfile("mixamo");
-  if (findNameProfile(profile) == nullptr || mixamo == nullptr) {
-    return makeError(ErrorCode::kUsage,
-                     "--profile: expected mixamo, vrm, unity or unreal, found '" + profile + "'");
-  }
-  for (std::string& name : skeleton.jointNames) {
-    const std::optional<CanonicalJoint> joint = mixamo->find(name);
-    if (!joint) continue;
-    Result<std::string> renamed = profileJointName(profile, *joint);
-    if (renamed && !renamed->empty() && skeleton.findJoint(*renamed) < 0) name = *renamed;
-  }
-  return skeleton.validate();
-}
-
 Result<std::unique_ptr<AutoRigger>> makeRigger(const RigOptions& options) {
   if (options.rigger == "native")
     return std::unique_ptr<AutoRigger>(std::make_unique<NativeHumanoidRigger>());
@@ -111,7 +93,6 @@ Status runRig(const RigOptions& options) {
                      "--influences: expected 4 or 8, found " + std::to_string(options.influences));
   }
   rigOptions.rig.weights.influences = options.influences;
-  rigOptions.rig.profile = options.profile;
   rigOptions.rig.force = options.force;
   rigOptions.normalize = options.normalize;
   if (options.up == "y") {
@@ -121,10 +102,13 @@ Status runRig(const RigOptions& options) {
   } else if (options.up != "auto") {
     return makeError(ErrorCode::kUsage, "--up: expected auto, y or z, found '" + options.up + "'");
   }
-  if (options.profile != "mixamo" && findNameProfile(options.profile) == nullptr) {
+  const NameProfile* profile = findNameProfile(options.profile);
+  const NameProfile* mixamo = findNameProfile("mixamo");
+  if (profile == nullptr || mixamo == nullptr) {
     return makeError(ErrorCode::kUsage,
                      "--profile: expected mixamo, vrm, unity or unreal, found '" + options.profile + "'");
   }
+  if (profile != mixamo) rigOptions.jointNames = profileRenaming(*mixamo, *profile);
   Result<std::unique_ptr<AutoRigger>> rigger = makeRigger(options);
   if (!rigger) return rigger.error();
 
@@ -139,8 +123,6 @@ Status runRig(const RigOptions& options) {
     return rigCharacter(*loaded, **rigger, rigOptions);
   }();
   if (!rigged) return rigged.error();
-  if (Status status = renameJoints(rigged->character.skeletons.front(), options.profile); !status)
-    return status;
   {
     ProgressLine progress("writing " + options.output);
     if (Status status = saveCharacter(rigged->character, options.output); !status) return status;

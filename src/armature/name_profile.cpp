@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <mutex>
 
 #include "name_tokens.hpp"
@@ -183,6 +184,19 @@ Result<std::string> profileJointName(std::string_view profile, CanonicalJoint jo
                                                   toString(joint) + ", found no such joint in it");
   }
   return name;
+}
+
+std::map<std::string, std::string> profileRenaming(const NameProfile& from, const NameProfile& to) {
+  std::map<std::string, std::string> names;
+  for (size_t c = 0; c < from.jointNames.size(); ++c) {
+    const std::string renamed = to.jointName(static_cast<CanonicalJoint>(c));
+    if (renamed.empty()) continue;
+    for (const std::string& name : from.jointNames[c]) {
+      names.emplace(name, renamed);
+      for (const std::string& prefix : from.prefixes) names.emplace(prefix + name, renamed);
+    }
+  }
+  return names;
 }
 
 ProfileMatch detectNameProfile(const Skeleton& skeleton, const std::vector<bool>& consider, float threshold,

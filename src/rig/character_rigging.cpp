@@ -1,6 +1,8 @@
 #include "rigforge/rig/character_rigging.hpp"
 
+#include <map>
 #include <numeric>
+#include <string>
 
 #include "rigforge/rig/mesh_gather.hpp"
 #include "rigforge/rig/weights_skin.hpp"
@@ -22,6 +24,16 @@ VertexInfluences remapped(const VertexInfluences& influences, std::span<const st
     }
   }
   return out;
+}
+
+// Renames the joints of `skeleton` found in `names`, in joint order; a joint keeps its name when the new one
+// is already taken.
+void renameJoints(Skeleton& skeleton, const std::map<std::string, std::string>& names) {
+  for (std::string& name : skeleton.jointNames) {
+    const auto renamed = names.find(name);
+    if (renamed != names.end() && !renamed->second.empty() && skeleton.findJoint(renamed->second) < 0)
+      name = renamed->second;
+  }
 }
 
 }  // namespace
@@ -78,6 +90,7 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
   out.images = input.images;
   out.source = input.source;
   out.skeletons = {std::move(rig->skeleton)};
+  renameJoints(out.skeletons.front(), options.jointNames);
   const Skeleton& skeleton = out.skeletons.front();
 
   std::vector<int> allJoints(skeleton.jointCount());

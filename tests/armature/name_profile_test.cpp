@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "humanoid_builder.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "support/test_paths.hpp"
@@ -31,6 +33,15 @@ TEST(NameProfile, JointNamesForGeneratedSkeletons) {
   EXPECT_EQ(*profileJointName("smpl", CanonicalJoint::kHandL), "left_wrist");
   EXPECT_EQ(profileJointName("blender", CanonicalJoint::kHead).error().code, ErrorCode::kUsage);
   EXPECT_EQ(profileJointName("mixamo", CanonicalJoint::kNeck1).error().code, ErrorCode::kUnsupported);
+}
+
+TEST(NameProfile, RenamingBetweenConventions) {
+  const std::map<std::string, std::string> names =
+      profileRenaming(*findNameProfile("mixamo"), *findNameProfile("vrm"));
+  EXPECT_EQ(names.at("LeftForeArm"), "leftLowerArm");
+  EXPECT_EQ(names.at("mixamorig:LeftForeArm"), "leftLowerArm");
+  EXPECT_EQ(names.at("Hips"), "hips");
+  EXPECT_EQ(names.count("leftLowerArm"), 0u) << "only the names mixamo accepts";
 }
 
 TEST(NameProfile, NamesCompareIgnoringCaseSeparatorsAndPrefixes) {

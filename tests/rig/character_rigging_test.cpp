@@ -29,12 +29,16 @@ TEST(CharacterRigging, AZUpCentimetreScanComesBackUprightInMetresAndSkinned) {
   NativeHumanoidRigger rigger;
   CharacterRigOptions options;
   options.rig.weights.method = WeightsMethod::kNearest;
+  options.jointNames = {{"LeftForeArm", "leftLowerArm"}, {"Spine", "Hips"}};
   Result<CharacterRig> rig = rigCharacter(scan, rigger, options);
   ASSERT_TRUE(rig) << rig.error().toString();
   const Character& out = rig->character;
   EXPECT_TRUE(out.validate());
   ASSERT_EQ(out.skeletons.size(), 1u);
   EXPECT_EQ(out.skeletons[0].jointCount(), kHumanoidJointCount);
+  EXPECT_GE(out.skeletons[0].findJoint("leftLowerArm"), 0) << "renamed";
+  EXPECT_LT(out.skeletons[0].findJoint("LeftForeArm"), 0);
+  EXPECT_GE(out.skeletons[0].findJoint("Spine"), 0) << "kept: Hips is taken";
   ASSERT_EQ(out.instances.size(), 1u);
   EXPECT_EQ(out.instances[0].skin, 0);
   float top = -1e9f, bottom = 1e9f;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -48,6 +49,11 @@ const NameProfile* findNameProfile(std::string_view name);
 // `profile` (e.g. ("mixamo", kUpperArmL) → "LeftArm", or "mixamorig:LeftArm" with `withPrefix`). Fails for
 // an unknown profile or a joint the convention lacks.
 Result<std::string> profileJointName(std::string_view profile, CanonicalJoint joint, bool withPrefix = false);
+
+// The renaming from one convention to another, for CharacterRigOptions::jointNames and other generated
+// skeletons: every name `from` accepts, as written and with each of its prefixes, → `to`'s preferred name of
+// the same canonical joint (without prefix). Joints `to` lacks are left out.
+std::map<std::string, std::string> profileRenaming(const NameProfile& from, const NameProfile& to);
 
 // How well a skeleton's names follow a profile. `canonical` is filled for every joint whose name the profile
 // knows (also when the fraction stays below the threshold, so callers can still use partial evidence).

@@ -25,8 +25,6 @@ struct RigMesh {
 // IAutoRigger<Options> took a per-method type; one struct lets the CLI and files set any method's options
 // by name and compare methods on the same settings.
 struct AutoRigOptions {
-  std::string profile =
-      "mixamo";            // joint naming convention of the produced skeleton (mixamo, vrm, unity, unreal)
   WeightsOptions weights;  // how skin weights are computed when the rigger does not supply them
   bool force = false;  // rig a mesh the humanoid check refuses (confidence below kHumanoidThreshold), warning
 };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,11 @@ struct CharacterRigOptions {
   MeshPrepareOptions prepare;
   AutoRigOptions rig;
   bool normalize = false;  // move the output to the origin facing +Z instead of rigging it in place
+  // Joint names of the output: the rigger's name → the name written. Joints not listed keep the rigger's
+  // name, and so does a joint whose new name another joint already has. The rig layer knows no name profiles
+  // (they live in armature, above it): a caller that wants a profile's names passes
+  // profileRenaming(*findNameProfile("mixamo"), *findNameProfile("vrm")) (armature/name_profile.hpp).
+  std::map<std::string, std::string> jointNames;
 };
 
 // A rigged character and how it came to be: the preparation's sentences, then the rigger's report.
@@ -29,11 +35,11 @@ struct CharacterRig {
 // model-space mesh, prepares it (weld, components, up/facing/scale detection, a decimated copy for very large
 // meshes), rigs the prepared mesh in RigForge's frame (metres, +Y up, facing +Z, feet on y = 0) with
 // `rigger`, and writes the result back onto every original vertex: the output keeps the input's meshes,
-// materials, textures and images with the rigger's skeleton, one skin bound at its rest pose shared by all
-// meshes, and no clips. By default the output stays in the input's place (rig_placement.hpp: vertices only
-// converted to metres with the body's up axis turned onto +Y, the skeleton moved and turned to where the body
-// stands and faces); with `normalize` it is in RigForge's frame. Errors from preparation and the rigger pass
-// through.
+// materials, textures and images with the rigger's skeleton (its joints renamed by `options.jointNames`), one
+// skin bound at its rest pose shared by all meshes, and no clips. By default the output stays in the input's
+// place (rig_placement.hpp: vertices only converted to metres with the body's up axis turned onto +Y, the
+// skeleton moved and turned to where the body stands and faces); with `normalize` it is in RigForge's frame.
+// Errors from preparation and the rigger pass through.
 Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
                                   const CharacterRigOptions& options = {});
 

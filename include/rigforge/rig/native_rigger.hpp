@@ -9,7 +9,7 @@ namespace rigforge {
 // judges how humanoid the mesh and the fit are (humanoid_check.hpp) and refuses a mesh scoring below
 // kHumanoidThreshold unless AutoRigOptions::force is set (then it warns), and computes skin weights with the
 // requested method (weights.hpp; bone heat by default). The report carries the confidence. Joints are named
-// like Mixamo without the prefix; renaming to another profile is the caller's choice.
+// like Mixamo without the prefix; rigCharacter renames them (CharacterRigOptions::jointNames).
 class NativeHumanoidRigger : public AutoRigger {
  public:
   explicit NativeHumanoidRigger(HumanoidFitOptions fitOptions = {});
