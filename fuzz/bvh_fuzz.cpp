@@ -8,18 +8,16 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  rigforge::Result<rigforge::Character> loaded = rigforge::readBvhFromText(text, "fuzz.bvh");
+  rigforge::Result<rigforge::Character> loaded = rigforge::parseBvh(text, "fuzz.bvh");
   if (!loaded.ok()) return 0;
   rigforge::BvhWriteOptions options;
   options.rotationOrder = size % 2 == 0 ? "ZXY" : "XYZ";
-  rigforge::Status status;
-  const std::string written = rigforge::writeBvhToText(*loaded, options, &status);
-  if (!status.ok()) std::abort();
+  const rigforge::Result<std::string> written = rigforge::bvhToText(*loaded, options);
+  if (!written.ok()) std::abort();
   rigforge::ImportOptions exact;
   exact.metresPerUnit = 1.0f;
   exact.up = rigforge::UpAxis::kY;
-  const rigforge::Result<rigforge::Character> back =
-      rigforge::readBvhFromText(written, "fuzz-back.bvh", exact);
+  const rigforge::Result<rigforge::Character> back = rigforge::parseBvh(*written, "fuzz-back.bvh", exact);
   if (!back.ok() || back->skeletons[0].jointCount() != loaded->skeletons[0].jointCount()) std::abort();
   return 0;
 }

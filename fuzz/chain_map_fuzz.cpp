@@ -3,17 +3,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include "rigforge/armature/chain_map_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  std::vector<std::string> warnings;
-  const rigforge::Result<rigforge::ChainMap> map = rigforge::parseChainMap(text, "fuzz.json", &warnings);
+  const rigforge::Result<rigforge::ChainMapFile> map = rigforge::parseChainMap(text, "fuzz.json");
   if (!map.ok()) return 0;
-  const rigforge::Result<rigforge::ChainMap> back =
-      rigforge::parseChainMap(rigforge::chainMapToJson(*map), "fuzz-back.json");
-  if (!back.ok() || back->pairs.size() != map->pairs.size()) __builtin_trap();
+  const rigforge::Result<std::string> written = rigforge::chainMapToText(map->map);
+  if (!written.ok()) __builtin_trap();
+  const rigforge::Result<rigforge::ChainMapFile> back = rigforge::parseChainMap(*written, "fuzz-back.json");
+  if (!back.ok() || back->map.pairs.size() != map->map.pairs.size()) __builtin_trap();
   return 0;
 }

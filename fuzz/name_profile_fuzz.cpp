@@ -8,8 +8,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const rigforge::Result<rigforge::NameProfile> profile = rigforge::parseNameProfile(text, "fuzz.json");
-  if (!profile.ok()) return 0;
+  const rigforge::Result<rigforge::NameProfileFile> file = rigforge::parseNameProfile(text, "fuzz.json");
+  if (!file.ok()) return 0;
+  const rigforge::NameProfile* profile = &file->profile;
   for (size_t joint = 0; joint < profile->jointNames.size(); ++joint) {
     for (const std::string& name : profile->jointNames[joint]) {
       const auto found = profile->find(name);

@@ -1,5 +1,5 @@
 // libFuzzer target for OBJ through Assimp and the rig layer's mesh preparation, the path a scan takes into
-// `rigforge rig`: the bytes are written to one temporary .obj file (readWithAssimp reads files), loaded,
+// `rigforge rig`: the bytes are written to one temporary .obj file (loadWithAssimp reads files), loaded,
 // gathered in model space and prepared. Any input gives a Character or an Error, and every loaded mesh a
 // PreparedMesh or an Error, never a crash, a hang or a sanitizer report; a prepared mesh has only finite
 // positions and indices in range.
@@ -38,7 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (file == nullptr) __builtin_trap();
   if (std::fwrite(data, 1, size, file) != size) __builtin_trap();
   std::fclose(file);
-  const rigforge::Result<rigforge::Character> character = rigforge::readWithAssimp(path);
+  const rigforge::Result<rigforge::Character> character = rigforge::loadWithAssimp(path);
   if (!character.ok()) return 0;
   const rigforge::GatheredMesh mesh = rigforge::gatherCharacterMesh(*character);
   const rigforge::Result<rigforge::PreparedMesh> prepared =

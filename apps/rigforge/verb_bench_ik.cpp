@@ -22,7 +22,7 @@ Status runBenchIk(const BenchIkOptions& options) {
   if (options.cases > 0) comparison.casesPerSet = options.cases;
   if (options.repetitions > 0) comparison.measure.repetitions = options.repetitions;
   const IkComparison result = runIkComparison(comparison);
-  std::cout << (options.json ? ikComparisonToJson(result) : formatIkComparisonTable(result));
+  std::cout << (options.json ? ikComparisonToJson(result) : ikComparisonToTable(result));
   return {};
 }
 

@@ -36,9 +36,11 @@ Status runEvalRig(const EvalRigOptions& options) {
   evaluation.skinFrames = options.frames;
   evaluation.voxelSize = options.voxelSize;
   evaluation.modelsDir = options.models;
-  if (!parseWeightsMethod(options.weights, evaluation.weights))
+  const std::optional<WeightsMethod> method = parseWeightsMethod(options.weights);
+  if (!method)
     return makeError(ErrorCode::kUsage,
                      "--weights: expected heat, voxel or nearest, found '" + options.weights + "'");
+  evaluation.weights = *method;
   std::unique_ptr<ProgressLine> progress;
   evaluation.progress = [&progress](int done, int total, const std::string& next) {
     progress.reset();
@@ -49,7 +51,7 @@ Status runEvalRig(const EvalRigOptions& options) {
   progress.reset();
   if (!result) return result.error();
 
-  const std::string markdown = rigEvaluationMarkdown(*result);
+  const std::string markdown = rigEvaluationToMarkdown(*result);
   if (!options.report.empty()) {
     if (Status status = writeFileAtomically(options.report, markdown); !status) return status;
   }

@@ -73,7 +73,7 @@ Result<IkArmature> armatureFromFlags(const IkOptions& options, const Skeleton& s
     }
     armature = std::move(file->armature);
   }
-  const std::optional<SolverKind> kind = solverKindFromString(options.solver);
+  const std::optional<SolverKind> kind = parseSolverKind(options.solver);
   if (!kind)
     return makeError(ErrorCode::kUsage, "--solver: expected a solver name, found '" + options.solver + "'");
   if (!options.effectors.empty() && options.effectors.size() != options.chains.size()) {
@@ -112,7 +112,7 @@ Result<IkArmature> armatureFromFlags(const IkOptions& options, const Skeleton& s
     }
   }
   if (!options.mode.empty()) {
-    const std::optional<ArmatureMode> mode = armatureModeFromString(options.mode);
+    const std::optional<ArmatureMode> mode = parseArmatureMode(options.mode);
     if (!mode)
       return makeError(
           ErrorCode::kUsage,
@@ -187,15 +187,14 @@ Status runIk(const IkOptions& options) {
   for (size_t c = 0; c < chains; ++c) {
     const SolveResult& r = results[c];
     std::printf("chain %s (%s): %s, %d iterations, position error %.6f m%s%s\n",
-                armature->chains[c].chain.name.c_str(),
-                std::string(toString(armature->chains[c].chain.solver)).c_str(),
+                armature->chains[c].chain.name.c_str(), toString(armature->chains[c].chain.solver),
                 r.converged ? "converged" : "not converged", r.iterations, r.positionError,
                 targets[c].orientation
                     ? (", orientation error " + std::to_string(r.orientationError) + " rad").c_str()
                     : "",
                 r.reachable ? "" : ", target out of reach");
   }
-  std::printf("armature (%s): %s after %d %s\n", std::string(toString(armature->mode)).c_str(),
+  std::printf("armature (%s): %s after %d %s\n", toString(armature->mode),
               summary->converged ? "converged" : "not converged", summary->iterations,
               armature->mode == ArmatureMode::kSequential || armature->mode == ArmatureMode::kPriority
                   ? "passes"

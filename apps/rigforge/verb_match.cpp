@@ -133,7 +133,9 @@ Status runMatch(const MatchVerbOptions& options) {
     if (Status status = saveChainMap(map, options.output); !status) return status;
   }
   if (options.json) {
-    std::cout << chainMapToJson(map);
+    Result<std::string> text = chainMapToText(map);
+    if (!text) return text.error();
+    std::cout << *text;
   } else {
     std::cout << describeSide("source", options.source, *source)
               << describeSide("target", options.target, *target) << formatTable(map);

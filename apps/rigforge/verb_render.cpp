@@ -57,8 +57,12 @@ Result<Character> load(const std::string& path, const ImportOptions& importOptio
 Status runRender(const RenderOptions& options) {
   ContactSheetOptions sheet;
   if (Status size = parseSize(options.size, sheet); !size) return size;
-  Result<ViewKind> view = parseViewKind(options.view);
-  if (!view) return view.error();
+  const std::optional<ViewKind> view = parseViewKind(options.view);
+  if (!view) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a view named front, side, top or persp, found \"" + options.view + "\"", {},
+                     "--view");
+  }
   sheet.view = *view;
   sheet.frames = options.frames;
   sheet.columns = options.columns;
@@ -112,7 +116,7 @@ Status runRender(const RenderOptions& options) {
     return renderContactSheet(subjects, sheet);
   }();
   if (!image) return image.error();
-  if (Status written = writePng(*image, options.output); !written) return written;
+  if (Status written = savePng(*image, options.output); !written) return written;
   std::cout << "render: " << options.file << (other ? " beside " + options.compare : std::string()) << " → "
             << options.output << " (" << image->width << "×" << image->height << " px, "
             << toString(sheet.view) << " view"

@@ -67,24 +67,28 @@ std::string outputPathFor(const RetargetVerbOptions& options, size_t index) {
   return (std::filesystem::path(options.output) / (stem + ".glb")).string();
 }
 
+Result<ReferencePoseChoice> referencePoseArgument(const std::string& text, const std::string& argument) {
+  if (const std::optional<ReferencePoseChoice> choice = parseReferencePoseChoice(text)) return *choice;
+  return makeError(ErrorCode::kUsage,
+                   argument + ": expected auto, rest, first or a frame number, found '" + text + "'");
+}
+
 Result<RetargetOptions> toRetargetOptions(const RetargetVerbOptions& options) {
   RetargetOptions result;
   if (!options.solver.empty()) {
-    const std::optional<SolverKind> kind = solverKindFromString(options.solver);
+    const std::optional<SolverKind> kind = parseSolverKind(options.solver);
     if (!kind)
       return makeError(
           ErrorCode::kUsage,
           "--solver: expected a solver name (two-bone, fabrik, dls, ccd, …), found '" + options.solver + "'");
     result.ik.solver = kind;
   }
-  if (options.indexing == "index") {
-    result.indexing = JointIndexing::kByIndex;
-  } else if (options.indexing == "nearest") {
-    result.indexing = JointIndexing::kNearest;
-  } else if (options.indexing != "arc-length") {
+  const std::optional<JointIndexing> indexing = parseJointIndexing(options.indexing);
+  if (!indexing) {
     return makeError(ErrorCode::kUsage,
                      "--indexing: expected index, arc-length or nearest, found '" + options.indexing + "'");
   }
+  result.indexing = *indexing;
   for (const auto& [name, value] :
        {std::pair{"--limb-scale", options.limbScale}, std::pair{"--root-scale", options.rootScale}}) {
     if (!std::isfinite(value))
@@ -142,7 +146,7 @@ SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOption
   }
   const AnimationClip& clip = source->clips[static_cast<size_t>(clipIndex)];
   outcome.clip = clip.name;
-  Result<ReferencePoseChoice> sourcePose = parseReferencePoseChoice(options.sourcePose, "--source-pose");
+  Result<ReferencePoseChoice> sourcePose = referencePoseArgument(options.sourcePose, "--source-pose");
   if (!sourcePose) return fail(sourcePose.error());
   Result<RetargetSide> sourceSide = prepareRetargetSide(*source, clip.skeleton, &clip, *sourcePose, "source");
   if (!sourceSide) return fail(sourceSide.error());
@@ -152,9 +156,9 @@ SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOption
   if (options.map.empty()) {
     map = matchSkeletons(sourceAnalysis, targetAnalysis);
   } else {
-    Result<ChainMap> loaded = loadChainMap(options.map);
+    Result<ChainMapFile> loaded = loadChainMap(options.map);
     if (!loaded) return fail(loaded.error());
-    map = std::move(*loaded);
+    map = std::move(loaded->map);
     if (Status status = resolveChainMap(map, sourceAnalysis, targetAnalysis, options.map); !status)
       return fail(status.error());
   }
@@ -235,7 +239,7 @@ Status runRetarget(const RetargetVerbOptions& options) {
   Result<Character> loaded = loadCharacter(options.target, *importOptions);
   if (!loaded) return loaded.error();
   target.character = std::move(*loaded);
-  Result<ReferencePoseChoice> targetPose = parseReferencePoseChoice(options.targetPose, "--target-pose");
+  Result<ReferencePoseChoice> targetPose = referencePoseArgument(options.targetPose, "--target-pose");
   if (!targetPose) return targetPose.error();
   const int targetSkeleton = mainSkeletonIndex(target.character);
   Result<RetargetSide> side = prepareRetargetSide(

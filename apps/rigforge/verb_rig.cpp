@@ -38,7 +38,7 @@ Result<std::unique_ptr<AutoRigger>> makeRigger(const RigOptions& options) {
         ErrorCode::kUsage,
         "--rigger " + options.rigger + ": expected --config FILE naming the external riggers, found none");
   }
-  Result<std::vector<ExternalRiggerConfig>> riggers = readRiggerConfig(options.config);
+  Result<std::vector<ExternalRiggerConfig>> riggers = loadRiggerConfig(options.config);
   if (!riggers) return riggers.error();
   std::string known = "native";
   for (const ExternalRiggerConfig& config : *riggers) {
@@ -84,10 +84,12 @@ nlohmann::json reportJson(const CharacterRig& rig) {
 
 Status runRig(const RigOptions& options) {
   CharacterRigOptions rigOptions;
-  if (!parseWeightsMethod(options.weights, rigOptions.rig.weights.method)) {
+  const std::optional<WeightsMethod> method = parseWeightsMethod(options.weights);
+  if (!method) {
     return makeError(ErrorCode::kUsage,
                      "--weights: expected heat, voxel or nearest, found '" + options.weights + "'");
   }
+  rigOptions.rig.weights.method = *method;
   if (options.influences != 4 && options.influences != 8) {
     return makeError(ErrorCode::kUsage,
                      "--influences: expected 4 or 8, found " + std::to_string(options.influences));

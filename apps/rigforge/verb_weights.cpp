@@ -59,8 +59,10 @@ Status runWeights(const WeightsVerbOptions& options) {
   Result<ImportOptions> importOptions = options.import.toOptions();
   if (!importOptions) return importOptions.error();
   CharacterWeightsOptions weightsOptions;
-  parseWeightsMethod(options.method, weightsOptions.weights.method);
-  parseWeightsMethod(options.fallback, weightsOptions.weights.heatFallback);
+  // Both names are checked by CLI11 (IsMember).
+  weightsOptions.weights.method = parseWeightsMethod(options.method).value_or(weightsOptions.weights.method);
+  weightsOptions.weights.heatFallback =
+      parseWeightsMethod(options.fallback).value_or(weightsOptions.weights.heatFallback);
   weightsOptions.weights.influences = options.influences;
   weightsOptions.weights.smoothIterations = options.smooth;
   weightsOptions.weights.voxel.resolution = options.voxelResolution;

@@ -1,4 +1,4 @@
-// Cost of mapping an Assimp scene into a Character: readWithAssimp against a bare Assimp::Importer::ReadFile
+// Cost of mapping an Assimp scene into a Character: loadWithAssimp against a bare Assimp::Importer::ReadFile
 // of the same file with the same post-processing (the difference is RigForge's mapping, bind-pose alignment,
 // unit detection and validation).
 #include <assimp/postprocess.h>
@@ -27,7 +27,7 @@ BENCHMARK(BM_RawAssimpReadFile)->Unit(benchmark::kMillisecond);
 
 void BM_ReadWithAssimp(benchmark::State& state) {
   for (auto _ : state) {
-    rigforge::Result<rigforge::Character> character = rigforge::readWithAssimp(kModel);
+    rigforge::Result<rigforge::Character> character = rigforge::loadWithAssimp(kModel);
     if (!character.ok()) state.SkipWithError(character.error().toString().c_str());
     benchmark::DoNotOptimize(character);
   }

@@ -15,7 +15,7 @@ const std::string kPath = std::string(RIGFORGE_MODELS_DIR) + "/BVH/01_03.bvh";
 
 void BM_RigForgeReadBvh(benchmark::State& state) {
   for (auto _ : state) {
-    rigforge::Result<rigforge::Character> loaded = rigforge::readBvh(kPath);
+    rigforge::Result<rigforge::Character> loaded = rigforge::loadBvh(kPath);
     if (!loaded.ok()) {
       state.SkipWithError(loaded.error().toString().c_str());
       return;
@@ -29,7 +29,7 @@ BENCHMARK(BM_RigForgeReadBvh)->Unit(benchmark::kMillisecond);
 void BM_RigForgeReadBvhFromText(benchmark::State& state) {
   const rigforge::Result<std::string> text = rigforge::readFileText(kPath);
   for (auto _ : state) {
-    rigforge::Result<rigforge::Character> loaded = rigforge::readBvhFromText(*text, kPath);
+    rigforge::Result<rigforge::Character> loaded = rigforge::parseBvh(*text, kPath);
     benchmark::DoNotOptimize(loaded->clips[0].tracks.data());
   }
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(text->size()));
@@ -49,15 +49,14 @@ void BM_AssimpReadFile(benchmark::State& state) {
 }
 BENCHMARK(BM_AssimpReadFile)->Unit(benchmark::kMillisecond);
 
-void BM_RigForgeWriteBvhToText(benchmark::State& state) {
-  const rigforge::Result<rigforge::Character> loaded = rigforge::readBvh(kPath);
+void BM_RigForgeBvhToText(benchmark::State& state) {
+  const rigforge::Result<rigforge::Character> loaded = rigforge::loadBvh(kPath);
   for (auto _ : state) {
-    rigforge::Status status;
-    const std::string text = rigforge::writeBvhToText(*loaded, {}, &status);
-    benchmark::DoNotOptimize(text.data());
+    const rigforge::Result<std::string> text = rigforge::bvhToText(*loaded);
+    benchmark::DoNotOptimize(text->data());
   }
 }
-BENCHMARK(BM_RigForgeWriteBvhToText)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RigForgeBvhToText)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // Loading a ~3 MB skinned GLB (synthetic cylinder, ~60k vertices, 4 influences, 65 joints, one clip) with
-// rigforge::readGltf and with Assimp (ReadFile, aiProcess_Triangulate only), side by side in one run.
+// rigforge::loadGltf and with Assimp (ReadFile, aiProcess_Triangulate only), side by side in one run.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
@@ -17,7 +17,7 @@ const std::string& benchmarkFile() {
     const std::string file =
         (std::filesystem::temp_directory_path() / "rigforge_gltf_load_bench.glb").string();
     const rigforge::Character character = rigforge::testing::syntheticSkinnedCylinder(240, 250, 65, 4, 60);
-    if (!rigforge::writeGltf(character, file).ok()) std::abort();
+    if (!rigforge::saveGltf(character, file).ok()) std::abort();
     return file;
   }();
   return path;
@@ -26,7 +26,7 @@ const std::string& benchmarkFile() {
 void BM_RigForgeReadGltf(benchmark::State& state) {
   const std::string& path = benchmarkFile();
   for (auto _ : state) {
-    rigforge::Result<rigforge::Character> character = rigforge::readGltf(path);
+    rigforge::Result<rigforge::Character> character = rigforge::loadGltf(path);
     if (!character.ok()) state.SkipWithError(character.error().toString().c_str());
     benchmark::DoNotOptimize(character);
   }

@@ -32,7 +32,7 @@ json termsJson(const MatchTerms& t) {
 // Reads and checks parsed values, remembering the first error and every unknown key.
 class MapReader {
  public:
-  MapReader(std::string file, std::vector<std::string>* warnings)
+  MapReader(std::string file, std::vector<std::string>& warnings)
       : file_(std::move(file)), warnings_(warnings) {}
 
   Status fail(const std::string& path, const std::string& message) {
@@ -40,8 +40,7 @@ class MapReader {
   }
 
   void warnUnknown(const JsonFieldReader& reader) {
-    if (!warnings_) return;
-    for (const std::string& key : reader.unknownKeys()) warnings_->push_back(file_ + ": unknown key " + key);
+    for (const std::string& key : reader.unknownKeys()) warnings_.push_back(file_ + ": unknown key " + key);
   }
 
   Status readEnds(const json& object, const std::string& path, std::string& root, std::string& effector) {
@@ -139,7 +138,7 @@ class MapReader {
 
  private:
   std::string file_;
-  std::vector<std::string>* warnings_;
+  std::vector<std::string>& warnings_;
 };
 
 // The joints from `root` down to `effector` (root first), or empty when `effector` does not descend from it.
@@ -221,17 +220,17 @@ JsonDocument chainMapDocument(const ChainMap& map) {
 
 }  // namespace
 
-std::string chainMapToJson(const ChainMap& map) { return chainMapDocument(map).dump(); }
+Result<std::string> chainMapToText(const ChainMap& map) { return chainMapDocument(map).dump(); }
 
 Status saveChainMap(const ChainMap& map, const std::string& path) {
-  return writeJsonDocument(path, chainMapDocument(map));
+  return saveJsonDocument(chainMapDocument(map), path);
 }
 
-Result<ChainMap> parseChainMap(const std::string& text, const std::string& nameForErrors,
-                               std::vector<std::string>* warnings) {
+Result<ChainMapFile> parseChainMap(std::string_view text, const std::string& nameForErrors) {
   Result<JsonDocument> document = parseJsonDocument(text, nameForErrors, "chain-map", kChainMapVersion);
   if (!document) return document.error();
-  MapReader mapReader(nameForErrors, warnings);
+  ChainMapFile file;
+  MapReader mapReader(nameForErrors, file.warnings);
   JsonFieldReader reader(document->body, "", nameForErrors);
   reader.get<std::string>("rigforge", "");
   reader.get<int>("version", 0);
@@ -264,13 +263,14 @@ Result<ChainMap> parseChainMap(const std::string& text, const std::string& nameF
   }
   mapReader.warnUnknown(unmatchedReader);
   mapReader.warnUnknown(reader);
-  return map;
+  file.map = std::move(map);
+  return file;
 }
 
-Result<ChainMap> loadChainMap(const std::string& path, std::vector<std::string>* warnings) {
-  Result<JsonDocument> document = readJsonDocument(path, "chain-map", kChainMapVersion);
+Result<ChainMapFile> loadChainMap(const std::string& path) {
+  Result<JsonDocument> document = loadJsonDocument(path, "chain-map", kChainMapVersion);
   if (!document) return document.error();
-  return parseChainMap(document->dump(), path, warnings);
+  return parseChainMap(document->dump(), path);
 }
 
 Status resolveChainMap(ChainMap& map, const ArmatureAnalysis& source, const ArmatureAnalysis& target,

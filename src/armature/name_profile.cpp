@@ -83,8 +83,7 @@ std::string NameProfile::jointName(CanonicalJoint joint, bool withPrefix) const 
   return withPrefix && !prefixes.empty() ? prefixes.front() + preferred : preferred;
 }
 
-Result<NameProfile> parseNameProfile(const std::string& text, const std::string& nameForErrors,
-                                     std::vector<std::string>* warnings) {
+Result<NameProfileFile> parseNameProfile(std::string_view text, const std::string& nameForErrors) {
   Result<JsonDocument> document = parseJsonDocument(text, nameForErrors, "name-profile", kProfileVersion);
   if (!document) return document.error();
   const nlohmann::json& body = document->body;
@@ -130,17 +129,17 @@ Result<NameProfile> parseNameProfile(const std::string& text, const std::string&
                        nameForErrors, "/joints");
     }
   }
-  if (warnings) {
-    for (const std::string& key : reader.unknownKeys())
-      warnings->push_back(nameForErrors + ": unknown key " + key);
-  }
-  return profile;
+  NameProfileFile file;
+  file.profile = std::move(profile);
+  for (const std::string& key : reader.unknownKeys())
+    file.warnings.push_back(nameForErrors + ": unknown key " + key);
+  return file;
 }
 
-Result<NameProfile> loadNameProfile(const std::string& path, std::vector<std::string>* warnings) {
-  Result<JsonDocument> document = readJsonDocument(path, "name-profile", kProfileVersion);
+Result<NameProfileFile> loadNameProfile(const std::string& path) {
+  Result<JsonDocument> document = loadJsonDocument(path, "name-profile", kProfileVersion);
   if (!document) return document.error();
-  return parseNameProfile(document->dump(), path, warnings);
+  return parseNameProfile(document->dump(), path);
 }
 
 std::span<const NameProfile> builtinNameProfiles() {
@@ -149,9 +148,9 @@ std::span<const NameProfile> builtinNameProfiles() {
                                                  "unity",  "godot", "smpl",      "unreal"};
     std::vector<NameProfile> parsed;
     for (size_t i = 0; i < embedded::profilesCount; ++i) {
-      Result<NameProfile> profile = parseNameProfile(embedded::profilesTexts[i], embedded::profilesNames[i]);
+      Result<NameProfileFile> file = parseNameProfile(embedded::profilesTexts[i], embedded::profilesNames[i]);
       // The embedded files are tested (name_profile_test); a broken one is skipped rather than aborting.
-      if (profile) parsed.push_back(std::move(*profile));
+      if (file) parsed.push_back(std::move(file->profile));
     }
     const auto rank = [&](const NameProfile& p) {
       return static_cast<size_t>(std::find(order.begin(), order.end(), p.name) - order.begin());

@@ -54,7 +54,7 @@ IkComparison runIkComparison(const IkComparisonOptions& options) {
   return comparison;
 }
 
-std::string formatIkComparisonTable(const IkComparison& comparison) {
+std::string ikComparisonToTable(const IkComparison& comparison) {
   std::string text;
   char line[256];
   std::snprintf(line, sizeof line, "%-11s %6s  %-18s %8s %9s %8s %11s %11s %9s\n", "set", "joints", "solver",

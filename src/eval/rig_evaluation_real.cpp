@@ -79,9 +79,9 @@ Character strippedMesh(const Character& rigged) {
 std::vector<NameProfile> profilesWithEvaluationOnes() {
   std::vector<NameProfile> profiles(builtinNameProfiles().begin(), builtinNameProfiles().end());
   for (size_t i = 0; i < embedded::evalProfilesCount; ++i) {
-    if (Result<NameProfile> profile =
+    if (Result<NameProfileFile> file =
             parseNameProfile(embedded::evalProfilesTexts[i], embedded::evalProfilesNames[i]))
-      profiles.push_back(std::move(*profile));
+      profiles.push_back(std::move(file->profile));
   }
   return profiles;
 }

@@ -93,7 +93,7 @@ std::vector<std::string> rigTargetLines(const RigEvaluationSummary& s) {
   };
 }
 
-std::string rigEvaluationMarkdown(const RigEvaluation& evaluation) {
+std::string rigEvaluationToMarkdown(const RigEvaluation& evaluation) {
   const RigEvaluationSummary& s = evaluation.summary;
   std::ostringstream out;
   out << "# Rig evaluation\n\n"

@@ -41,7 +41,7 @@ class ArmatureReader {
     out.armature.name = top.get<std::string>("name", "");
     const std::string mode = top.get<std::string>("mode", "sequential");
     if (!top.status()) return top.status().error();
-    if (const auto parsed = armatureModeFromString(mode)) {
+    if (const auto parsed = parseArmatureMode(mode)) {
       out.armature.mode = *parsed;
     } else {
       std::string names;
@@ -145,7 +145,7 @@ class ArmatureReader {
     const json parameters = reader.get<json>("parameters", json::object());
     const json constraints = reader.get<json>("constraints", json::array());
     if (!reader.status()) return reader.status().error();
-    if (const auto kind = solverKindFromString(solver)) {
+    if (const auto kind = parseSolverKind(solver)) {
       entry.chain.solver = *kind;
     } else {
       std::string names;
@@ -277,7 +277,7 @@ json parameterValue(const std::string& text) {
 
 }  // namespace
 
-Result<ArmatureFile> parseArmature(const std::string& text, const std::string& nameForErrors,
+Result<ArmatureFile> parseArmature(std::string_view text, const std::string& nameForErrors,
                                    const Skeleton& skeleton) {
   Result<JsonDocument> document = parseJsonDocument(text, nameForErrors, "ik-armature", kArmatureFileVersion);
   if (!document) return document.error();
@@ -346,7 +346,7 @@ Result<std::string> armatureToText(const IkArmature& armature, const Skeleton& s
   return document.dump();
 }
 
-Status saveArmature(const std::string& path, const IkArmature& armature, const Skeleton& skeleton) {
+Status saveArmature(const IkArmature& armature, const std::string& path, const Skeleton& skeleton) {
   Result<std::string> text = armatureToText(armature, skeleton);
   if (!text) return text.error();
   return writeFileAtomically(path, *text);

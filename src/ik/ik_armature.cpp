@@ -18,7 +18,7 @@ Status settingError(const std::string& key, const std::string& message) {
 
 }  // namespace
 
-std::string_view toString(ArmatureMode mode) {
+const char* toString(ArmatureMode mode) {
   switch (mode) {
     case ArmatureMode::kSequential:
       return "sequential";
@@ -32,7 +32,7 @@ std::string_view toString(ArmatureMode mode) {
   return "sequential";
 }
 
-std::optional<ArmatureMode> armatureModeFromString(std::string_view name) {
+std::optional<ArmatureMode> parseArmatureMode(std::string_view name) {
   for (const ArmatureMode mode : kModes) {
     if (toString(mode) == name) return mode;
   }

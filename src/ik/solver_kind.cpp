@@ -7,7 +7,7 @@ namespace {
 
 struct KindName {
   SolverKind kind;
-  std::string_view name;
+  const char* name;
 };
 
 constexpr std::array<KindName, 9> kKindNames{{
@@ -34,14 +34,14 @@ constexpr std::array<SolverKind, 9> kAllKinds{SolverKind::kJacobianTranspose,
 
 }  // namespace
 
-std::string_view toString(SolverKind kind) {
+const char* toString(SolverKind kind) {
   for (const KindName& entry : kKindNames) {
     if (entry.kind == kind) return entry.name;
   }
   return "unknown";
 }
 
-std::optional<SolverKind> solverKindFromString(std::string_view name) {
+std::optional<SolverKind> parseSolverKind(std::string_view name) {
   if (name == "ccd") return SolverKind::kCcdBackward;
   for (const KindName& entry : kKindNames) {
     if (entry.name == name) return entry.kind;

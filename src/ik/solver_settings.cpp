@@ -65,7 +65,7 @@ Status setVector(Vec3& field, std::string_view name, std::string_view value) {
 }
 
 Status setKind(SolverKind& field, std::string_view name, std::string_view value) {
-  const std::optional<SolverKind> kind = solverKindFromString(value);
+  const std::optional<SolverKind> kind = parseSolverKind(value);
   if (!kind || *kind == SolverKind::kHybrid) {
     return badValue(name, "a solver name other than hybrid (fabrik, dls, ccd-backward, …)", value);
   }

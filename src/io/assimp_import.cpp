@@ -145,7 +145,7 @@ Result<Character> readScene(const std::string& path, const ImportOptions& option
 
 }  // namespace
 
-Result<Character> readWithAssimp(const std::string& path, const ImportOptions& options) {
+Result<Character> loadWithAssimp(const std::string& path, const ImportOptions& options) {
   try {
     return readScene(path, options);
   } catch (const std::exception& exception) {

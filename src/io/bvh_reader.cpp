@@ -123,8 +123,8 @@ std::vector<Vec3> detectionPoints(const Character& character, const ParsedFile& 
 
 }  // namespace
 
-Result<Character> readBvhFromText(std::string_view text, const std::string& nameForErrors,
-                                  const ImportOptions& options) {
+Result<Character> parseBvh(std::string_view text, const std::string& nameForErrors,
+                           const ImportOptions& options) {
   if (options.metresPerUnit && !(*options.metresPerUnit > 0.0f && std::isfinite(*options.metresPerUnit))) {
     return makeError(ErrorCode::kUsage,
                      "expected a positive metresPerUnit, found " + std::to_string(*options.metresPerUnit),
@@ -168,10 +168,10 @@ Result<Character> readBvhFromText(std::string_view text, const std::string& name
   return character;
 }
 
-Result<Character> readBvh(const std::string& path, const ImportOptions& options) {
+Result<Character> loadBvh(const std::string& path, const ImportOptions& options) {
   Result<std::string> text = readFileText(path);
   if (!text) return text.error();
-  return readBvhFromText(*text, path, options);
+  return parseBvh(*text, path, options);
 }
 
 }  // namespace rigforge

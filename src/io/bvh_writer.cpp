@@ -250,53 +250,45 @@ void writeMotion(const Skeleton& skeleton, const std::vector<JointLayout>& layou
 
 }  // namespace
 
-std::string writeBvhToText(const Character& character, const BvhWriteOptions& options, Status* status) {
-  const auto fail = [&](Error error) {
-    if (status != nullptr) *status = std::move(error);
-    return std::string();
-  };
-  if (status != nullptr) *status = Status();
+Result<std::string> bvhToText(const Character& character, const BvhWriteOptions& options) {
   if (options.skeleton < 0 || options.skeleton >= static_cast<int>(character.skeletons.size())) {
-    return fail(makeError(ErrorCode::kUsage, "expected a skeleton index below " +
-                                                 std::to_string(character.skeletons.size()) + ", found " +
-                                                 std::to_string(options.skeleton)));
+    return makeError(ErrorCode::kUsage, "expected a skeleton index below " +
+                                            std::to_string(character.skeletons.size()) + ", found " +
+                                            std::to_string(options.skeleton));
   }
   const Skeleton& skeleton = character.skeletons[options.skeleton];
-  if (skeleton.empty())
-    return fail(makeError(ErrorCode::kUsage, "expected a skeleton with joints, found none"));
-  if (Status s = skeleton.validate(); !s) return fail(s.error());
+  if (skeleton.empty()) return makeError(ErrorCode::kUsage, "expected a skeleton with joints, found none");
+  if (Status s = skeleton.validate(); !s) return s.error();
   const AnimationClip* clip = nullptr;
   if (options.clip != -1) {
     if (options.clip < 0 || options.clip >= static_cast<int>(character.clips.size())) {
-      return fail(makeError(ErrorCode::kUsage, "expected a clip index below " +
-                                                   std::to_string(character.clips.size()) + " or -1, found " +
-                                                   std::to_string(options.clip)));
+      return makeError(ErrorCode::kUsage, "expected a clip index below " +
+                                              std::to_string(character.clips.size()) + " or -1, found " +
+                                              std::to_string(options.clip));
     }
     clip = &character.clips[options.clip];
     if (clip->skeleton != options.skeleton) {
-      return fail(makeError(ErrorCode::kUsage, "expected a clip of skeleton " +
-                                                   std::to_string(options.skeleton) + ", found clip '" +
-                                                   clip->name + "' of skeleton " +
-                                                   std::to_string(clip->skeleton)));
+      return makeError(ErrorCode::kUsage, "expected a clip of skeleton " + std::to_string(options.skeleton) +
+                                              ", found clip '" + clip->name + "' of skeleton " +
+                                              std::to_string(clip->skeleton));
     }
-    if (Status s = clip->validate(skeleton.jointCount()); !s) return fail(s.error());
+    if (Status s = clip->validate(skeleton.jointCount()); !s) return s.error();
   }
   bvh::AxisOrder axes{};
   if (!bvh::parseAxisOrder(options.rotationOrder, &axes)) {
-    return fail(makeError(
-        ErrorCode::kUsage,
-        "expected a rotation order made of X, Y and Z (e.g. ZXY), found '" + options.rotationOrder + "'"));
+    return makeError(ErrorCode::kUsage, "expected a rotation order made of X, Y and Z (e.g. ZXY), found '" +
+                                            options.rotationOrder + "'");
   }
   if (!(options.unitsPerMetre > 0.0f) || !std::isfinite(options.unitsPerMetre)) {
-    return fail(makeError(ErrorCode::kUsage, "expected a positive unitsPerMetre, found " +
-                                                 std::to_string(options.unitsPerMetre)));
+    return makeError(ErrorCode::kUsage,
+                     "expected a positive unitsPerMetre, found " + std::to_string(options.unitsPerMetre));
   }
   if (!(options.fps >= 0.0f) || !std::isfinite(options.fps)) {
-    return fail(makeError(ErrorCode::kUsage, "expected fps >= 0, found " + std::to_string(options.fps)));
+    return makeError(ErrorCode::kUsage, "expected fps >= 0, found " + std::to_string(options.fps));
   }
   std::vector<JointLayout> layout = layoutJoints(skeleton, clip);
   Result<SampledMotion> motion = sampleMotion(skeleton, clip, options);
-  if (!motion) return fail(motion.error());
+  if (!motion) return motion.error();
   markTranslatedJoints(skeleton, *motion, layout);
 
   std::string out;
@@ -307,15 +299,14 @@ std::string writeBvhToText(const Character& character, const BvhWriteOptions& op
   return out;
 }
 
-Status writeBvh(const Character& character, const std::string& path, const BvhWriteOptions& options) {
-  Status status;
-  const std::string text = writeBvhToText(character, options, &status);
-  if (!status) {
-    Error error = status.error();
+Status saveBvh(const Character& character, const std::string& path, const BvhWriteOptions& options) {
+  Result<std::string> text = bvhToText(character, options);
+  if (!text) {
+    Error error = text.error();
     error.file = path;
     return error;
   }
-  return writeFileAtomically(path, text);
+  return writeFileAtomically(path, *text);
 }
 
 }  // namespace rigforge

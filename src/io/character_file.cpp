@@ -92,9 +92,9 @@ Result<FileFormat> detectFormat(const std::string& path) {
 Result<Character> loadCharacter(const std::string& path, const ImportOptions& options) {
   Result<FileFormat> format = detectFormat(path);
   if (!format) return format.error();
-  Result<Character> character = *format == FileFormat::kBvh      ? readBvh(path, options)
-                                : *format == FileFormat::kAssimp ? readWithAssimp(path, options)
-                                                                 : readGltf(path, options);
+  Result<Character> character = *format == FileFormat::kBvh      ? loadBvh(path, options)
+                                : *format == FileFormat::kAssimp ? loadWithAssimp(path, options)
+                                                                 : loadGltf(path, options);
   if (!character) return character;
   if (Status status = io_detail::checkCharacterHasShape(*character, path); !status) return status.error();
   return character;
@@ -102,9 +102,9 @@ Result<Character> loadCharacter(const std::string& path, const ImportOptions& op
 
 Status saveCharacter(const Character& character, const std::string& path, const SaveOptions& options) {
   const std::string extension = lowerExtension(path);
-  if (extension == ".glb") return writeGltf(character, path, GltfWriteOptions{.binary = true});
-  if (extension == ".gltf") return writeGltf(character, path, GltfWriteOptions{.binary = false});
-  if (extension == ".bvh") return writeBvh(character, path, options.bvh);
+  if (extension == ".glb") return saveGltf(character, path, GltfWriteOptions{.binary = true});
+  if (extension == ".gltf") return saveGltf(character, path, GltfWriteOptions{.binary = false});
+  if (extension == ".bvh") return saveBvh(character, path, options.bvh);
   return makeError(ErrorCode::kUsage,
                    "expected an output extension .glb, .gltf or .bvh, found '" + extension + "'", path);
 }

@@ -18,13 +18,13 @@ constexpr std::uint32_t kGlbMagic = 0x46546C67;       // "glTF"
 constexpr std::uint32_t kJsonChunkType = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kBinChunkType = 0x004E4942;   // "BIN\0"
 
-std::uint32_t readU32(const std::string& bytes, size_t offset) {
+std::uint32_t readU32(std::string_view bytes, size_t offset) {
   std::uint32_t value = 0;
   std::memcpy(&value, bytes.data() + offset, sizeof(value));
   return value;
 }
 
-std::string printable(const std::string& bytes, size_t count) {
+std::string printable(std::string_view bytes, size_t count) {
   std::string text;
   for (size_t i = 0; i < std::min(count, bytes.size()); ++i) {
     const unsigned char c = static_cast<unsigned char>(bytes[i]);
@@ -41,7 +41,7 @@ std::string printable(const std::string& bytes, size_t count) {
 }
 
 // Checks the GLB container and returns its JSON chunk text.
-Result<std::string> glbJson(const std::string& bytes, const std::string& file) {
+Result<std::string> glbJson(std::string_view bytes, const std::string& file) {
   if (bytes.size() < 12) {
     return makeError(ErrorCode::kParse,
                      "expected a 12-byte GLB header, found " + std::to_string(bytes.size()) + " bytes", file,
@@ -87,7 +87,7 @@ Result<std::string> glbJson(const std::string& bytes, const std::string& file) {
                        file, "chunks[1].chunkLength");
     }
   }
-  return bytes.substr(20, jsonLength);
+  return std::string(bytes.substr(20, jsonLength));
 }
 
 const char* jsonTypeName(const nlohmann::json& json) { return json.type_name(); }
@@ -346,7 +346,7 @@ std::string trimmed(std::string text) {
 
 }  // namespace
 
-Result<LoadedModel> loadGltfModel(const std::string& bytes, const std::string& file,
+Result<LoadedModel> loadGltfModel(std::string_view bytes, const std::string& file,
                                   const std::string& baseDir) {
   try {
     if (bytes.empty()) {

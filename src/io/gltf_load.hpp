@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigforge/core/result.hpp"
@@ -21,7 +22,7 @@ struct LoadedModel {
 // top-level structure, required extensions and external buffer files are checked so that errors name the
 // file and a JSON path. `baseDir` resolves external URIs; "" refuses every external file. No exception
 // escapes.
-Result<LoadedModel> loadGltfModel(const std::string& bytes, const std::string& file,
+Result<LoadedModel> loadGltfModel(std::string_view bytes, const std::string& file,
                                   const std::string& baseDir);
 
 }  // namespace rigforge::gltf

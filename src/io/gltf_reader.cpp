@@ -1,4 +1,4 @@
-// readGltf / readGltfFromMemory: parse with tinygltf (gltf_load), convert step by step (gltf_read_*), then
+// loadGltf / parseGltf: parse with tinygltf (gltf_load), convert step by step (gltf_read_*), then
 // validate the Character before handing it out.
 #include <filesystem>
 
@@ -24,8 +24,8 @@ Status applyForcedConversion(Character& character, const ImportOptions& options)
 
 }  // namespace
 
-Result<Character> readGltfFromMemory(const std::string& bytes, const std::string& nameForErrors,
-                                     const std::string& baseDir, const ImportOptions& options) {
+Result<Character> parseGltf(std::string_view bytes, const std::string& nameForErrors,
+                            const std::string& baseDir, const ImportOptions& options) {
   Result<gltf::LoadedModel> loaded = gltf::loadGltfModel(bytes, nameForErrors, baseDir);
   if (!loaded) return loaded.error();
   Character character;
@@ -56,12 +56,12 @@ Result<Character> readGltfFromMemory(const std::string& bytes, const std::string
   return character;
 }
 
-Result<Character> readGltf(const std::string& path, const ImportOptions& options) {
+Result<Character> loadGltf(const std::string& path, const ImportOptions& options) {
   Result<std::string> text = readFileText(path);
   if (!text) return text.error();
   std::string baseDir = std::filesystem::path(path).parent_path().string();
   if (baseDir.empty()) baseDir = ".";
-  return readGltfFromMemory(text.value(), path, baseDir, options);
+  return parseGltf(text.value(), path, baseDir, options);
 }
 
 }  // namespace rigforge

@@ -1,4 +1,4 @@
-// writeGltf / writeGltfToMemory: build a tinygltf model (nodes from skeletons, meshes, skins and the skins of
+// saveGltf / gltfToText: build a tinygltf model (nodes from skeletons, meshes, skins and the skins of
 // bare skeletons, animations, materials), serialize it to memory with tinygltf, then write the bytes
 // atomically.
 #include <algorithm>
@@ -268,7 +268,7 @@ bool keepImageUri(const std::string*, const std::string*, const tinygltf::Image*
 
 }  // namespace
 
-Result<std::string> writeGltfToMemory(const Character& character, const GltfWriteOptions& options) {
+Result<std::string> gltfToText(const Character& character, const GltfWriteOptions& options) {
   if (Status status = character.validate(); !status) return status.error();
   try {
     tinygltf::Model model;
@@ -320,8 +320,8 @@ Result<std::string> writeGltfToMemory(const Character& character, const GltfWrit
   }
 }
 
-Status writeGltf(const Character& character, const std::string& path, const GltfWriteOptions& options) {
-  Result<std::string> bytes = writeGltfToMemory(character, options);
+Status saveGltf(const Character& character, const std::string& path, const GltfWriteOptions& options) {
+  Result<std::string> bytes = gltfToText(character, options);
   if (!bytes) {
     Error error = bytes.error();
     error.file = path;

@@ -16,7 +16,7 @@ std::string JsonDocument::dump() const {
 namespace {
 
 // Line number (1-based) of byte `offset` in `text`.
-size_t lineOf(const std::string& text, size_t offset) {
+size_t lineOf(std::string_view text, size_t offset) {
   offset = std::min(offset, text.size());
   return 1 + static_cast<size_t>(
                  std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
@@ -24,7 +24,7 @@ size_t lineOf(const std::string& text, size_t offset) {
 
 }  // namespace
 
-size_t jsonErrorOffset(const nlohmann::json::exception& error, const std::string& text) {
+size_t jsonErrorOffset(const nlohmann::json::exception& error, std::string_view text) {
   if (const auto* syntax = dynamic_cast<const nlohmann::json::parse_error*>(&error)) {
     return syntax->byte == 0 ? 0 : syntax->byte - 1;
   }
@@ -36,7 +36,7 @@ size_t jsonErrorOffset(const nlohmann::json::exception& error, const std::string
   return at == std::string::npos ? 0 : at;
 }
 
-Result<JsonDocument> parseJsonDocument(const std::string& text, const std::string& nameForErrors,
+Result<JsonDocument> parseJsonDocument(std::string_view text, const std::string& nameForErrors,
                                        const std::string& expectedKind, int newestVersion) {
   nlohmann::json object;
   try {
@@ -72,14 +72,14 @@ Result<JsonDocument> parseJsonDocument(const std::string& text, const std::strin
   return JsonDocument{kind, version, std::move(object)};
 }
 
-Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind,
+Result<JsonDocument> loadJsonDocument(const std::string& path, const std::string& expectedKind,
                                       int newestVersion) {
   Result<std::string> text = readFileText(path);
   if (!text) return text.error();
   return parseJsonDocument(*text, path, expectedKind, newestVersion);
 }
 
-Status writeJsonDocument(const std::string& path, const JsonDocument& document) {
+Status saveJsonDocument(const JsonDocument& document, const std::string& path) {
   return writeFileAtomically(path, document.dump());
 }
 

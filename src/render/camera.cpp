@@ -80,13 +80,11 @@ const char* toString(ViewKind view) {
   return "?";
 }
 
-Result<ViewKind> parseViewKind(std::string_view text) {
+std::optional<ViewKind> parseViewKind(std::string_view name) {
   for (ViewKind view : {ViewKind::kFront, ViewKind::kSide, ViewKind::kTop, ViewKind::kPersp}) {
-    if (text == toString(view)) return view;
+    if (name == toString(view)) return view;
   }
-  return makeError(ErrorCode::kUsage,
-                   "expected a view named front, side, top or persp, found \"" + std::string(text) + "\"", {},
-                   "--view");
+  return std::nullopt;
 }
 
 Camera frameBounds(ViewKind view, const Eigen::AlignedBox3f& bounds, float aspect, float groundHalfExtent) {

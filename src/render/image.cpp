@@ -31,7 +31,7 @@ void RgbaImage::paste(const RgbaImage& source, int x, int y) {
   }
 }
 
-Status writePng(const RgbaImage& image, const std::string& path) {
+Status savePng(const RgbaImage& image, const std::string& path) {
   if (image.empty())
     return makeError(ErrorCode::kUsage, "expected a picture to write, found an empty one", path);
   std::string png;
@@ -46,7 +46,7 @@ Status writePng(const RgbaImage& image, const std::string& path) {
   return writeFileAtomically(path, png);
 }
 
-Result<RgbaImage> readPng(const std::string& path) {
+Result<RgbaImage> loadPng(const std::string& path) {
   Result<std::vector<std::uint8_t>> bytes = readFileBytes(path);
   if (!bytes) return bytes.error();
   int width = 0;

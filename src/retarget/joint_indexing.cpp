@@ -18,6 +18,13 @@ const char* toString(JointIndexing indexing) {
   return "arc-length";
 }
 
+std::optional<JointIndexing> parseJointIndexing(std::string_view name) {
+  for (JointIndexing each : {JointIndexing::kByIndex, JointIndexing::kArcLength, JointIndexing::kNearest}) {
+    if (name == toString(each)) return each;
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 Vec3 jointPosition(const ChainGeometry& chain, int position) {

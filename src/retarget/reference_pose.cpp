@@ -125,17 +125,13 @@ void turnRestPose(Skeleton& skeleton, const Vec3& up, const Vec3& pivot, float a
 
 }  // namespace
 
-Result<ReferencePoseChoice> parseReferencePoseChoice(std::string_view text, std::string_view argument) {
+std::optional<ReferencePoseChoice> parseReferencePoseChoice(std::string_view text) {
   if (text == "auto") return ReferencePoseChoice{ReferencePoseRule::kAuto, 0};
   if (text == "rest") return ReferencePoseChoice{ReferencePoseRule::kRest, 0};
   if (text == "first") return ReferencePoseChoice{ReferencePoseRule::kFirst, 0};
   int frame = -1;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), frame);
-  if (error != std::errc() || end != text.data() + text.size() || frame < 0) {
-    return makeError(ErrorCode::kUsage, std::string(argument) +
-                                            ": expected auto, rest, first or a frame number, found '" +
-                                            std::string(text) + "'");
-  }
+  if (error != std::errc() || end != text.data() + text.size() || frame < 0) return std::nullopt;
   return ReferencePoseChoice{ReferencePoseRule::kFrame, frame};
 }
 

@@ -138,14 +138,13 @@ VertexInfluences influencesFrom(const ExternalRig& rig, const std::vector<int>& 
 
 }  // namespace
 
-Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& path) {
+Result<std::vector<ExternalRiggerConfig>> loadRiggerConfig(const std::string& path) {
   Result<std::string> text = readFileText(path);
   if (!text) return text.error();
   return parseRiggerConfig(*text, path);
 }
 
-Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(const std::string& text,
-                                                            const std::string& path) {
+Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(std::string_view text, const std::string& path) {
   Result<JsonDocument> document = parseJsonDocument(text, path, "config", kConfigVersion);
   if (!document) return document.error();
   const nlohmann::json& body = document->body;

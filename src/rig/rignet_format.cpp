@@ -170,7 +170,7 @@ class RigNetParser {
 
 }  // namespace
 
-Result<ExternalRig> parseRigNetRig(const std::string& text, const std::string& fileName, int vertexCount) {
+Result<ExternalRig> parseRigNetRig(std::string_view text, const std::string& fileName, int vertexCount) {
   RigNetParser parser(fileName, vertexCount);
   int number = 0;
   size_t at = 0;
@@ -178,7 +178,7 @@ Result<ExternalRig> parseRigNetRig(const std::string& text, const std::string& f
     size_t end = text.find('\n', at);
     if (end == std::string::npos) end = text.size();
     ++number;
-    if (Status status = parser.line(number, std::string_view(text).substr(at, end - at)); !status) {
+    if (Status status = parser.line(number, text.substr(at, end - at)); !status) {
       return status.error();
     }
     at = end + 1;
@@ -186,7 +186,7 @@ Result<ExternalRig> parseRigNetRig(const std::string& text, const std::string& f
   return parser.finish();
 }
 
-std::string formatRigNetRig(const ExternalRig& rig) {
+Result<std::string> rigNetRigToText(const ExternalRig& rig) {
   std::ostringstream out;
   out.precision(9);
   for (size_t j = 0; j < rig.jointNames.size(); ++j) {

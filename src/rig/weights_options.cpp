@@ -14,14 +14,11 @@ const char* toString(WeightsMethod method) {
   return "heat";
 }
 
-bool parseWeightsMethod(const std::string& text, WeightsMethod& method) {
+std::optional<WeightsMethod> parseWeightsMethod(std::string_view name) {
   for (WeightsMethod each : {WeightsMethod::kHeat, WeightsMethod::kVoxel, WeightsMethod::kNearest}) {
-    if (text == toString(each)) {
-      method = each;
-      return true;
-    }
+    if (name == toString(each)) return each;
   }
-  return false;
+  return std::nullopt;
 }
 
 int WeightsReport::fallbackCount() const {

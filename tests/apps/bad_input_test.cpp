@@ -135,7 +135,7 @@ TEST_P(BadInput, EveryVerbExitsOneWithOneLineNamingTheFileAndLeavesNoOutput) {
 TEST_P(BadNameProfile, LoadingFailsWithOneLineNamingTheFileAndPlace) {
   const std::string name = GetParam();
   const std::string file = corpusDir() + "/" + name;
-  const Result<NameProfile> profile = loadNameProfile(file);
+  const Result<NameProfileFile> profile = loadNameProfile(file);
   ASSERT_FALSE(profile.ok());
   EXPECT_EQ(profile.error().file, file);
   EXPECT_FALSE(profile.error().location.empty()) << profile.error().toString();

@@ -72,7 +72,7 @@ TEST(IkVerb, SolvesTwoChainsFromAnArmatureFileOnAClipFrame) {
     IkChain chain = makeChain(skeleton, root, effector).value();
     armature.chains.push_back({chain, 0});
   }
-  ASSERT_TRUE(saveArmature(dir + "/arms.json", armature, skeleton).ok());
+  ASSERT_TRUE(saveArmature(armature, dir + "/arms.json", skeleton).ok());
   const Pose frame =
       samplePose(skeleton, c.character.clips[0], c.character.clips[0].startTime() + 10.0f / 120.0f);
   const std::vector<Vec3> at = computeJointPositions(skeleton, frame);

@@ -127,7 +127,7 @@ TEST(JointNames, IkArmatureFileTakesMixamoNames) {
   const MixamoCase c = mixamoCase(dir);
   IkArmature armature;
   armature.chains.push_back({makeChain(c.skeleton, "mixamorig:LeftArm", "mixamorig:LeftHand").value(), 0});
-  ASSERT_TRUE(saveArmature(dir + "/arm.json", armature, c.skeleton).ok());
+  ASSERT_TRUE(saveArmature(armature, dir + "/arm.json", c.skeleton).ok());
   Result<std::string> text = readFileText(dir + "/arm.json");
   ASSERT_TRUE(text.ok());
   EXPECT_NE(text->find("\"mixamorig:LeftArm\""), std::string::npos) << *text;

@@ -24,9 +24,9 @@ TEST(MatchVerb, PrintsTheTableAndWritesTheMap) {
   EXPECT_NE(run.out.find("B_Clavicle_Left..B_Hand_Left (4)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("unmatched target: B_LowerPelvis B_PTail1..B_PTail3"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("wrote " + map), std::string::npos);
-  Result<ChainMap> loaded = loadChainMap(map);
+  Result<ChainMapFile> loaded = loadChainMap(map);
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
-  const ChainPair* arm = loaded->find(LimbLabel::kArmR);
+  const ChainPair* arm = loaded->map.find(LimbLabel::kArmR);
   ASSERT_NE(arm, nullptr);
   EXPECT_EQ(arm->sourceEffector, "RightHand");
   EXPECT_EQ(arm->targetEffector, "B_Hand_Right");
@@ -39,9 +39,9 @@ TEST(MatchVerb, JsonOutputIsTheChainMapDocument) {
   const nlohmann::json document = nlohmann::json::parse(run.out);
   EXPECT_EQ(document["rigforge"], "chain-map");
   EXPECT_EQ(document["chains"].size(), 7u);
-  Result<ChainMap> parsed = parseChainMap(run.out, "stdout");
+  Result<ChainMapFile> parsed = parseChainMap(run.out, "stdout");
   ASSERT_TRUE(parsed.ok());
-  EXPECT_EQ(parsed->find(LimbLabel::kLegL)->targetEffector, "LeftToes");
+  EXPECT_EQ(parsed->map.find(LimbLabel::kLegL)->targetEffector, "LeftToes");
 }
 
 TEST(MatchVerb, BadInputAndUsage) {
@@ -63,11 +63,11 @@ TEST(MatchVerb, GeometryOnlyStillPairsTheLimbs) {
   const CliRun run =
       runCli({"match", bvh, testing::modelPath("BVH/Boxing_Toes.bvh"), "--geometry-only", "--json"});
   ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
-  Result<ChainMap> parsed = parseChainMap(run.out, "stdout");
+  Result<ChainMapFile> parsed = parseChainMap(run.out, "stdout");
   ASSERT_TRUE(parsed.ok());
-  EXPECT_EQ(parsed->find(LimbLabel::kArmL)->targetEffector, "LeftWrist");
-  EXPECT_EQ(parsed->find(LimbLabel::kLegR)->targetEffector, "RightToes");
-  EXPECT_EQ(parsed->pairs[0].terms.name, -1.0f);
+  EXPECT_EQ(parsed->map.find(LimbLabel::kArmL)->targetEffector, "LeftWrist");
+  EXPECT_EQ(parsed->map.find(LimbLabel::kLegR)->targetEffector, "RightToes");
+  EXPECT_EQ(parsed->map.pairs[0].terms.name, -1.0f);
 }
 
 }  // namespace

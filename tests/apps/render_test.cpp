@@ -23,7 +23,7 @@ TEST(RenderVerb, WritesASheetOfTheRequestedCellsAndCompareDoublesIt) {
       {"render", bvh, "--frames", "0:400:100", "--size", "128x160", "--view", "persp", "-o", dir + "/a.png"});
   ASSERT_EQ(single.exitCode, cli::kExitSuccess) << single.err;
   EXPECT_NE(single.out.find("a.png"), std::string::npos);
-  Result<RgbaImage> a = readPng(dir + "/a.png");
+  Result<RgbaImage> a = loadPng(dir + "/a.png");
   ASSERT_TRUE(a.ok()) << a.error().toString();
   EXPECT_EQ(a->width, 4 * 128);  // 5 frames in rows of 4
   EXPECT_EQ(a->height, 2 * 160);
@@ -32,7 +32,7 @@ TEST(RenderVerb, WritesASheetOfTheRequestedCellsAndCompareDoublesIt) {
       runCli({"render", bvh, "--frames", "0:400:100", "--size", "128x160", "--view", "persp", "--compare",
               testing::modelPath("BVH/01_03.bvh"), "-o", dir + "/b.png"});
   ASSERT_EQ(compare.exitCode, cli::kExitSuccess) << compare.err;
-  Result<RgbaImage> b = readPng(dir + "/b.png");
+  Result<RgbaImage> b = loadPng(dir + "/b.png");
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(b->width, 2 * a->width);
   EXPECT_EQ(b->height, a->height);
@@ -62,7 +62,7 @@ TEST(RenderVerb, WeightsOfAJointAreDrawnOnTheirSideOfTheRiggedHuman) {
   const CliRun run =
       runCli({"render", rigged, "--weights", "LeftForeArm", "--size", "256x384", "-o", dir + "/weights.png"});
   ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
-  Result<RgbaImage> image = readPng(dir + "/weights.png");
+  Result<RgbaImage> image = loadPng(dir + "/weights.png");
   ASSERT_TRUE(image.ok());
   EXPECT_EQ(image->width, 256);
   const auto [left, right] = hotPixelsLeftAndRight(*image);
@@ -81,7 +81,7 @@ TEST(RenderVerb, WeightsTakeMixamoJointNames) {
     const CliRun run = runCli({"render", walk, "--weights", joint, "--frames", "0", "-o", out});
     ASSERT_EQ(run.exitCode, cli::kExitSuccess) << run.err;
     EXPECT_NE(run.out.find(std::string("weights of ") + joint), std::string::npos) << run.out;
-    Result<RgbaImage> image = readPng(out);
+    Result<RgbaImage> image = loadPng(out);
     ASSERT_TRUE(image.ok());
     sides.push_back(hotPixelsLeftAndRight(*image));
   }

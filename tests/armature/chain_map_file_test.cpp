@@ -42,10 +42,10 @@ TEST(ChainMapFile, RoundTripKeepsPairsScoresAndUnmatched) {
   ASSERT_FALSE(f.map.unmatchedSource.empty());
   const std::string path = testing::outputDir("chain_map_round_trip") + "/map.json";
   ASSERT_TRUE(saveChainMap(f.map, path).ok());
-  std::vector<std::string> warnings;
-  Result<ChainMap> loaded = loadChainMap(path, &warnings);
-  ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
-  EXPECT_TRUE(warnings.empty());
+  Result<ChainMapFile> file = loadChainMap(path);
+  ASSERT_TRUE(file.ok()) << file.error().toString();
+  EXPECT_TRUE(file->warnings.empty());
+  ChainMap* loaded = &file->map;
   ASSERT_EQ(loaded->pairs.size(), f.map.pairs.size());
   EXPECT_EQ(loaded->unmatchedSource.size(), f.map.unmatchedSource.size());
   EXPECT_EQ(loaded->unmatchedTarget.size(), f.map.unmatchedTarget.size());
@@ -63,12 +63,12 @@ TEST(ChainMapFile, RoundTripKeepsPairsScoresAndUnmatched) {
     EXPECT_NEAR(a.terms.direction, b.terms.direction, 1e-6f);
     EXPECT_EQ(a.terms.name, b.terms.name);
   }
-  EXPECT_EQ(chainMapToJson(*loaded), chainMapToJson(f.map));
+  EXPECT_EQ(*chainMapToText(*loaded), *chainMapToText(f.map));
 }
 
 TEST(ChainMapFile, BadValuesAreRejectedWithTheirJsonPath) {
   const auto location = [](const std::string& text) {
-    Result<ChainMap> map = parseChainMap(text, "map.json");
+    Result<ChainMapFile> map = parseChainMap(text, "map.json");
     EXPECT_FALSE(map.ok());
     return map.ok() ? std::string("(parsed)") : map.error().location;
   };
@@ -90,11 +90,11 @@ TEST(ChainMapFile, BadValuesAreRejectedWithTheirJsonPath) {
 }
 
 TEST(ChainMapFile, UnknownKeysAreWarned) {
-  std::vector<std::string> warnings;
-  Result<ChainMap> map = parseChainMap(
+  Result<ChainMapFile> map = parseChainMap(
       document(std::string(kArmPair).replace(1, 0, R"("colour": "red", )"), R"(, "comment": "edited")"),
-      "map.json", &warnings);
+      "map.json");
   ASSERT_TRUE(map.ok()) << map.error().toString();
+  const std::vector<std::string>& warnings = map->warnings;
   ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].find("/chains/0/colour"), std::string::npos);
   EXPECT_NE(warnings[1].find("/comment"), std::string::npos);
@@ -103,9 +103,9 @@ TEST(ChainMapFile, UnknownKeysAreWarned) {
 TEST(ChainMapFile, ResolvingChecksJointsAndChains) {
   const Fixture f = makeFixture();
   const auto resolve = [&](const std::string& pair) {
-    Result<ChainMap> map = parseChainMap(document(pair), "map.json");
+    Result<ChainMapFile> map = parseChainMap(document(pair), "map.json");
     EXPECT_TRUE(map.ok());
-    return resolveChainMap(*map, f.source, f.target, "map.json");
+    return resolveChainMap(map->map, f.source, f.target, "map.json");
   };
   EXPECT_TRUE(resolve(kArmPair).ok());
   // The target has no left arm.
@@ -126,11 +126,13 @@ TEST(ChainMapFile, ResolvingChecksJointsAndChains) {
   ASSERT_FALSE(twice.ok());
   EXPECT_EQ(twice.error().location, "/chains/1/source");
   // An edited chain that is not an extracted limb still resolves, with limb index -1.
-  Result<ChainMap> partial = parseChainMap(
+  Result<ChainMapFile> partialFile = parseChainMap(
       document(
           R"({"label": "arm.R", "source": {"root": "mixamorig:RightArm", "effector": "mixamorig:RightForeArm"},
                    "target": {"root": "mixamorig:RightArm", "effector": "mixamorig:RightHand"}})"),
       "map.json");
+  ASSERT_TRUE(partialFile.ok());
+  ChainMap* partial = &partialFile->map;
   ASSERT_TRUE(resolveChainMap(*partial, f.source, f.target).ok());
   EXPECT_EQ(partial->pairs[0].sourceJoints.size(), 2u);
   EXPECT_EQ(partial->pairs[0].targetJoints.size(), 3u);

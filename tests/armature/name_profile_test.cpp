@@ -91,17 +91,16 @@ TEST(NameProfile, DetectsTheConventionOfRealAndSyntheticSkeletons) {
 }
 
 TEST(NameProfile, BadProfilesAreRejectedWithTheirJsonPath) {
-  const auto parse = [](const std::string& joints, std::vector<std::string>* warnings = nullptr) {
+  const auto parse = [](const std::string& joints) {
     return parseNameProfile(
         R"({"rigforge": "name-profile", "version": 1, "name": "x", "colour": 1, "joints": )" + joints + "}",
-        "x.json", warnings);
+        "x.json");
   };
-  std::vector<std::string> warnings;
-  Result<NameProfile> good = parse(R"({"hips": "Pelvis", "head": ["Head", "Kopf"]})", &warnings);
+  Result<NameProfileFile> good = parse(R"({"hips": "Pelvis", "head": ["Head", "Kopf"]})");
   ASSERT_TRUE(good.ok());
-  EXPECT_EQ(good->find("kopf"), CanonicalJoint::kHead);
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("/colour"), std::string::npos);
+  EXPECT_EQ(good->profile.find("kopf"), CanonicalJoint::kHead);
+  ASSERT_EQ(good->warnings.size(), 1u);
+  EXPECT_NE(good->warnings[0].find("/colour"), std::string::npos);
   EXPECT_EQ(parse(R"({"elbow.L": "E"})").error().location, "/joints/elbow.L");
   EXPECT_EQ(parse(R"({"hips": 3})").error().location, "/joints/hips");
   EXPECT_EQ(parse(R"({"hips": ["a", 3]})").error().location, "/joints/hips/1");

@@ -125,7 +125,7 @@ TEST(IkComparisonReport, JsonAndTableHaveEveryRow) {
     EXPECT_LE(row["successRate"].get<double>(), 1.0);
   }
   EXPECT_EQ(json["options"]["casesPerSet"], 5);
-  const std::string table = formatIkComparisonTable(comparison);
+  const std::string table = ikComparisonToTable(comparison);
   EXPECT_NE(table.find("kdl-lma"), std::string::npos);
   EXPECT_NE(table.find("two-bone"), std::string::npos);
   EXPECT_NE(table.find("tracking"), std::string::npos);

@@ -53,7 +53,7 @@ TEST(RigEvaluation, ThreeSyntheticHumanoidsMeetTheTargets) {
   EXPECT_TRUE(s.validTargetMet);
   EXPECT_TRUE(s.meanTargetMet) << s.meanErrorPercent;
   EXPECT_TRUE(s.maxTargetMet) << s.maxErrorPercent << " in " << s.worstCase;
-  const std::string markdown = rigEvaluationMarkdown(*evaluation);
+  const std::string markdown = rigEvaluationToMarkdown(*evaluation);
   EXPECT_NE(markdown.find("| seed 12 |"), std::string::npos);
   EXPECT_NE(markdown.find("**met**"), std::string::npos);
   EXPECT_EQ(toJson(*evaluation)["synthetic"].size(), 3u);

@@ -103,7 +103,7 @@ TEST(ArmatureFile, RoundTripKeepsEverything) {
 TEST(ArmatureFile, SaveAndLoadThroughAFile) {
   const Skeleton skeleton = multiTestSkeleton();
   const std::string path = testing::outputDir("armature_file") + "/upper.json";
-  ASSERT_TRUE(saveArmature(path, sampleArmature(skeleton), skeleton).ok());
+  ASSERT_TRUE(saveArmature(sampleArmature(skeleton), path, skeleton).ok());
   Result<ArmatureFile> loaded = loadArmature(path, skeleton);
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   EXPECT_EQ(loaded->armature.chains.size(), 3u);

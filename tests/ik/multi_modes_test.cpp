@@ -282,9 +282,9 @@ TEST(ArmatureValidation, RejectsBadArmatures) {
   armature.settings.damping = 0.0;
   EXPECT_FALSE(solver.bind(skeleton, armature).ok());
   for (const ArmatureMode mode : allArmatureModes()) {
-    EXPECT_EQ(armatureModeFromString(toString(mode)), mode);
+    EXPECT_EQ(parseArmatureMode(toString(mode)), mode);
   }
-  EXPECT_FALSE(armatureModeFromString("fabrik-multi"));
+  EXPECT_FALSE(parseArmatureMode("fabrik-multi"));
 }
 
 }  // namespace

@@ -43,9 +43,9 @@ TEST(SolverSettings, BadNamesAndValuesAreUsageErrors) {
 
 TEST(SolverKind, NamesRoundTrip) {
   for (const SolverKind kind : allSolverKinds()) {
-    EXPECT_EQ(solverKindFromString(toString(kind)), kind);
+    EXPECT_EQ(parseSolverKind(toString(kind)), kind);
   }
-  EXPECT_FALSE(solverKindFromString("fabrk"));
+  EXPECT_FALSE(parseSolverKind("fabrk"));
 }
 
 }  // namespace

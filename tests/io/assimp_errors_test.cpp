@@ -24,7 +24,7 @@ std::string readBytes(const std::string& path) {
 }
 
 void expectCleanError(const std::string& path) {
-  Result<Character> result = readWithAssimp(path);
+  Result<Character> result = loadWithAssimp(path);
   ASSERT_FALSE(result.ok()) << path << " loaded";
   EXPECT_EQ(result.error().file, path);
   EXPECT_NE(result.error().message.find("expected"), std::string::npos) << result.error().toString();
@@ -33,7 +33,7 @@ void expectCleanError(const std::string& path) {
 
 TEST(AssimpErrors, MissingFileIsAnIoError) {
   const std::string path = testing::outputDir("assimp_missing") + "/nothing.fbx";
-  Result<Character> result = readWithAssimp(path);
+  Result<Character> result = loadWithAssimp(path);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error().code, ErrorCode::kIo);
   EXPECT_EQ(result.error().file, path);
@@ -41,7 +41,7 @@ TEST(AssimpErrors, MissingFileIsAnIoError) {
 
 TEST(AssimpErrors, EmptyFileIsAParseError) {
   const std::string path = writeBytes(testing::outputDir("assimp_empty"), "scan.obj", "");
-  Result<Character> result = readWithAssimp(path);
+  Result<Character> result = loadWithAssimp(path);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error().code, ErrorCode::kParse);
   expectCleanError(path);
@@ -49,7 +49,7 @@ TEST(AssimpErrors, EmptyFileIsAParseError) {
 
 TEST(AssimpErrors, FolderIsAnIoError) {
   const std::string dir = testing::outputDir("assimp_folder");
-  Result<Character> result = readWithAssimp(dir);
+  Result<Character> result = loadWithAssimp(dir);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error().code, ErrorCode::kIo);
 }
@@ -62,7 +62,7 @@ TEST(AssimpErrors, TruncatedFilesGiveErrorsWithAssimpsMessage) {
     ASSERT_FALSE(bytes.empty()) << model;
     const std::string path =
         writeBytes(dir, fs::path(model).filename().string(), bytes.substr(0, bytes.size() / 3));
-    Result<Character> result = readWithAssimp(path);
+    Result<Character> result = loadWithAssimp(path);
     if (result.ok()) {
       // Some text formats read a prefix as a smaller valid file; it must still be a valid Character.
       EXPECT_TRUE(result->validate().ok()) << model;
@@ -99,7 +99,7 @@ TEST(AssimpErrors, GarbageWithAKnownExtensionIsRejected) {
 // precheck refuses counts that the file's 309 bytes cannot hold, naming the header line.
 TEST(AssimpErrors, AnOffHeaderDeclaringMoreThanTheFileHoldsIsRefused) {
   const std::string path = testing::modelPath("invalid/OutOfMemory.off");
-  Result<Character> result = readWithAssimp(path);
+  Result<Character> result = loadWithAssimp(path);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.error().code, ErrorCode::kParse);
   EXPECT_EQ(result.error().file, path);
@@ -107,7 +107,7 @@ TEST(AssimpErrors, AnOffHeaderDeclaringMoreThanTheFileHoldsIsRefused) {
   EXPECT_NE(result.error().message.find("found 353535235358 vertices"), std::string::npos)
       << result.error().message;
   for (const char* valid : {"OFF/Cube.off", "OFF/Wuson.off"}) {
-    Result<Character> cube = readWithAssimp(testing::modelPath(valid));
+    Result<Character> cube = loadWithAssimp(testing::modelPath(valid));
     ASSERT_TRUE(cube.ok()) << valid << ": " << cube.error().toString();
   }
 }
@@ -117,7 +117,7 @@ TEST(AssimpErrors, InvalidTestModelsNeverCrash) {
   for (const fs::directory_entry& entry : fs::directory_iterator(testing::modelPath("invalid"))) {
     const std::string path = entry.path().string();
     if (entry.path().extension() == ".txt") continue;
-    Result<Character> result = readWithAssimp(path);
+    Result<Character> result = loadWithAssimp(path);
     if (!result.ok()) {
       EXPECT_EQ(result.error().file, path);
       EXPECT_FALSE(result.error().message.empty());

@@ -319,7 +319,7 @@ TEST(AssimpImport, XWithUnweightedVerticesAndMissingBonesIsRepairedWithWarnings)
 }
 
 TEST(AssimpImport, PointCloudsAreDroppedWithAClearError) {
-  Result<Character> points = readWithAssimp(testing::modelPath("OBJ/testpoints.obj"));
+  Result<Character> points = loadWithAssimp(testing::modelPath("OBJ/testpoints.obj"));
   ASSERT_FALSE(points.ok());
   EXPECT_EQ(points.error().code, ErrorCode::kUnsupported);
   EXPECT_NE(points.error().message.find("points and lines"), std::string::npos);

@@ -101,7 +101,7 @@ std::string writeScene(const std::string& dir) {
 TEST(AssimpSynthetic, RepairsAreMadeAndReported) {
   ImportOptions options;
   options.convertToMetresYUp = false;
-  Result<Character> result = readWithAssimp(writeScene(testing::outputDir("assimp_synthetic")), options);
+  Result<Character> result = loadWithAssimp(writeScene(testing::outputDir("assimp_synthetic")), options);
   ASSERT_TRUE(result.ok()) << result.error().toString();
   const Character& character = *result;
 

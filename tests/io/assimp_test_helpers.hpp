@@ -14,9 +14,9 @@
 
 namespace rigforge::testing {
 
-// Loads a file of Debian's assimp-testmodels with readWithAssimp; fails the test on an error.
+// Loads a file of Debian's assimp-testmodels with loadWithAssimp; fails the test on an error.
 inline Character loadModel(const std::string& relative, const ImportOptions& options = {}) {
-  Result<Character> result = readWithAssimp(modelPath(relative), options);
+  Result<Character> result = loadWithAssimp(modelPath(relative), options);
   EXPECT_TRUE(result.ok()) << (result.ok() ? std::string() : result.error().toString());
   return result.ok() ? std::move(result).value() : Character{};
 }

@@ -37,13 +37,13 @@ std::string validFile(const std::string& rootChannels = kRootChannels,
 }
 
 std::string errorOf(const std::string& text) {
-  const Result<Character> loaded = readBvhFromText(text, "walk.bvh");
+  const Result<Character> loaded = parseBvh(text, "walk.bvh");
   if (loaded.ok()) return "(loaded)";
   return loaded.error().toString();
 }
 
 TEST(BvhErrors, TheValidBaseFileLoads) {
-  const Result<Character> loaded = readBvhFromText(validFile(), "walk.bvh");
+  const Result<Character> loaded = parseBvh(validFile(), "walk.bvh");
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   EXPECT_EQ(loaded->skeletons[0].jointCount(), 3);
   EXPECT_EQ(loaded->clips[0].maxKeyCount(), 2);
@@ -58,7 +58,7 @@ TEST(BvhErrors, EmptyFile) {
 TEST(BvhErrors, WrongMagicSuchAsGlbBytes) {
   static constexpr char kGlbHead[] = "glTF\x02\x00\x00\x00\x10\x00\x00\x00JSON{}";
   const std::string glb(kGlbHead, sizeof kGlbHead - 1);
-  const Result<Character> loaded = readBvhFromText(glb, "walk.bvh");
+  const Result<Character> loaded = parseBvh(glb, "walk.bvh");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().code, ErrorCode::kParse);
   EXPECT_EQ(loaded.error().location, "1");
@@ -73,7 +73,7 @@ TEST(BvhErrors, TruncatedFilesFailAtEveryCut) {
     // A cut inside the last frame's final number can still leave a valid (shorter) number: skip those.
     const std::string prefix = text.substr(0, cut);
     if (cut >= text.find("10 11 12") + 25) continue;
-    const Result<Character> loaded = readBvhFromText(prefix, "walk.bvh");
+    const Result<Character> loaded = parseBvh(prefix, "walk.bvh");
     ASSERT_FALSE(loaded.ok()) << "cut at " << cut;
     EXPECT_FALSE(loaded.error().location.empty()) << loaded.error().toString();
   }
@@ -112,8 +112,7 @@ TEST(BvhErrors, UnbalancedBraces) {
 }
 
 TEST(BvhErrors, ZeroJoints) {
-  const Result<Character> loaded =
-      readBvhFromText("HIERARCHY\nMOTION\nFrames: 0\nFrame Time: 0.1\n", "walk.bvh");
+  const Result<Character> loaded = parseBvh("HIERARCHY\nMOTION\nFrames: 0\nFrame Time: 0.1\n", "walk.bvh");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().toString(), "walk.bvh:2: expected ROOT, found MOTION");
 }
@@ -123,7 +122,7 @@ TEST(BvhErrors, FrameCountMustMatchTheFrameLines) {
             "walk.bvh:18: expected 3 frame lines as 'Frames:' says, found 1");
   // Extra well-formed frame lines are ignored with a warning (real exporters write one more, see
   // Boxing_Toes.bvh), extra malformed ones are errors.
-  const Result<Character> extra = readBvhFromText(
+  const Result<Character> extra = parseBvh(
       validFile(kRootChannels, "1 2 3 4 5 6 7 8 9\n2 2 3 4 5 6 7 8 9\n", "Frames: 1\nFrame Time: 0.1\n"),
       "walk.bvh");
   ASSERT_TRUE(extra.ok()) << extra.error().toString();
@@ -141,7 +140,7 @@ TEST(BvhErrors, FrameCountMustMatchTheFrameLines) {
 TEST(BvhErrors, DuplicateJointNames) {
   std::string text = validFile();
   text.replace(text.find("JOINT Spine"), 11, "JOINT Hips");
-  const Result<Character> loaded = readBvhFromText(text, "walk.bvh");
+  const Result<Character> loaded = parseBvh(text, "walk.bvh");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().code, ErrorCode::kInvalidData);
   EXPECT_EQ(loaded.error().toString(),
@@ -209,13 +208,13 @@ TEST(BvhErrors, ChannelCountMustMatchTheNames) {
 TEST(BvhErrors, BadUnitOverrideIsAUsageError) {
   ImportOptions options;
   options.metresPerUnit = 0.0f;
-  const Result<Character> loaded = readBvhFromText(validFile(), "walk.bvh", options);
+  const Result<Character> loaded = parseBvh(validFile(), "walk.bvh", options);
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().code, ErrorCode::kUsage);
 }
 
 TEST(BvhErrors, MissingFileIsAnIoError) {
-  const Result<Character> loaded = readBvh("/nonexistent/walk.bvh");
+  const Result<Character> loaded = loadBvh("/nonexistent/walk.bvh");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().code, ErrorCode::kIo);
 }

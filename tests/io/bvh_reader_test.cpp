@@ -34,7 +34,7 @@ class RealBvh : public ::testing::TestWithParam<RealFile> {};
 
 TEST_P(RealBvh, LoadsWithTheFilesCountsUnitsAndSaneMotion) {
   const RealFile& file = GetParam();
-  const Result<Character> loaded = readBvh(modelPath(file.path));
+  const Result<Character> loaded = loadBvh(modelPath(file.path));
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   const Character& character = *loaded;
   ASSERT_EQ(character.skeletons.size(), 1u);
@@ -97,14 +97,14 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(BvhReader, BoxingToesExtraFrameLineIsIgnoredWithAWarning) {
   // The file declares 3069 frames and has 3070 frame lines (130-3199).
-  const Result<Character> loaded = readBvh(modelPath("BVH/Boxing_Toes.bvh"));
+  const Result<Character> loaded = loadBvh(modelPath("BVH/Boxing_Toes.bvh"));
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   ASSERT_EQ(loaded->source.warnings.size(), 1u);
   EXPECT_NE(loaded->source.warnings[0].find("line 3199"), std::string::npos) << loaded->source.warnings[0];
 }
 
 TEST(BvhReader, CmuUnitIs0564AndConversionIsRecorded) {
-  const Result<Character> loaded = readBvh(modelPath("BVH/01_01.bvh"));
+  const Result<Character> loaded = loadBvh(modelPath("BVH/01_01.bvh"));
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   EXPECT_NEAR(loaded->source.metresPerUnit, 0.0564f, 1e-4f);
   ASSERT_GE(loaded->source.conversions.size(), 2u);
@@ -119,7 +119,7 @@ TEST(BvhReader, CmuUnitIs0564AndConversionIsRecorded) {
 TEST(BvhReader, KeepsFileUnitsWhenConversionIsOff) {
   ImportOptions options;
   options.convertToMetresYUp = false;
-  const Result<Character> loaded = readBvh(modelPath("BVH/01_01.bvh"), options);
+  const Result<Character> loaded = loadBvh(modelPath("BVH/01_01.bvh"), options);
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   const Skeleton& skeleton = loaded->skeletons[0];
   EXPECT_FLOAT_EQ(skeleton.restPose[skeleton.findJoint("LeftUpLeg")].translation.x(), 1.36306f);
@@ -150,7 +150,7 @@ constexpr const char* kTwoJoints =
     "0 0 0 0 0 0 0 90 0\n";
 
 TEST(BvhReader, AppliesRotationChannelsInTheOrderWritten) {
-  const Result<Character> loaded = readBvhFromText(kTwoJoints, "two.bvh", asWritten());
+  const Result<Character> loaded = parseBvh(kTwoJoints, "two.bvh", asWritten());
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   const Skeleton& skeleton = loaded->skeletons[0];
   ASSERT_EQ(skeleton.jointCount(), 3);
@@ -173,7 +173,7 @@ TEST(BvhReader, PositionChannelsReplaceTheOffset) {
       "HIERARCHY\nROOT A\n{\n OFFSET 5 5 5\n CHANNELS 3 Xposition Yposition Zposition\n"
       " JOINT B\n {\n  OFFSET 1 2 3\n  CHANNELS 2 Yposition Xrotation\n }\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.1\n7 8 9 10 0\n";
-  const Result<Character> loaded = readBvhFromText(text, "pos.bvh", asWritten());
+  const Result<Character> loaded = parseBvh(text, "pos.bvh", asWritten());
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   const AnimationClip& clip = loaded->clips[0];
   ASSERT_NE(clip.findTracks(0), nullptr);
@@ -191,7 +191,7 @@ TEST(BvhReader, AcceptsCrlfTabsCommentsAndSeveralRoots) {
       "ROOT B\r\n{\r\nOFFSET -1 0 0\r\nCHANNELS 0\r\nJOINT B_End\r\n{\r\nOFFSET 0 1 0\r\nEnd Site\r\n{\r\n"
       "OFFSET 0 1 0\r\n}\r\n}\r\n}\r\nMOTION\r\nFrames:\t3\r\nFrame Time:\t.25\r\n"
       "0 0 0\r\n\r\n# a comment between frames\r\n\t10\t20\t30 // trailing\r\n+1e1 -2.5E0 .5\r\n";
-  const Result<Character> loaded = readBvhFromText(text, "multi.bvh", asWritten());
+  const Result<Character> loaded = parseBvh(text, "multi.bvh", asWritten());
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   const Skeleton& skeleton = loaded->skeletons[0];
   ASSERT_EQ(skeleton.jointCount(), 5);
@@ -221,7 +221,7 @@ TEST(BvhReader, DetectsAndConvertsZUpCentimetres) {
       "JOINT Head\n{\nOFFSET 0 0 45\nCHANNELS 3 Zrotation Yrotation Xrotation\n"
       "End Site\n{\nOFFSET 0 0 15\n}\n}\n}\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.04\n0 0 95 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n";
-  const Result<Character> loaded = readBvhFromText(text, "zup.bvh");
+  const Result<Character> loaded = parseBvh(text, "zup.bvh");
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   EXPECT_EQ(loaded->source.detectedUp, "+Z");
   EXPECT_EQ(loaded->source.detectedUnit, "cm");
@@ -237,7 +237,7 @@ TEST(BvhReader, EndSiteNamesAreMadeUnique) {
   const std::string text =
       "HIERARCHY\nROOT Head\n{\nOFFSET 0 0 0\nCHANNELS 0\nJOINT Head_End\n{\nOFFSET 0 1 0\n}\n"
       "End Site\n{\nOFFSET 0 2 0\n}\n}\nMOTION\nFrames: 0\nFrame Time: 0.1\n";
-  const Result<Character> loaded = readBvhFromText(text, "x.bvh", asWritten());
+  const Result<Character> loaded = parseBvh(text, "x.bvh", asWritten());
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
   EXPECT_EQ(loaded->skeletons[0].jointNames[2], "Head_End2");
   EXPECT_TRUE(loaded->clips[0].tracks.empty());
@@ -322,7 +322,7 @@ TEST(BvhReader, SyntheticFilesMatchAReferenceEvaluation) {
       }
       text += nl;
     }
-    const Result<Character> loaded = readBvhFromText(text, "synthetic.bvh", asWritten());
+    const Result<Character> loaded = parseBvh(text, "synthetic.bvh", asWritten());
     ASSERT_TRUE(loaded.ok()) << "trial " << trial << ": " << loaded.error().toString() << "\n" << text;
     const Skeleton& skeleton = loaded->skeletons[0];
     for (int f = 0; f < frames; ++f) {

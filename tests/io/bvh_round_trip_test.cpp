@@ -21,7 +21,7 @@ using testing::maxPositionError;
 
 // Reads a file we wrote in metres (unitsPerMetre 1) without guessing its unit.
 Result<Character> readBack(const std::string& text, const std::string& name) {
-  return readBvhFromText(text, name, testing::asWritten());
+  return parseBvh(text, name, testing::asWritten());
 }
 
 TEST(BvhEuler, DecomposesEveryOrderIncludingGimbalLock) {
@@ -69,18 +69,18 @@ class BvhRoundTrip : public ::testing::TestWithParam<RoundTripCase> {};
 
 TEST_P(BvhRoundTrip, RealFileKeepsJointWorldPositions) {
   const RoundTripCase& c = GetParam();
-  const Result<Character> original = readBvh(testing::modelPath(c.path));
+  const Result<Character> original = loadBvh(testing::modelPath(c.path));
   ASSERT_TRUE(original.ok()) << original.error().toString();
   const std::string dir = testing::outputDir(std::string("bvh_round_trip_") + c.order);
   const std::string out = dir + "/" + std::filesystem::path(c.path).filename().string();
   BvhWriteOptions options;
   options.rotationOrder = c.order;
   options.unitsPerMetre = c.unitsPerMetre;
-  ASSERT_TRUE(writeBvh(*original, out, options).ok());
+  ASSERT_TRUE(saveBvh(*original, out, options).ok());
   ImportOptions import;
   import.metresPerUnit = 1.0f / c.unitsPerMetre;
   import.up = UpAxis::kY;
-  const Result<Character> back = readBvh(out, import);
+  const Result<Character> back = loadBvh(out, import);
   ASSERT_TRUE(back.ok()) << back.error().toString();
 
   EXPECT_EQ(back->skeletons[0].jointNames.size(), original->skeletons[0].jointNames.size());
@@ -103,15 +103,16 @@ INSTANTIATE_TEST_SUITE_P(Assimp, BvhRoundTrip,
                                            RoundTripCase{"BVH/Boxing_Toes.bvh", "YXZ", 1.0f}));
 
 TEST(BvhRoundTrip, ReadingTheWrittenFileTwiceGivesTheSameText) {
-  const Result<Character> original = readBvh(testing::modelPath("BVH/Boxing_Toes.bvh"));
+  const Result<Character> original = loadBvh(testing::modelPath("BVH/Boxing_Toes.bvh"));
   ASSERT_TRUE(original.ok());
-  Status status;
-  const std::string first = writeBvhToText(*original, {}, &status);
-  ASSERT_TRUE(status.ok()) << status.error().toString();
+  const Result<std::string> firstWritten = bvhToText(*original);
+  ASSERT_TRUE(firstWritten.ok()) << firstWritten.error().toString();
+  const std::string& first = *firstWritten;
   const Result<Character> back = readBack(first, "first.bvh");
   ASSERT_TRUE(back.ok()) << back.error().toString();
-  const std::string second = writeBvhToText(*back, {}, &status);
-  ASSERT_TRUE(status.ok());
+  const Result<std::string> secondWritten = bvhToText(*back);
+  ASSERT_TRUE(secondWritten.ok());
+  const std::string& second = *secondWritten;
   // Same hierarchy text; numbers agree to float precision.
   EXPECT_EQ(first.substr(0, first.find("MOTION")), second.substr(0, second.find("MOTION")));
   EXPECT_NE(first.find("End Site"), std::string::npos);
@@ -169,9 +170,9 @@ TEST(BvhRoundTrip, RandomSkeletonsWithRestRotationsKeepJointPositions) {
     ASSERT_TRUE(character.validate().ok());
     BvhWriteOptions options;
     options.rotationOrder = orders[trial % 6];
-    Status status;
-    const std::string text = writeBvhToText(character, options, &status);
-    ASSERT_TRUE(status.ok()) << status.error().toString();
+    const Result<std::string> written = bvhToText(character, options);
+    ASSERT_TRUE(written.ok()) << written.error().toString();
+    const std::string& text = *written;
     const Result<Character> back = readBack(text, "random.bvh");
     ASSERT_TRUE(back.ok()) << back.error().toString() << "\n" << text;
     EXPECT_EQ(back->skeletons[0].jointCount(), character.skeletons[0].jointCount());
@@ -204,9 +205,9 @@ TEST(BvhRoundTrip, UniformScaleIsBakedIntoTranslations) {
     scaled.scale.times = {0.0f, 0.25f};
     scaled.scale.values = {Vec3::Constant(1.0f), Vec3::Constant(1.5f)};
     ASSERT_TRUE(character.validate().ok());
-    Status status;
-    const std::string text = writeBvhToText(character, {}, &status);
-    ASSERT_TRUE(status.ok()) << status.error().toString();
+    const Result<std::string> written = bvhToText(character);
+    ASSERT_TRUE(written.ok()) << written.error().toString();
+    const std::string& text = *written;
     const Result<Character> back = readBack(text, "scaled.bvh");
     ASSERT_TRUE(back.ok()) << back.error().toString();
     EXPECT_LT(maxPositionError(character, *back, 12, 1.0f / 24.0f), 1e-4f) << "trial " << trial;
@@ -218,9 +219,9 @@ TEST(BvhWriter, ResamplesToTheRequestedFps) {
   const Character character = randomCharacter(rng, 4);  // keys at 24 fps over 11/24 s
   BvhWriteOptions options;
   options.fps = 48.0f;
-  Status status;
-  const std::string text = writeBvhToText(character, options, &status);
-  ASSERT_TRUE(status.ok());
+  const Result<std::string> written = bvhToText(character, options);
+  ASSERT_TRUE(written.ok());
+  const std::string& text = *written;
   EXPECT_NE(text.find("Frames: 23\nFrame Time: 0.0208333333\n"), std::string::npos);
   const Result<Character> back = readBack(text, "resampled.bvh");
   ASSERT_TRUE(back.ok()) << back.error().toString();
@@ -232,9 +233,9 @@ TEST(BvhWriter, RestPoseOnlyAndBadOptions) {
   const Character character = randomCharacter(rng, 3);
   BvhWriteOptions rest;
   rest.clip = -1;
-  Status status;
-  const std::string text = writeBvhToText(character, rest, &status);
-  ASSERT_TRUE(status.ok());
+  const Result<std::string> written = bvhToText(character, rest);
+  ASSERT_TRUE(written.ok());
+  const std::string& text = *written;
   EXPECT_NE(text.find("Frames: 1\nFrame Time: 0.0333333333\n"), std::string::npos);
   const Result<Character> back = readBack(text, "rest.bvh");
   ASSERT_TRUE(back.ok()) << back.error().toString();
@@ -245,22 +246,19 @@ TEST(BvhWriter, RestPoseOnlyAndBadOptions) {
   for (const char* order : {"XXY", "ZX", "abc"}) {
     BvhWriteOptions bad;
     bad.rotationOrder = order;
-    (void)writeBvhToText(character, bad, &status);
-    ASSERT_FALSE(status.ok());
-    EXPECT_EQ(status.error().code, ErrorCode::kUsage);
+    const Result<std::string> badWritten = bvhToText(character, bad);
+    ASSERT_FALSE(badWritten.ok());
+    EXPECT_EQ(badWritten.error().code, ErrorCode::kUsage);
   }
   BvhWriteOptions badClip;
   badClip.clip = 3;
-  (void)writeBvhToText(character, badClip, &status);
-  EXPECT_FALSE(status.ok());
+  EXPECT_FALSE(bvhToText(character, badClip).ok());
   BvhWriteOptions badSkeleton;
   badSkeleton.skeleton = 1;
-  (void)writeBvhToText(character, badSkeleton, &status);
-  EXPECT_FALSE(status.ok());
+  EXPECT_FALSE(bvhToText(character, badSkeleton).ok());
   BvhWriteOptions badUnits;
   badUnits.unitsPerMetre = 0.0f;
-  (void)writeBvhToText(character, badUnits, &status);
-  EXPECT_FALSE(status.ok());
+  EXPECT_FALSE(bvhToText(character, badUnits).ok());
 }
 
 TEST(BvhWriter, WritesAtomicallyAndLeavesTheOldFileOnFailure) {
@@ -268,13 +266,13 @@ TEST(BvhWriter, WritesAtomicallyAndLeavesTheOldFileOnFailure) {
   const std::string path = dir + "/out.bvh";
   ASSERT_TRUE(writeFileAtomically(path, "old").ok());
   Character empty;
-  EXPECT_FALSE(writeBvh(empty, path).ok());
+  EXPECT_FALSE(saveBvh(empty, path).ok());
   Result<std::string> kept = readFileText(path);
   ASSERT_TRUE(kept.ok());
   EXPECT_EQ(*kept, "old");
   std::mt19937 rng(8);
-  ASSERT_TRUE(writeBvh(randomCharacter(rng, 3), path).ok());
-  const Result<Character> back = readBvh(path, testing::asWritten());
+  ASSERT_TRUE(saveBvh(randomCharacter(rng, 3), path).ok());
+  const Result<Character> back = loadBvh(path, testing::asWritten());
   ASSERT_TRUE(back.ok()) << back.error().toString();
   EXPECT_EQ(back->clips[0].name, "out");
   int files = 0;
@@ -283,12 +281,12 @@ TEST(BvhWriter, WritesAtomicallyAndLeavesTheOldFileOnFailure) {
 }
 
 TEST(BvhWriter, AssimpReadsTheWrittenFile) {
-  const Result<Character> original = readBvh(testing::modelPath("BVH/01_01.bvh"));
+  const Result<Character> original = loadBvh(testing::modelPath("BVH/01_01.bvh"));
   ASSERT_TRUE(original.ok());
   const std::string path = testing::outputDir("bvh_writer_assimp") + "/01_01.bvh";
   BvhWriteOptions options;
   options.unitsPerMetre = 100.0f;
-  ASSERT_TRUE(writeBvh(*original, path, options).ok());
+  ASSERT_TRUE(saveBvh(*original, path, options).ok());
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, 0);
   ASSERT_NE(scene, nullptr) << importer.GetErrorString();

@@ -53,13 +53,13 @@ struct Glb {
 };
 
 std::string validGlb() {
-  Result<std::string> bytes = writeGltfToMemory(testing::syntheticSkinnedCylinder(4, 6, 3, 4, 4));
+  Result<std::string> bytes = gltfToText(testing::syntheticSkinnedCylinder(4, 6, 3, 4, 4));
   EXPECT_TRUE(bytes.ok());
   return *bytes;
 }
 
 Error readBroken(const std::string& bytes, const std::string& name = "broken.glb") {
-  Result<Character> result = readGltfFromMemory(bytes, name, "");
+  Result<Character> result = parseGltf(bytes, name, "");
   EXPECT_FALSE(result.ok());
   if (result.ok()) return {};
   EXPECT_EQ(result.error().file, name);
@@ -77,7 +77,7 @@ TEST(GltfBadInput, EmptyAndTruncatedFiles) {
     EXPECT_FALSE(error.location.empty());
   }
   Result<std::string> text =
-      writeGltfToMemory(testing::syntheticSkinnedCylinder(4, 6, 3, 4, 4), GltfWriteOptions{false});
+      gltfToText(testing::syntheticSkinnedCylinder(4, 6, 3, 4, 4), GltfWriteOptions{false});
   ASSERT_TRUE(text.ok());
   const Error error = readBroken(text->substr(0, text->size() / 2), "broken.gltf");
   EXPECT_EQ(error.code, ErrorCode::kParse);
@@ -105,7 +105,7 @@ TEST(GltfBadInput, MissingAndRefusedExternalBuffers) {
   ASSERT_TRUE(writeFileAtomically(
                   path, R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "gone.bin", "byteLength": 8}]})")
                   .ok());
-  Result<Character> missing = readGltf(path);
+  Result<Character> missing = loadGltf(path);
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().code, ErrorCode::kIo);
   EXPECT_EQ(missing.error().file, path);
@@ -114,10 +114,10 @@ TEST(GltfBadInput, MissingAndRefusedExternalBuffers) {
   ASSERT_TRUE(text.ok());
   EXPECT_EQ(readBroken(*text, "memory.gltf").location, "buffers[0].uri");
 
-  Result<Character> shipped = readGltf(testing::modelPath("glTF2/MissingBin/BoxTextured.gltf"));
+  Result<Character> shipped = loadGltf(testing::modelPath("glTF2/MissingBin/BoxTextured.gltf"));
   ASSERT_FALSE(shipped.ok());
   EXPECT_EQ(shipped.error().location, "buffers[0].uri");
-  EXPECT_FALSE(readGltf(dir + "/does-not-exist.glb").ok());
+  EXPECT_FALSE(loadGltf(dir + "/does-not-exist.glb").ok());
 }
 
 TEST(GltfBadInput, AccessorBeyondItsBufferView) {
@@ -177,7 +177,7 @@ TEST(GltfBadInput, WeightsNotSummingToOneAreRenormalizedWithAWarning) {
   const int weights = glb.json["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"].get<int>();
   const float doubled[4] = {0.8f, 0.6f, 0.4f, 0.2f};
   std::memcpy(&glb.bin[glb.offsetOf(weights)], doubled, sizeof(doubled));
-  Result<Character> result = readGltfFromMemory(glb.bytes(), "heavy.glb", "");
+  Result<Character> result = parseGltf(glb.bytes(), "heavy.glb", "");
   ASSERT_TRUE(result.ok()) << result.error().toString();
   const VertexInfluences& influences = result->meshes[0].primitives[0].influences;
   float sum = 0.0f;
@@ -193,7 +193,7 @@ TEST(GltfBadInput, ShippedInvalidFilesFailClearly) {
   for (const char* name :
        {"invalid/empty.obj", "invalid/malformed.obj", "invalid/empty.x", "invalid/OutOfMemory.off"}) {
     const std::string path = testing::modelPath(name);
-    Result<Character> result = readGltf(path);
+    Result<Character> result = loadGltf(path);
     ASSERT_FALSE(result.ok()) << name;
     EXPECT_EQ(result.error().file, path);
   }

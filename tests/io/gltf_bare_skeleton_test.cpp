@@ -92,7 +92,7 @@ TEST(GltfBareSkeleton, ABvhSkeletonGetsOneSkinOverEveryJointAndReadsBackBare) {
   EXPECT_TRUE(back->skins.empty());
   EXPECT_TRUE(testing::sameCharacter(*walk, *back, 1e-5f));
   // Written again, the skeleton gets the same skin, not a second one.
-  Result<std::string> again = writeGltfToMemory(*back);
+  Result<std::string> again = gltfToText(*back);
   ASSERT_TRUE(again.ok());
   const tinygltf::Model rewritten = parsedGlb(*again);
   ASSERT_EQ(rewritten.skins.size(), 1u);
@@ -135,7 +135,7 @@ TEST(GltfBareSkeleton, EveryRootGetsASkinOfItsOwnSubtree) {
   const std::string path = testing::outputDir("gltf_bare_skeleton_roots") + "/pair.gltf";
   ASSERT_TRUE(saveCharacter(pair, path).ok());
   EXPECT_TRUE(testing::passesGltfValidator(path));
-  Result<std::string> bytes = writeGltfToMemory(pair);
+  Result<std::string> bytes = gltfToText(pair);
   ASSERT_TRUE(bytes.ok());
   const tinygltf::Model model = parsedGlb(*bytes);
   ASSERT_EQ(model.skins.size(), 2u);
@@ -145,7 +145,7 @@ TEST(GltfBareSkeleton, EveryRootGetsASkinOfItsOwnSubtree) {
   for (const tinygltf::Skin& skin : model.skins) {
     EXPECT_LT(maxBindError(pair.skeletons[0], skin.joints, writtenBindMatrices(model, skin)), 1e-5f);
   }
-  Result<Character> back = readGltf(path);
+  Result<Character> back = loadGltf(path);
   ASSERT_TRUE(back.ok()) << back.error().toString();
   EXPECT_TRUE(back->skins.empty());
   EXPECT_TRUE(testing::sameCharacter(pair, *back));
@@ -153,7 +153,7 @@ TEST(GltfBareSkeleton, EveryRootGetsASkinOfItsOwnSubtree) {
 
 TEST(GltfBareSkeleton, SkinnedAndStaticMeshesGetNoSkinAdded) {
   const Character skinned = testing::syntheticSkinnedCylinder(4, 6, 3, 4, 3);
-  Result<std::string> written = writeGltfToMemory(skinned);
+  Result<std::string> written = gltfToText(skinned);
   ASSERT_TRUE(written.ok());
   EXPECT_EQ(parsedGlb(*written).skins.size(), 1u);
 
@@ -162,7 +162,7 @@ TEST(GltfBareSkeleton, SkinnedAndStaticMeshesGetNoSkinAdded) {
   rigid.instances[0].skin = -1;
   for (Primitive& primitive : rigid.meshes[0].primitives) primitive.influences = {};
   ASSERT_TRUE(rigid.validate().ok()) << rigid.validate().error().toString();
-  written = writeGltfToMemory(rigid);
+  written = gltfToText(rigid);
   ASSERT_TRUE(written.ok());
   EXPECT_TRUE(parsedGlb(*written).skins.empty());
 }
@@ -181,10 +181,10 @@ TEST(GltfBareSkeleton, UnusedSkinsBoundAwayFromTheRestPoseAreKept) {
     pair.skins.push_back(std::move(skin));
   }
   pair.skins[1].inverseBindMatrices[2](1, 3) += 0.05f;
-  Result<std::string> written = writeGltfToMemory(pair);
+  Result<std::string> written = gltfToText(pair);
   ASSERT_TRUE(written.ok());
   EXPECT_EQ(parsedGlb(*written).skins.size(), 2u) << "the skeleton has skins: nothing is added";
-  Result<Character> back = readGltfFromMemory(*written, "bind.glb", "");
+  Result<Character> back = parseGltf(*written, "bind.glb", "");
   ASSERT_TRUE(back.ok()) << back.error().toString();
   EXPECT_EQ(back->skins.size(), 2u);
   EXPECT_TRUE(testing::sameCharacter(pair, *back));

@@ -79,7 +79,7 @@ TEST(GltfRoundTrip, EverySampleRoundTripsOrFailsClearly) {
     const std::string& path = files[f];
     const std::string fileName = std::filesystem::relative(path, testing::modelPath("glTF2")).string();
     SCOPED_TRACE(path);
-    Result<Character> first = readGltf(path);
+    Result<Character> first = loadGltf(path);
     const auto rejection = expectedRejections().find(fileName);
     if (!tinygltfAccepts(path) || rejection != expectedRejections().end()) {
       ASSERT_FALSE(first.ok()) << "expected an error for " << path;
@@ -98,9 +98,9 @@ TEST(GltfRoundTrip, EverySampleRoundTripsOrFailsClearly) {
     for (bool binary : {true, false}) {
       const std::string exported = out + "/" + std::to_string(f) + "_" +
                                    std::filesystem::path(path).stem().string() + (binary ? ".glb" : ".gltf");
-      ASSERT_TRUE(writeGltf(*first, exported, GltfWriteOptions{binary}).ok());
+      ASSERT_TRUE(saveGltf(*first, exported, GltfWriteOptions{binary}).ok());
       EXPECT_TRUE(testing::passesGltfValidator(exported));
-      Result<Character> second = readGltf(exported);
+      Result<Character> second = loadGltf(exported);
       if (!second.ok()) {
         ADD_FAILURE() << second.error().toString();
         continue;

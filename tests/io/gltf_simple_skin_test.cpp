@@ -28,7 +28,7 @@ Eigen::Matrix4d nodeMatrix(const tinygltf::Node& node) {
 }
 
 TEST(GltfSimpleSkin, ImportsSkinJointsAndAnimation) {
-  Result<Character> character = readGltf(kPath);
+  Result<Character> character = loadGltf(kPath);
   ASSERT_TRUE(character.ok()) << character.error().toString();
   ASSERT_EQ(character->skeletons.size(), 1u);
   EXPECT_EQ(character->skeletons[0].jointCount(), 3);
@@ -46,12 +46,12 @@ TEST(GltfSimpleSkin, ImportsSkinJointsAndAnimation) {
   EXPECT_EQ(influences.perVertex, 4);
   EXPECT_EQ(influences.vertexCount(), character->meshes[0].primitives[0].vertexCount());
   const std::string out = testing::outputDir("gltf_simple_skin") + "/simple_skin.glb";
-  ASSERT_TRUE(writeGltf(*character, out).ok());
+  ASSERT_TRUE(saveGltf(*character, out).ok());
   EXPECT_TRUE(testing::passesGltfValidator(out));
 }
 
 TEST(GltfSimpleSkin, WorldTransformsMatchTinygltfNodeMatrices) {
-  Result<Character> character = readGltf(kPath);
+  Result<Character> character = loadGltf(kPath);
   ASSERT_TRUE(character.ok()) << character.error().toString();
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;

@@ -40,10 +40,10 @@ TEST(GltfWriter, SyntheticCharactersRoundTripAndValidate) {
     ASSERT_TRUE(character.validate().ok()) << character.validate().error().toString();
     for (bool binary : {true, false}) {
       const std::string path = out + "/cylinder" + std::to_string(influences) + (binary ? ".glb" : ".gltf");
-      const Status written = writeGltf(character, path, GltfWriteOptions{binary});
+      const Status written = saveGltf(character, path, GltfWriteOptions{binary});
       ASSERT_TRUE(written.ok()) << written.error().toString();
       EXPECT_TRUE(testing::passesGltfValidator(path));
-      Result<Character> back = readGltf(path);
+      Result<Character> back = loadGltf(path);
       ASSERT_TRUE(back.ok()) << back.error().toString();
       EXPECT_TRUE(testing::sameCharacter(character, *back));
       EXPECT_TRUE(back->source.warnings.empty()) << back->source.warnings.front();
@@ -56,7 +56,7 @@ TEST(GltfWriter, SyntheticCharactersRoundTripAndValidate) {
 }
 
 TEST(GltfWriter, GeneratorIsRigForgeAndJsonHasNoEmptyArrays) {
-  Result<std::string> text = writeGltfToMemory(texturedCylinder(4), GltfWriteOptions{false});
+  Result<std::string> text = gltfToText(texturedCylinder(4), GltfWriteOptions{false});
   ASSERT_TRUE(text.ok());
   EXPECT_NE(text->find("\"generator\": \"RigForge\""), std::string::npos);
   EXPECT_EQ(text->find("[]"), std::string::npos);
@@ -72,7 +72,7 @@ TEST(GltfWriter, RejectsAnInvalidCharacterAndLeavesTheTargetUntouched) {
   broken.meshes[0].primitives[0].indices.push_back(100000);
   broken.meshes[0].primitives[0].indices.push_back(0);
   broken.meshes[0].primitives[0].indices.push_back(1);
-  const Status status = writeGltf(broken, path);
+  const Status status = saveGltf(broken, path);
   ASSERT_FALSE(status.ok());
   EXPECT_EQ(status.error().file, path);
   Result<std::string> kept = readFileText(path);
@@ -84,9 +84,9 @@ TEST(GltfWriter, WritesLargeMeshesWithUnsignedIntIndices) {
   const Character character = testing::syntheticSkinnedCylinder(300, 250, 3, 4, 2);
   ASSERT_GT(character.meshes[0].vertexCount(), 65535);
   const std::string path = testing::outputDir("gltf_writer_large") + "/large.glb";
-  ASSERT_TRUE(writeGltf(character, path).ok());
+  ASSERT_TRUE(saveGltf(character, path).ok());
   EXPECT_TRUE(testing::passesGltfValidator(path));
-  Result<Character> back = readGltf(path);
+  Result<Character> back = loadGltf(path);
   ASSERT_TRUE(back.ok()) << back.error().toString();
   EXPECT_TRUE(testing::sameCharacter(character, *back));
 }
@@ -95,9 +95,9 @@ TEST(GltfWriter, TrustsTheImageSignatureOverADeclaredMimeType) {
   Character character = texturedCylinder(4);
   character.images[0].mimeType = "image/jpg";
   const std::string path = testing::outputDir("gltf_writer_mime") + "/mislabelled.glb";
-  ASSERT_TRUE(writeGltf(character, path).ok());
+  ASSERT_TRUE(saveGltf(character, path).ok());
   EXPECT_TRUE(testing::passesGltfValidator(path));
-  Result<Character> back = readGltf(path);
+  Result<Character> back = loadGltf(path);
   ASSERT_TRUE(back.ok()) << back.error().toString();
   EXPECT_EQ(back->images[0].mimeType, "image/png");
   EXPECT_EQ(back->images[0].bytes, kPng);
@@ -108,7 +108,7 @@ TEST(GltfWriter, RefusesAnUndecodableImageAndLeavesNoFile) {
   character.images[0].mimeType = "image/x-bogus";
   character.images[0].bytes = {1, 2, 3, 4, 5, 6, 7, 8};
   const std::string path = testing::outputDir("gltf_writer_bad_image") + "/bad.glb";
-  const Status status = writeGltf(character, path);
+  const Status status = saveGltf(character, path);
   ASSERT_FALSE(status.ok());
   EXPECT_EQ(status.error().code, ErrorCode::kUnsupported);
   EXPECT_EQ(status.error().location, "images[0]");

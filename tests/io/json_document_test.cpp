@@ -10,8 +10,8 @@ namespace {
 TEST(JsonDocument, RoundTripsThroughAFile) {
   JsonDocument document{"chain-map", 1, {{"chains", {{"leg.L", "LeftUpLeg"}}}}};
   const std::string path = testing::outputDir("json_round_trip") + "/map.json";
-  ASSERT_TRUE(writeJsonDocument(path, document).ok());
-  Result<JsonDocument> read = readJsonDocument(path, "chain-map", 1);
+  ASSERT_TRUE(saveJsonDocument(document, path).ok());
+  Result<JsonDocument> read = loadJsonDocument(path, "chain-map", 1);
   ASSERT_TRUE(read.ok()) << read.error().toString();
   EXPECT_EQ(read->version, 1);
   EXPECT_EQ(read->body["chains"]["leg.L"], "LeftUpLeg");

@@ -42,7 +42,7 @@ TEST_F(ContactSheetTest, CmuSheetHasTwelveCellsWithTheFigureInsideEach) {
   const SheetSubject subject{cmu_, "", "01_01", {}};
   Result<RgbaImage> sheet = renderContactSheet({&subject, 1}, ContactSheetOptions{});
   ASSERT_TRUE(sheet.ok()) << sheet.error().toString();
-  ASSERT_TRUE(writePng(*sheet, testing::outputDir("sheet_cmu") + "/01_01.png").ok());
+  ASSERT_TRUE(savePng(*sheet, testing::outputDir("sheet_cmu") + "/01_01.png").ok());
   EXPECT_EQ(sheet->width, 4 * 256);
   EXPECT_EQ(sheet->height, 3 * 256);
   for (int cell = 0; cell < 12; ++cell) {
@@ -113,7 +113,7 @@ TEST_F(ContactSheetTest, CompareDoublesTheWidthAndDrawsTheSecondSubjectBeside) {
   Result<RgbaImage> alone = renderContactSheet(single, options);
   Result<RgbaImage> beside = renderContactSheet(pair, options);
   ASSERT_TRUE(alone.ok() && beside.ok());
-  ASSERT_TRUE(writePng(*beside, testing::outputDir("sheet_compare") + "/compare.png").ok());
+  ASSERT_TRUE(savePng(*beside, testing::outputDir("sheet_compare") + "/compare.png").ok());
   EXPECT_EQ(alone->width, 4 * 128);
   EXPECT_EQ(beside->width, 2 * alone->width);
   EXPECT_EQ(beside->height, alone->height);
@@ -175,7 +175,7 @@ TEST_F(ContactSheetTest, StickFigureGlbFromTheDemoShowsItsMeshAndWeights) {
   const SheetSubject subject{&*glb, "", "GLB", {}};
   Result<RgbaImage> sheet = renderContactSheet({&subject, 1}, options);
   ASSERT_TRUE(sheet.ok()) << sheet.error().toString();
-  ASSERT_TRUE(writePng(*sheet, testing::outputDir("sheet_glb") + "/weights.png").ok());
+  ASSERT_TRUE(savePng(*sheet, testing::outputDir("sheet_glb") + "/weights.png").ok());
   int red = 0;
   int blue = 0;
   for (int y = 20; y < 175; ++y) {  // between the frame label and the red X axis on the floor
@@ -209,7 +209,7 @@ TEST_F(ContactSheetTest, HeatMapOfARealSkinIsRedOnTheBoneAndBlueFarAway) {
   (*target)->bind();
   (*renderer)->draw(scene, camera, kSize, kSize);
   const RgbaImage image = (*target)->read();
-  ASSERT_TRUE(writePng(image, testing::outputDir("sheet_heat") + "/bcn_knee_left.png").ok());
+  ASSERT_TRUE(savePng(image, testing::outputDir("sheet_heat") + "/bcn_knee_left.png").ok());
 
   const Skeleton& skeleton = character->skeletons[0];
   const std::vector<Vec3> joints = computeJointPositions(skeleton, Pose::rest(skeleton));

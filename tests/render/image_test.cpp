@@ -33,8 +33,8 @@ TEST(Png, WriteThenReadGivesTheSamePixels) {
   RgbaImage image = RgbaImage::filled(5, 3, 0x336699FF);
   image.at(4, 2)[0] = 0xEE;
   const std::string path = testing::outputDir("png_round_trip") + "/picture.png";
-  ASSERT_TRUE(writePng(image, path).ok());
-  Result<RgbaImage> read = readPng(path);
+  ASSERT_TRUE(savePng(image, path).ok());
+  Result<RgbaImage> read = loadPng(path);
   ASSERT_TRUE(read.ok()) << read.error().toString();
   EXPECT_EQ(read->width, 5);
   EXPECT_EQ(read->height, 3);
@@ -43,13 +43,13 @@ TEST(Png, WriteThenReadGivesTheSamePixels) {
 
 TEST(Png, WritingIntoAMissingFolderFailsAndLeavesNothing) {
   const std::string folder = testing::outputDir("png_missing_folder") + "/no/such/folder";
-  const Status status = writePng(RgbaImage::filled(2, 2, 0xFFFFFFFF), folder + "/x.png");
+  const Status status = savePng(RgbaImage::filled(2, 2, 0xFFFFFFFF), folder + "/x.png");
   EXPECT_FALSE(status.ok());
   EXPECT_FALSE(std::filesystem::exists(folder));
 }
 
 TEST(Png, ReadingAFileThatIsNotAPictureNamesIt) {
-  Result<RgbaImage> read = readPng(testing::modelPath("BVH/01_01.bvh"));
+  Result<RgbaImage> read = loadPng(testing::modelPath("BVH/01_01.bvh"));
   ASSERT_FALSE(read.ok());
   EXPECT_NE(read.error().toString().find("01_01.bvh"), std::string::npos);
 }

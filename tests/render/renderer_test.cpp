@@ -79,7 +79,7 @@ TEST_F(RendererTest, GroundAxesHaveTheirColoursAndTheGridIsGrey) {
   const Camera camera = frameBounds(
       ViewKind::kPersp, Eigen::AlignedBox3f(Vec3(-1.5f, 0.0f, -1.5f), Vec3(1.5f, 1.2f, 1.5f)), 1.0f, 2.0f);
   const RgbaImage image = render(scene, camera);
-  ASSERT_TRUE(writePng(image, testing::outputDir("render_axes") + "/axes.png").ok());
+  ASSERT_TRUE(savePng(image, testing::outputDir("render_axes") + "/axes.png").ok());
   const auto at = [&](const Vec3& point) {
     const Vec2 pixel = pixelOf(camera, point);
     return pixelAt(image, static_cast<int>(pixel.x()), static_cast<int>(pixel.y()));
@@ -100,8 +100,8 @@ TEST_F(RendererTest, FrontViewOfASymmetricFigureIsMirrorSymmetric) {
   const RgbaImage rest = render(figureScene(0.0f), frontCamera());
   const RgbaImage waving = render(figureScene(1.0f), frontCamera());
   const std::string folder = testing::outputDir("render_symmetry");
-  ASSERT_TRUE(writePng(rest, folder + "/rest.png").ok());
-  ASSERT_TRUE(writePng(waving, folder + "/waving.png").ok());
+  ASSERT_TRUE(savePng(rest, folder + "/rest.png").ok());
+  ASSERT_TRUE(savePng(waving, folder + "/waving.png").ok());
   const RgbaImage empty = render(Scene{}, frontCamera());
   const int figurePixels = testing::pixelDifference(rest, empty, 10);
   EXPECT_GT(figurePixels, kSize * kSize / 20);

@@ -25,6 +25,12 @@ struct StraightChain {
   ChainGeometry geometry() const { return {&limb, positions, &frame}; }
 };
 
+TEST(JointIndexing, NamesRoundTrip) {
+  for (JointIndexing mode : {JointIndexing::kArcLength, JointIndexing::kByIndex, JointIndexing::kNearest})
+    EXPECT_EQ(parseJointIndexing(toString(mode)), mode);
+  EXPECT_FALSE(parseJointIndexing("arc"));
+}
+
 TEST(JointIndexing, EqualChainsMapJointToJointInEveryMode) {
   const StraightChain source({0.1f, 0.2f, 0.3f});
   StraightChain target({0.2f, 0.4f, 0.6f}, 10);

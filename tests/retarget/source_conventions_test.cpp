@@ -21,7 +21,7 @@ constexpr int kFrames = 360;
 
 const Character& cmuWalk() {
   static const Character walk = [] {
-    Result<Character> loaded = readBvh(testing::modelPath("BVH/01_01.bvh"));
+    Result<Character> loaded = loadBvh(testing::modelPath("BVH/01_01.bvh"));
     EXPECT_TRUE(loaded.ok()) << loaded.error().toString();
     return *loaded;
   }();
@@ -52,7 +52,7 @@ std::vector<Variant> variants() {
 }
 
 Character readVariant(const Variant& variant) {
-  Result<Character> loaded = readBvhFromText(testing::mayaStyleBvh(cmuWalk(), variant.style), "maya.bvh");
+  Result<Character> loaded = parseBvh(testing::mayaStyleBvh(cmuWalk(), variant.style), "maya.bvh");
   EXPECT_TRUE(loaded.ok()) << variant.name << ": " << loaded.error().toString();
   return loaded.ok() ? *loaded : Character{};
 }

@@ -51,7 +51,7 @@ TEST(CharacterRigging, AZUpCentimetreScanComesBackUprightInMetresAndSkinned) {
   EXPECT_EQ(out.meshes[0].primitives[0].influences.vertexCount(), body.vertexCount());
   EXPECT_FALSE(rig->preparation.empty());
   const std::string path = testing::outputDir("character_rigging") + "/scan.glb";
-  ASSERT_TRUE(writeGltf(out, path));
+  ASSERT_TRUE(saveGltf(out, path));
   EXPECT_TRUE(testing::passesGltfValidator(path));
 }
 

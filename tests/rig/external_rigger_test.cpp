@@ -156,7 +156,7 @@ TEST(RiggerConfig, ReadsRiggersAndRejectsBadEntriesWithTheirPath) {
   ASSERT_TRUE(writeFileAtomically(good, R"({"rigforge": "config", "version": 1, "riggers": [
     {"name": "rignet", "command": ["conda", "run", "-n", "rignet", "python", "quick_start.py", "{mesh}"],
      "workingDirectory": "/opt/RigNet", "scratchRoot": "/scratch", "timeoutSeconds": 900}]})"));
-  Result<std::vector<ExternalRiggerConfig>> riggers = readRiggerConfig(good);
+  Result<std::vector<ExternalRiggerConfig>> riggers = loadRiggerConfig(good);
   ASSERT_TRUE(riggers) << riggers.error().toString();
   ASSERT_EQ(riggers->size(), 1u);
   EXPECT_EQ((*riggers)[0].command.size(), 7u);
@@ -167,13 +167,13 @@ TEST(RiggerConfig, ReadsRiggersAndRejectsBadEntriesWithTheirPath) {
   const std::string bad = folder + "/bad.json";
   ASSERT_TRUE(writeFileAtomically(bad, R"({"rigforge": "config", "version": 1, "riggers": [
     {"name": "a", "command": ["x"]}, {"name": "b", "command": [], "format": "rignet"}]})"));
-  Result<std::vector<ExternalRiggerConfig>> rejected = readRiggerConfig(bad);
+  Result<std::vector<ExternalRiggerConfig>> rejected = loadRiggerConfig(bad);
   ASSERT_FALSE(rejected);
   EXPECT_EQ(rejected.error().location, "/riggers/1/command");
   const std::string typo = folder + "/typo.json";
   ASSERT_TRUE(writeFileAtomically(typo, R"({"rigforge": "config", "version": 1, "riggers": [
     {"name": "a", "command": ["x"], "timeout": 5}]})"));
-  Result<std::vector<ExternalRiggerConfig>> unknown = readRiggerConfig(typo);
+  Result<std::vector<ExternalRiggerConfig>> unknown = loadRiggerConfig(typo);
   ASSERT_FALSE(unknown);
   EXPECT_EQ(unknown.error().location, "/riggers/0/timeout");
 }

@@ -64,6 +64,12 @@ int findVertex(const ShapeMesh& mesh, const Vec3& target) {
   return -1;
 }
 
+TEST(HeatWeights, MethodNamesRoundTrip) {
+  for (WeightsMethod method : {WeightsMethod::kHeat, WeightsMethod::kVoxel, WeightsMethod::kNearest})
+    EXPECT_EQ(parseWeightsMethod(toString(method)), method);
+  EXPECT_FALSE(parseWeightsMethod("bone-heat"));
+}
+
 TEST(HeatWeights, MirroredMeshAndBonesGiveMirroredWeights) {
   // The cylinder is symmetric about y = 1 and the two bones swap under that mirror: w0(v) = w1(mirror v).
   const ShapeMesh mesh = makeCylinder(0.1f, 0.0f, 2.0f, 20, 12);

@@ -30,7 +30,9 @@ TEST(RigNetFormat, ParsesJointsHierarchyAndSparseSkin) {
 TEST(RigNetFormat, FormatsWhatItParses) {
   Result<ExternalRig> rig = parseRigNetRig(kRig, "a_rig.txt", 3);
   ASSERT_TRUE(rig);
-  Result<ExternalRig> again = parseRigNetRig(formatRigNetRig(*rig), "again", 3);
+  const Result<std::string> text = rigNetRigToText(*rig);
+  ASSERT_TRUE(text);
+  Result<ExternalRig> again = parseRigNetRig(*text, "again", 3);
   ASSERT_TRUE(again) << again.error().toString();
   EXPECT_EQ(again->jointNames, rig->jointNames);
   EXPECT_EQ(again->parents, rig->parents);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigforge/armature/armature_analysis.hpp"
@@ -18,15 +19,19 @@ namespace rigforge {
 //     "unmatched": { "source": [ { "root": …, "effector": … } ], "target": [ … ] } }
 // Only "chains" with each entry's "label", "source" and "target" is required; scores and terms are kept for
 // people and default to 0.
-std::string chainMapToJson(const ChainMap& map);
+Result<std::string> chainMapToText(const ChainMap& map);
 Status saveChainMap(const ChainMap& map, const std::string& path);
 
+// A chain map read from a document, with what the reader did not understand.
+struct ChainMapFile {
+  ChainMap map;
+  std::vector<std::string> warnings;  // one per unknown key, as "file: unknown key /chains/0/colour"
+};
+
 // Parses a chain-map document. Bad values are errors naming the JSON path ("/chains/2/target/root"); keys
-// the reader does not know are returned in `warnings` (when given) as "file: unknown key /chains/0/colour".
-// Joint lists stay empty until resolveChainMap.
-Result<ChainMap> parseChainMap(const std::string& text, const std::string& nameForErrors,
-                               std::vector<std::string>* warnings = nullptr);
-Result<ChainMap> loadChainMap(const std::string& path, std::vector<std::string>* warnings = nullptr);
+// the reader does not know are warnings. Joint lists stay empty until resolveChainMap.
+Result<ChainMapFile> parseChainMap(std::string_view text, const std::string& nameForErrors);
+Result<ChainMapFile> loadChainMap(const std::string& path);
 
 // Checks a (loaded or edited) map against the two skeletons and fills every pair's joint lists and limb
 // indices: each named joint must exist, each effector must descend from its root (the joints between them

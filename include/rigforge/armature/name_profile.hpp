@@ -33,11 +33,16 @@ struct NameProfile {
   std::string jointName(CanonicalJoint joint, bool withPrefix = false) const;
 };
 
+// A name profile read from a document, with what the reader did not understand.
+struct NameProfileFile {
+  NameProfile profile;
+  std::vector<std::string> warnings;  // one per unknown top-level key, as "file: unknown key /colour"
+};
+
 // Parses a name-profile document; errors carry `nameForErrors` and the JSON path ("/joints/upperArm.X").
-// Unknown top-level keys are returned in `warnings` (when given) as JSON paths.
-Result<NameProfile> parseNameProfile(const std::string& text, const std::string& nameForErrors,
-                                     std::vector<std::string>* warnings = nullptr);
-Result<NameProfile> loadNameProfile(const std::string& path, std::vector<std::string>* warnings = nullptr);
+// Unknown top-level keys are warnings.
+Result<NameProfileFile> parseNameProfile(std::string_view text, const std::string& nameForErrors);
+Result<NameProfileFile> loadNameProfile(const std::string& path);
 
 // The profiles compiled into the library, in a fixed order (mixamo, cmu, biovision, vrm, unity, godot, smpl,
 // unreal).

@@ -95,7 +95,7 @@ struct IkComparison {
 IkComparison runIkComparison(const IkComparisonOptions& options);
 
 // A fixed-width table, one row per (set, joints, solver).
-std::string formatIkComparisonTable(const IkComparison& comparison);
+std::string ikComparisonToTable(const IkComparison& comparison);
 // {"options": {...}, "rows": [{"solver", "set", "joints", "solves", "successRate", "meanIterations",
 // "p95Iterations", "microsecondsPerSolve", "meanError", "ratioToKdlLma"}], "skipped": [...]}
 std::string ikComparisonToJson(const IkComparison& comparison);

@@ -9,7 +9,7 @@ namespace rigforge {
 
 // The evaluation as a Markdown report: the aggregate against the targets, one row per synthetic humanoid,
 // one block per real mesh, and the worst synthetic cases with their worst joints.
-std::string rigEvaluationMarkdown(const RigEvaluation& evaluation);
+std::string rigEvaluationToMarkdown(const RigEvaluation& evaluation);
 
 // The aggregate lines against the targets, one per target ("valid rigs 100/100 (target 100 %): met").
 std::vector<std::string> rigTargetLines(const RigEvaluationSummary& summary);

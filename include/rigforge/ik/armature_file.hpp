@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigforge/core/result.hpp"
@@ -31,7 +32,7 @@ struct ArmatureFile {
 //                                    { "joint": "LeftArm", "kind": "ball-socket", "cone": 80 } ] } ] }
 // Angles are in degrees in the file (radians in memory); "axis" is in the joint's rest frame. Errors carry
 // the file and the JSON path: `arm.json:/chains/2/solver: expected one of [...], found "fabrk"`.
-Result<ArmatureFile> parseArmature(const std::string& text, const std::string& nameForErrors,
+Result<ArmatureFile> parseArmature(std::string_view text, const std::string& nameForErrors,
                                    const Skeleton& skeleton);
 Result<ArmatureFile> loadArmature(const std::string& path, const Skeleton& skeleton);
 
@@ -39,6 +40,6 @@ Result<ArmatureFile> loadArmature(const std::string& path, const Skeleton& skele
 // are written only where they differ from the defaults.
 Result<std::string> armatureToText(const IkArmature& armature, const Skeleton& skeleton);
 // Writes the document atomically.
-Status saveArmature(const std::string& path, const IkArmature& armature, const Skeleton& skeleton);
+Status saveArmature(const IkArmature& armature, const std::string& path, const Skeleton& skeleton);
 
 }  // namespace rigforge

@@ -22,8 +22,8 @@ enum class ArmatureMode {
 
 // The names used in armature files and on the command line: "sequential", "multi-fabrik", "jacobian",
 // "priority".
-std::string_view toString(ArmatureMode mode);
-std::optional<ArmatureMode> armatureModeFromString(std::string_view name);
+const char* toString(ArmatureMode mode);
+std::optional<ArmatureMode> parseArmatureMode(std::string_view name);
 std::span<const ArmatureMode> allArmatureModes();
 
 // One chain of an armature with its place among the others: chains of a lower priority level are solved

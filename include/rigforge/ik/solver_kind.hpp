@@ -22,9 +22,9 @@ enum class SolverKind {
 
 // The name used in files and on the command line: "jacobian-transpose", "pseudo-inverse", "dls", "sdls",
 // "ccd-backward", "ccd-forward", "fabrik", "two-bone", "hybrid".
-std::string_view toString(SolverKind kind);
+const char* toString(SolverKind kind);
 // Parses a name given by `toString` (also accepts "ccd" for backward CCD); nullopt when unknown.
-std::optional<SolverKind> solverKindFromString(std::string_view name);
+std::optional<SolverKind> parseSolverKind(std::string_view name);
 // Every kind, in declaration order.
 std::span<const SolverKind> allSolverKinds();
 

@@ -11,6 +11,6 @@ namespace rigforge {
 // the node hierarchy as a skeleton, meshes with their vertex data and materials, bones as skins with inverse
 // bind matrices, animations as clips. Units and up axis are detected and converted unless `options` says
 // otherwise.
-Result<Character> readWithAssimp(const std::string& path, const ImportOptions& options = {});
+Result<Character> loadWithAssimp(const std::string& path, const ImportOptions& options = {});
 
 }  // namespace rigforge

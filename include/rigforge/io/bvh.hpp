@@ -20,9 +20,9 @@ namespace rigforge {
 // t = frame × frameTime: a rotation track for joints with rotation channels, a translation track for joints
 // with position channels, no scale tracks. Well-formed frame lines beyond `Frames:` are ignored with a
 // warning in character.source (Boxing_Toes.bvh has one); fewer lines are an error.
-Result<Character> readBvh(const std::string& path, const ImportOptions& options = {});
-Result<Character> readBvhFromText(std::string_view text, const std::string& nameForErrors,
-                                  const ImportOptions& options = {});
+Result<Character> loadBvh(const std::string& path, const ImportOptions& options = {});
+Result<Character> parseBvh(std::string_view text, const std::string& nameForErrors,
+                           const ImportOptions& options = {});
 
 struct BvhWriteOptions {
   int skeleton = 0;                   // which skeleton of the character
@@ -40,7 +40,8 @@ struct BvhWriteOptions {
 // spacing of its densest track). BVH has no scale: each joint's ancestors' scale is baked into its
 // translation (exact for uniform scale, the mean factor otherwise). Joint names have whitespace,
 // braces, '#' and '/' replaced by '_' (made unique).
-Status writeBvh(const Character& character, const std::string& path, const BvhWriteOptions& options = {});
-std::string writeBvhToText(const Character& character, const BvhWriteOptions& options, Status* status);
+Status saveBvh(const Character& character, const std::string& path, const BvhWriteOptions& options = {});
+// The text saveBvh would write; errors (bad options, an invalid skeleton or clip) carry no file.
+Result<std::string> bvhToText(const Character& character, const BvhWriteOptions& options = {});
 
 }  // namespace rigforge

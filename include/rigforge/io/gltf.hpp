@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "rigforge/core/character.hpp"
 #include "rigforge/io/options.hpp"
@@ -12,12 +13,12 @@ namespace rigforge {
 // animation as a clip, materials, textures, samplers and images (kept encoded). glTF is metres and +Y up by
 // definition, so no conversion is applied unless `options` forces one. Repairs (renamed duplicate nodes,
 // renormalized weights) are listed in source.warnings.
-Result<Character> readGltf(const std::string& path, const ImportOptions& options = {});
+Result<Character> loadGltf(const std::string& path, const ImportOptions& options = {});
 
 // Parses glTF or GLB bytes already in memory; `baseDir` resolves external URIs ("" allows only embedded
 // data).
-Result<Character> readGltfFromMemory(const std::string& bytes, const std::string& nameForErrors,
-                                     const std::string& baseDir, const ImportOptions& options = {});
+Result<Character> parseGltf(std::string_view bytes, const std::string& nameForErrors,
+                            const std::string& baseDir, const ImportOptions& options = {});
 
 struct GltfWriteOptions {
   bool binary = true;  // GLB; false writes .gltf JSON with the buffer and images embedded as data URIs
@@ -25,10 +26,10 @@ struct GltfWriteOptions {
 
 // Writes a Character as glTF 2.0, atomically. Every exported file passes the Khronos glTF-Validator with no
 // errors. The format follows `options.binary`; writeCharacter picks it from the extension.
-Status writeGltf(const Character& character, const std::string& path, const GltfWriteOptions& options = {});
+Status saveGltf(const Character& character, const std::string& path, const GltfWriteOptions& options = {});
 
-// The bytes writeGltf would write (GLB or .gltf JSON with everything embedded), for callers that keep files
+// The bytes saveGltf would write (GLB or .gltf JSON with everything embedded), for callers that keep files
 // in memory (tests, fuzzing, network services).
-Result<std::string> writeGltfToMemory(const Character& character, const GltfWriteOptions& options = {});
+Result<std::string> gltfToText(const Character& character, const GltfWriteOptions& options = {});
 
 }  // namespace rigforge

@@ -4,6 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -26,18 +27,18 @@ struct JsonDocument {
 
 // Parses and checks a document of `expectedKind` whose version is at most `newestVersion`. Errors carry the
 // file, the line for syntax errors, and the JSON path for wrong keys ("/version").
-Result<JsonDocument> parseJsonDocument(const std::string& text, const std::string& nameForErrors,
+Result<JsonDocument> parseJsonDocument(std::string_view text, const std::string& nameForErrors,
                                        const std::string& expectedKind, int newestVersion);
-Result<JsonDocument> readJsonDocument(const std::string& path, const std::string& expectedKind,
+Result<JsonDocument> loadJsonDocument(const std::string& path, const std::string& expectedKind,
                                       int newestVersion);
 
 // Writes the document atomically.
-Status writeJsonDocument(const std::string& path, const JsonDocument& document);
+Status saveJsonDocument(const JsonDocument& document, const std::string& path);
 
 // Byte offset in `text` where nlohmann::json::parse(text) failed with `error`: the parser's position for a
 // syntax error, the first occurrence of the number for an overflowing one ("1e999", which nlohmann reports
 // without a position), 0 when unknown.
-size_t jsonErrorOffset(const nlohmann::json::exception& error, const std::string& text);
+size_t jsonErrorOffset(const nlohmann::json::exception& error, std::string_view text);
 
 // Reads typed values out of a JSON object and reports the first problem with its JSON path. Keys read are
 // remembered so that `unknownKeys()` can warn about keys a reader did not expect (typos are common).

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string_view>
 
 #include "rigforge/core/math.hpp"
@@ -17,8 +18,8 @@ enum class ViewKind {
 };
 
 const char* toString(ViewKind view);
-// Parses "front", "side", "top" or "persp"; the error lists the accepted names.
-Result<ViewKind> parseViewKind(std::string_view text);
+// Parses a name given by `toString` ("front", "side", "top" or "persp"); nullopt when unknown.
+std::optional<ViewKind> parseViewKind(std::string_view name);
 
 // Where the renderer looks from: a view matrix (model space → eye space) and a projection (eye space → clip
 // space), OpenGL conventions (eye looks down its -Z, clip z in [-1, 1]).

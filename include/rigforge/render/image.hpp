@@ -28,9 +28,9 @@ struct RgbaImage {
 };
 
 // Writes `image` as a PNG file, atomically (rigforge::writeFileAtomically).
-Status writePng(const RgbaImage& image, const std::string& path);
+Status savePng(const RgbaImage& image, const std::string& path);
 
 // Reads a PNG (or any format stb_image decodes) as RGBA.
-Result<RgbaImage> readPng(const std::string& path);
+Result<RgbaImage> loadPng(const std::string& path);
 
 }  // namespace rigforge

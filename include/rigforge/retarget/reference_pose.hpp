@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -27,8 +28,8 @@ struct ReferencePoseChoice {
   int frame = 0;  // clip frame index (from 0) for kFrame
 };
 
-// Parses "auto", "rest", "first" or a frame number; the error names `argument`.
-Result<ReferencePoseChoice> parseReferencePoseChoice(std::string_view text, std::string_view argument);
+// Parses "auto", "rest", "first" or a frame number (from 0); nullopt for anything else.
+std::optional<ReferencePoseChoice> parseReferencePoseChoice(std::string_view text);
 
 // How upright one pose of a skeleton is, measured on its labelled limbs in model space.
 struct StandingMeasure {

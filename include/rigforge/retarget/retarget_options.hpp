@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "rigforge/ik/solve_types.hpp"
 #include "rigforge/ik/solver_kind.hpp"
@@ -19,7 +20,10 @@ enum class JointIndexing {
   kNearest,    // the source joint nearest in normalized body space (unit height, aligned frames)
 };
 
+// The names used on the command line: "index", "arc-length", "nearest".
 const char* toString(JointIndexing indexing);
+// Parses a name given by `toString`; nullopt when unknown.
+std::optional<JointIndexing> parseJointIndexing(std::string_view name);
 
 // Step 3: the root (pelvis) translation of the target.
 struct RootMotionOptions {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigforge/core/result.hpp"
@@ -25,9 +26,9 @@ struct ExternalRiggerConfig {
 // {"rigforge": "config", "version": 1, "riggers": [{"name", "command", "workingDirectory", "timeoutSeconds",
 // "format", "scratchRoot"}]}. Errors carry the JSON path ("/riggers/0/command: expected a non-empty array of
 // strings").
-Result<std::vector<ExternalRiggerConfig>> readRiggerConfig(const std::string& path);
+Result<std::vector<ExternalRiggerConfig>> loadRiggerConfig(const std::string& path);
 // The same from the document's text; errors name `nameForErrors`.
-Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(const std::string& text,
+Result<std::vector<ExternalRiggerConfig>> parseRiggerConfig(std::string_view text,
                                                             const std::string& nameForErrors);
 
 // Runs an external tool as an AutoRigger: writes the mesh as OBJ into a scratch folder, runs the command

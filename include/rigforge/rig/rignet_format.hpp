@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -24,9 +25,9 @@ struct ExternalRig {
 // Parses RigNet's rig text for a mesh of `vertexCount` vertices. Errors name the file and line: unknown
 // record, wrong field count, non-finite numbers, duplicate or unknown joint names, a vertex index out of
 // range, negative weights, no root or several, a hierarchy that is not one tree under the root.
-Result<ExternalRig> parseRigNetRig(const std::string& text, const std::string& fileName, int vertexCount);
+Result<ExternalRig> parseRigNetRig(std::string_view text, const std::string& fileName, int vertexCount);
 
 // The rig as RigNet text (joints, root, hier, skin lines), readable by parseRigNetRig.
-std::string formatRigNetRig(const ExternalRig& rig);
+Result<std::string> rigNetRigToText(const ExternalRig& rig);
 
 }  // namespace rigforge

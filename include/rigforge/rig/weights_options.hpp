@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rigforge/rig/laplacian.hpp"
@@ -12,8 +14,8 @@ namespace rigforge {
 enum class WeightsMethod { kHeat, kVoxel, kNearest };
 
 const char* toString(WeightsMethod method);
-// Parses "heat", "voxel" or "nearest".
-bool parseWeightsMethod(const std::string& text, WeightsMethod& method);
+// Parses a name given by `toString` ("heat", "voxel" or "nearest"); nullopt when unknown.
+std::optional<WeightsMethod> parseWeightsMethod(std::string_view name);
 
 // Options of the nearest-bone baseline: weight ∝ (d_min / d)^falloffPower over the bones, so a vertex belongs
 // to its nearest bone except where two bones are almost as near (a joint), where the weights blend.
