@@ -9,10 +9,10 @@
 
 namespace rigforge::cli {
 
-// The planted-foot spans of one clip of a character, as contact-sheet markers (`rigforge render --contacts`):
-// the legs come from the armature analysis, and each leg's last joint is tested with the retargeter's contact
-// detector and its default thresholds, on the clip sampled at its own frame rate. Empty when the clip does
-// not animate the first skeleton or no leg is found; fails on an unknown clip name.
+// The planted-foot spans of one clip of a character (clipFootContacts, retarget/clip_foot_contacts.hpp) as
+// contact-sheet markers (`rigforge render --contacts`): magenta on the left foot, green on the right, sized
+// by the body's height. Empty when the clip does not animate the first skeleton or no leg is found; fails on
+// an unknown clip name.
 Result<std::vector<JointMarkerSpan>> footContactMarkers(const Character& character, const std::string& clip);
 
 }  // namespace rigforge::cli

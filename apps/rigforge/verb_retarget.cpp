@@ -12,12 +12,10 @@
 #include "import_flags.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/armature/chain_map_file.hpp"
-#include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/eval/retarget_metrics.hpp"
 #include "rigforge/io/character_file.hpp"
-#include "rigforge/retarget/clip_bake.hpp"
+#include "rigforge/retarget/character_retarget.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
-#include "rigforge/retarget/retargeter.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -144,33 +142,25 @@ SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOption
                             outcome.source));
     }
   }
-  const AnimationClip& clip = source->clips[static_cast<size_t>(clipIndex)];
-  outcome.clip = clip.name;
+  outcome.clip = source->clips[static_cast<size_t>(clipIndex)].name;
   Result<ReferencePoseChoice> sourcePose = referencePoseArgument(options.sourcePose, "--source-pose");
   if (!sourcePose) return fail(sourcePose.error());
-  Result<RetargetSide> sourceSide = prepareRetargetSide(*source, clip.skeleton, &clip, *sourcePose, "source");
-  if (!sourceSide) return fail(sourceSide.error());
-  const ArmatureAnalysis& sourceAnalysis = sourceSide->reference.analysis;
-  const ArmatureAnalysis& targetAnalysis = target.side.reference.analysis;
-  ChainMap map;
-  if (options.map.empty()) {
-    map = matchSkeletons(sourceAnalysis, targetAnalysis);
-  } else {
+  CharacterRetargetOptions characterOptions;
+  characterOptions.retarget = retargetOptions;
+  characterOptions.sourcePose = *sourcePose;
+  if (!options.map.empty()) {
     Result<ChainMapFile> loaded = loadChainMap(options.map);
     if (!loaded) return fail(loaded.error());
-    map = std::move(loaded->map);
-    if (Status status = resolveChainMap(map, sourceAnalysis, targetAnalysis, options.map); !status)
-      return fail(status.error());
+    characterOptions.map = std::move(loaded->map);
+    characterOptions.mapName = options.map;
   }
-  Result<Retargeter> retargeter = Retargeter::create(sourceSide->reference, target.side.reference,
-                                                     std::move(map), retargetOptions, target.side.hull);
-  if (!retargeter) return fail(retargeter.error());
-  outcome.sourceReference = retargeter->sourceReference();
-  outcome.targetReference = retargeter->targetReference();
-  Result<RetargetResult> result = retargeter->run(clip, target.side.skeleton);
-  if (!result) return fail(result.error());
-  outcome.metrics = computeRetargetMetrics(*retargeter, result->record);
-  const Character output = withRetargetedClip(target.character, std::move(result->clip), false);
+  Result<CharacterRetarget> retargeted =
+      retargetCharacter(*source, clipIndex, target.character, target.side, characterOptions);
+  if (!retargeted) return fail(retargeted.error());
+  outcome.sourceReference = retargeted->retargeter.sourceReference();
+  outcome.targetReference = retargeted->retargeter.targetReference();
+  outcome.metrics = computeRetargetMetrics(retargeted->retargeter, retargeted->record);
+  const Character& output = retargeted->character;
   SaveOptions save;
   save.bvh.fps = options.fps;
   if (Status status = saveCharacter(output, outcome.output, save); !status) return fail(status.error());

@@ -1,0 +1,44 @@
+#include "rigforge/retarget/character_retarget.hpp"
+
+#include <string>
+#include <utility>
+
+#include "rigforge/armature/chain_map_file.hpp"
+#include "rigforge/armature/skeleton_matching.hpp"
+#include "rigforge/retarget/clip_bake.hpp"
+
+namespace rigforge {
+
+Result<CharacterRetarget> retargetCharacter(const Character& source, int clipIndex, const Character& target,
+                                            const RetargetSide& targetSide,
+                                            const CharacterRetargetOptions& options) {
+  if (clipIndex < 0 || clipIndex >= static_cast<int>(source.clips.size())) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a clip index below " + std::to_string(source.clips.size()) + ", found " +
+                         std::to_string(clipIndex),
+                     source.source.file);
+  }
+  const AnimationClip& clip = source.clips[static_cast<size_t>(clipIndex)];
+  Result<RetargetSide> sourceSide =
+      prepareRetargetSide(source, clip.skeleton, &clip, options.sourcePose, "source");
+  if (!sourceSide) return sourceSide.error();
+  const ArmatureAnalysis& sourceAnalysis = sourceSide->reference.analysis;
+  const ArmatureAnalysis& targetAnalysis = targetSide.reference.analysis;
+  ChainMap map;
+  if (!options.map) {
+    map = matchSkeletons(sourceAnalysis, targetAnalysis);
+  } else {
+    map = *options.map;
+    if (Status status = resolveChainMap(map, sourceAnalysis, targetAnalysis, options.mapName); !status)
+      return status.error();
+  }
+  Result<Retargeter> retargeter = Retargeter::create(sourceSide->reference, targetSide.reference,
+                                                     std::move(map), options.retarget, targetSide.hull);
+  if (!retargeter) return retargeter.error();
+  Result<RetargetResult> result = retargeter->run(clip, targetSide.skeleton);
+  if (!result) return result.error();
+  Character character = withRetargetedClip(target, std::move(result->clip), false);
+  return CharacterRetarget{std::move(character), std::move(*retargeter), std::move(result->record)};
+}
+
+}  // namespace rigforge
