@@ -10,6 +10,7 @@
 #include "rigforge/ik/armature_solver.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
+#include "rigforge/kinematics/pose_clip.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -72,7 +73,7 @@ Result<IkArmature> armatureFromFlags(const IkOptions& options, const Skeleton& s
     }
     armature = std::move(file->armature);
   }
-  const std::optional<SolverKind> kind = solverKindFromString(options.solver);
+  const std::optional<SolverKind> kind = parseSolverKind(options.solver);
   if (!kind)
     return makeError(ErrorCode::kUsage, "--solver: expected a solver name, found '" + options.solver + "'");
   if (!options.effectors.empty() && options.effectors.size() != options.chains.size()) {
@@ -111,7 +112,7 @@ Result<IkArmature> armatureFromFlags(const IkOptions& options, const Skeleton& s
     }
   }
   if (!options.mode.empty()) {
-    const std::optional<ArmatureMode> mode = armatureModeFromString(options.mode);
+    const std::optional<ArmatureMode> mode = parseArmatureMode(options.mode);
     if (!mode)
       return makeError(
           ErrorCode::kUsage,
@@ -145,24 +146,6 @@ Result<Pose> startPose(const IkOptions& options, const Character& character, int
   }
   const float time = animation.startTime() + (fps > 0.0f ? static_cast<float>(options.frame) / fps : 0.0f);
   return samplePose(character.skeletons[skeletonIndex], animation, time);
-}
-
-// The solved pose as the character's only clip: one key per joint at time 0.
-AnimationClip poseClip(const Pose& pose, int skeleton) {
-  AnimationClip clip;
-  clip.name = "ik";
-  clip.skeleton = skeleton;
-  for (int joint = 0; joint < pose.jointCount(); ++joint) {
-    JointTracks& tracks = clip.tracksFor(joint);
-    const Transform& local = pose.local[joint];
-    tracks.translation.times = {0.0f};
-    tracks.translation.values = {local.translation};
-    tracks.rotation.times = {0.0f};
-    tracks.rotation.values = {local.rotation};
-    tracks.scale.times = {0.0f};
-    tracks.scale.values = {local.scale};
-  }
-  return clip;
 }
 
 Status runIk(const IkOptions& options) {
@@ -204,21 +187,22 @@ Status runIk(const IkOptions& options) {
   for (size_t c = 0; c < chains; ++c) {
     const SolveResult& r = results[c];
     std::printf("chain %s (%s): %s, %d iterations, position error %.6f m%s%s\n",
-                armature->chains[c].chain.name.c_str(),
-                std::string(toString(armature->chains[c].chain.solver)).c_str(),
+                armature->chains[c].chain.name.c_str(), toString(armature->chains[c].chain.solver),
                 r.converged ? "converged" : "not converged", r.iterations, r.positionError,
                 targets[c].orientation
                     ? (", orientation error " + std::to_string(r.orientationError) + " rad").c_str()
                     : "",
                 r.reachable ? "" : ", target out of reach");
   }
-  std::printf("armature (%s): %s after %d %s\n", std::string(toString(armature->mode)).c_str(),
+  std::printf("armature (%s): %s after %d %s\n", toString(armature->mode),
               summary->converged ? "converged" : "not converged", summary->iterations,
               armature->mode == ArmatureMode::kSequential || armature->mode == ArmatureMode::kPriority
                   ? "passes"
                   : "iterations");
   character.clips.clear();
-  character.clips.push_back(poseClip(*pose, skeletonIndex));
+  // The solved pose as the character's only clip: one key per joint at time 0.
+  const std::vector<float> time = {0.0f};
+  character.clips.push_back(bakeClip(skeleton, pose->local, time, "ik", skeletonIndex, BakedTracks::kEvery));
   if (Status status = saveCharacter(character, options.output); !status) return status;
   std::printf("wrote %s\n", options.output.c_str());
   return {};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <mutex>
 
 #include "name_tokens.hpp"
@@ -82,8 +83,7 @@ std::string NameProfile::jointName(CanonicalJoint joint, bool withPrefix) const 
   return withPrefix && !prefixes.empty() ? prefixes.front() + preferred : preferred;
 }
 
-Result<NameProfile> parseNameProfile(const std::string& text, const std::string& nameForErrors,
-                                     std::vector<std::string>* warnings) {
+Result<NameProfileFile> parseNameProfile(std::string_view text, const std::string& nameForErrors) {
   Result<JsonDocument> document = parseJsonDocument(text, nameForErrors, "name-profile", kProfileVersion);
   if (!document) return document.error();
   const nlohmann::json& body = document->body;
@@ -129,17 +129,17 @@ Result<NameProfile> parseNameProfile(const std::string& text, const std::string&
                        nameForErrors, "/joints");
     }
   }
-  if (warnings) {
-    for (const std::string& key : reader.unknownKeys())
-      warnings->push_back(nameForErrors + ": unknown key " + key);
-  }
-  return profile;
+  NameProfileFile file;
+  file.profile = std::move(profile);
+  for (const std::string& key : reader.unknownKeys())
+    file.warnings.push_back(nameForErrors + ": unknown key " + key);
+  return file;
 }
 
-Result<NameProfile> loadNameProfile(const std::string& path, std::vector<std::string>* warnings) {
-  Result<JsonDocument> document = readJsonDocument(path, "name-profile", kProfileVersion);
+Result<NameProfileFile> loadNameProfile(const std::string& path) {
+  Result<JsonDocument> document = loadJsonDocument(path, "name-profile", kProfileVersion);
   if (!document) return document.error();
-  return parseNameProfile(document->dump(), path, warnings);
+  return parseNameProfile(document->dump(), path);
 }
 
 std::span<const NameProfile> builtinNameProfiles() {
@@ -148,9 +148,9 @@ std::span<const NameProfile> builtinNameProfiles() {
                                                  "unity",  "godot", "smpl",      "unreal"};
     std::vector<NameProfile> parsed;
     for (size_t i = 0; i < embedded::profilesCount; ++i) {
-      Result<NameProfile> profile = parseNameProfile(embedded::profilesTexts[i], embedded::profilesNames[i]);
+      Result<NameProfileFile> file = parseNameProfile(embedded::profilesTexts[i], embedded::profilesNames[i]);
       // The embedded files are tested (name_profile_test); a broken one is skipped rather than aborting.
-      if (profile) parsed.push_back(std::move(*profile));
+      if (file) parsed.push_back(std::move(file->profile));
     }
     const auto rank = [&](const NameProfile& p) {
       return static_cast<size_t>(std::find(order.begin(), order.end(), p.name) - order.begin());
@@ -183,6 +183,19 @@ Result<std::string> profileJointName(std::string_view profile, CanonicalJoint jo
                                                   toString(joint) + ", found no such joint in it");
   }
   return name;
+}
+
+std::map<std::string, std::string> profileRenaming(const NameProfile& from, const NameProfile& to) {
+  std::map<std::string, std::string> names;
+  for (size_t c = 0; c < from.jointNames.size(); ++c) {
+    const std::string renamed = to.jointName(static_cast<CanonicalJoint>(c));
+    if (renamed.empty()) continue;
+    for (const std::string& name : from.jointNames[c]) {
+      names.emplace(name, renamed);
+      for (const std::string& prefix : from.prefixes) names.emplace(prefix + name, renamed);
+    }
+  }
+  return names;
 }
 
 ProfileMatch detectNameProfile(const Skeleton& skeleton, const std::vector<bool>& consider, float threshold,

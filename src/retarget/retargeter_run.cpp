@@ -6,6 +6,7 @@
 #include "retargeter_run_context.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "rigforge/kinematics/pose_clip.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 #include "rigforge/retarget/root_motion.hpp"

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "rigforge/io/character_file.hpp"
 #include "support/humanoid_skeleton.hpp"
 #include "support/test_paths.hpp"
@@ -31,6 +33,15 @@ TEST(NameProfile, JointNamesForGeneratedSkeletons) {
   EXPECT_EQ(*profileJointName("smpl", CanonicalJoint::kHandL), "left_wrist");
   EXPECT_EQ(profileJointName("blender", CanonicalJoint::kHead).error().code, ErrorCode::kUsage);
   EXPECT_EQ(profileJointName("mixamo", CanonicalJoint::kNeck1).error().code, ErrorCode::kUnsupported);
+}
+
+TEST(NameProfile, RenamingBetweenConventions) {
+  const std::map<std::string, std::string> names =
+      profileRenaming(*findNameProfile("mixamo"), *findNameProfile("vrm"));
+  EXPECT_EQ(names.at("LeftForeArm"), "leftLowerArm");
+  EXPECT_EQ(names.at("mixamorig:LeftForeArm"), "leftLowerArm");
+  EXPECT_EQ(names.at("Hips"), "hips");
+  EXPECT_EQ(names.count("leftLowerArm"), 0u) << "only the names mixamo accepts";
 }
 
 TEST(NameProfile, NamesCompareIgnoringCaseSeparatorsAndPrefixes) {
@@ -80,17 +91,16 @@ TEST(NameProfile, DetectsTheConventionOfRealAndSyntheticSkeletons) {
 }
 
 TEST(NameProfile, BadProfilesAreRejectedWithTheirJsonPath) {
-  const auto parse = [](const std::string& joints, std::vector<std::string>* warnings = nullptr) {
+  const auto parse = [](const std::string& joints) {
     return parseNameProfile(
         R"({"rigforge": "name-profile", "version": 1, "name": "x", "colour": 1, "joints": )" + joints + "}",
-        "x.json", warnings);
+        "x.json");
   };
-  std::vector<std::string> warnings;
-  Result<NameProfile> good = parse(R"({"hips": "Pelvis", "head": ["Head", "Kopf"]})", &warnings);
+  Result<NameProfileFile> good = parse(R"({"hips": "Pelvis", "head": ["Head", "Kopf"]})");
   ASSERT_TRUE(good.ok());
-  EXPECT_EQ(good->find("kopf"), CanonicalJoint::kHead);
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("/colour"), std::string::npos);
+  EXPECT_EQ(good->profile.find("kopf"), CanonicalJoint::kHead);
+  ASSERT_EQ(good->warnings.size(), 1u);
+  EXPECT_NE(good->warnings[0].find("/colour"), std::string::npos);
   EXPECT_EQ(parse(R"({"elbow.L": "E"})").error().location, "/joints/elbow.L");
   EXPECT_EQ(parse(R"({"hips": 3})").error().location, "/joints/hips");
   EXPECT_EQ(parse(R"({"hips": ["a", 3]})").error().location, "/joints/hips/1");

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,11 +33,16 @@ struct NameProfile {
   std::string jointName(CanonicalJoint joint, bool withPrefix = false) const;
 };
 
+// A name profile read from a document, with what the reader did not understand.
+struct NameProfileFile {
+  NameProfile profile;
+  std::vector<std::string> warnings;  // one per unknown top-level key, as "file: unknown key /colour"
+};
+
 // Parses a name-profile document; errors carry `nameForErrors` and the JSON path ("/joints/upperArm.X").
-// Unknown top-level keys are returned in `warnings` (when given) as JSON paths.
-Result<NameProfile> parseNameProfile(const std::string& text, const std::string& nameForErrors,
-                                     std::vector<std::string>* warnings = nullptr);
-Result<NameProfile> loadNameProfile(const std::string& path, std::vector<std::string>* warnings = nullptr);
+// Unknown top-level keys are warnings.
+Result<NameProfileFile> parseNameProfile(std::string_view text, const std::string& nameForErrors);
+Result<NameProfileFile> loadNameProfile(const std::string& path);
 
 // The profiles compiled into the library, in a fixed order (mixamo, cmu, biovision, vrm, unity, godot, smpl,
 // unreal).
@@ -48,6 +54,11 @@ const NameProfile* findNameProfile(std::string_view name);
 // `profile` (e.g. ("mixamo", kUpperArmL) → "LeftArm", or "mixamorig:LeftArm" with `withPrefix`). Fails for
 // an unknown profile or a joint the convention lacks.
 Result<std::string> profileJointName(std::string_view profile, CanonicalJoint joint, bool withPrefix = false);
+
+// The renaming from one convention to another, for CharacterRigOptions::jointNames and other generated
+// skeletons: every name `from` accepts, as written and with each of its prefixes, → `to`'s preferred name of
+// the same canonical joint (without prefix). Joints `to` lacks are left out.
+std::map<std::string, std::string> profileRenaming(const NameProfile& from, const NameProfile& to);
 
 // How well a skeleton's names follow a profile. `canonical` is filled for every joint whose name the profile
 // knows (also when the fraction stays below the threshold, so callers can still use partial evidence).
