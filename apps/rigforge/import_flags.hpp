@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "rigforge/core/result.hpp"
 #include "rigforge/io/options.hpp"
 
 namespace rigforge::cli {

@@ -308,20 +308,6 @@ Status applyCharacterTransform(Character& character, const CharacterTransform& c
   return transformCharacter(character, change, {});
 }
 
-const char* toString(UpAxis axis) {
-  switch (axis) {
-    case UpAxis::kY:
-      return "+Y";
-    case UpAxis::kZ:
-      return "+Z";
-    case UpAxis::kNegZ:
-      return "-Z";
-    case UpAxis::kX:
-      return "+X";
-  }
-  return "+Y";
-}
-
 Status convertUnitsAndAxes(Character& character, float metresPerUnit, UpAxis fromUp) {
   if (!std::isfinite(metresPerUnit) || metresPerUnit <= 0.0f) {
     return makeError(ErrorCode::kUsage,

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "rigforge/kinematics/character_transform.hpp"
+#include "rigforge/core/up_axis.hpp"
 
 namespace rigforge {
 
@@ -13,7 +13,7 @@ namespace rigforge {
 struct ImportOptions {
   std::optional<float> metresPerUnit;  // override: metres per file unit (0.01 for cm, 0.0254 for inches)
   std::optional<UpAxis> up;            // override: the file's up axis
-  bool convertToMetresYUp = true;      // false keeps the file's own units and axes (detection is still reported)
+  bool convertToMetresYUp = true;  // false keeps the file's own units and axes (detection is still reported)
 };
 
 }  // namespace rigforge

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "rigforge/core/character.hpp"
+#include "rigforge/core/up_axis.hpp"
 
 namespace rigforge {
 
@@ -32,10 +33,6 @@ struct CharacterTransform {
 // Fails, leaving the character unchanged, on invalid input (see Character::validate) or a non-positive or
 // non-finite change. Records a sentence in character.source.conversions.
 Status applyCharacterTransform(Character& character, const CharacterTransform& change);
-
-enum class UpAxis { kY, kZ, kNegZ, kX };
-
-const char* toString(UpAxis axis);
 
 // Unit and axis conversion built on applyCharacterTransform: scales lengths by `metresPerUnit` and rotates so
 // that `fromUp` becomes +Y (Z-up files: −90° about X, so +Z up becomes +Y up and −Y forward becomes +Z; −Z
