@@ -71,6 +71,7 @@ endfunction()
 
 rigforge_add_tests(core rigforge::core)
 rigforge_add_tests(kinematics rigforge::kinematics)
+rigforge_add_tests(document rigforge::document)
 rigforge_add_tests(io rigforge::io)
 # The allocation tests replace the global allocation functions (operator new, malloc): each is its own program.
 rigforge_add_tests(ik rigforge::ik rigforge::io OWN_EXECUTABLE fabrik_allocation jacobian_allocation multi_allocation)

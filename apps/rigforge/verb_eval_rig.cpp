@@ -3,9 +3,9 @@
 
 #include "cli.hpp"
 #include "progress_line.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/eval/rig_evaluation.hpp"
 #include "rigforge/eval/rig_evaluation_report.hpp"
-#include "rigforge/io/atomic_file.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {

@@ -5,7 +5,7 @@
 #include "cli.hpp"
 #include "progress_line.hpp"
 #include "rigforge/armature/name_profile.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/rig/character_rigging.hpp"
 #include "rigforge/rig/external_rigger.hpp"

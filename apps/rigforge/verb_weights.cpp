@@ -5,7 +5,7 @@
 #include "cli.hpp"
 #include "import_flags.hpp"
 #include "progress_line.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/rig/weights_character.hpp"
 #include "verbs.hpp"

@@ -6,7 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <string>
 
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/bvh.hpp"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/json_document.hpp"
 
 namespace rigforge {
 

@@ -5,7 +5,7 @@
 #include <mutex>
 
 #include "name_tokens.hpp"
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/json_document.hpp"
 
 namespace rigforge::embedded {
 extern const std::size_t profilesCount;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "rigforge/io/atomic_file.hpp"
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/atomic_file.hpp"
+#include "rigforge/document/json_document.hpp"
 
 namespace rigforge {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "bvh_euler.hpp"
 #include "bvh_parser.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/bvh.hpp"
 #include "rigforge/io/unit_detection.hpp"
 #include "rigforge/kinematics/character_transform.hpp"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bvh_euler.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/bvh.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 

@@ -8,7 +8,7 @@
 #include <regex>
 #include <set>
 
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/json_document.hpp"
 
 namespace rigforge::gltf {
 

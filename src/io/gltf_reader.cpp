@@ -4,7 +4,7 @@
 
 #include "gltf_load.hpp"
 #include "gltf_read.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/gltf.hpp"
 #include "rigforge/kinematics/character_transform.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "gltf_skeleton_skin.hpp"
 #include "gltf_write.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/gltf.hpp"
 
 namespace rigforge {

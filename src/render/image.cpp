@@ -7,7 +7,7 @@
 #include <cstring>
 #include <memory>
 
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 
 namespace rigforge {
 

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "rigforge/io/atomic_file.hpp"
-#include "rigforge/io/json_document.hpp"
-#include "rigforge/rig/rignet_format.hpp"
-#include "rigforge/rig/skeleton_from_positions.hpp"
+#include "rigforge/document/atomic_file.hpp"
+#include "rigforge/document/json_document.hpp"
 #include "rigforge/rig/subprocess.hpp"
+#include "rignet_format.hpp"
+#include "skeleton_from_positions.hpp"
 
 namespace rigforge {
 namespace {

@@ -7,7 +7,7 @@
 #include "apps/cli_run.hpp"
 #include "apps/joint_turn.hpp"
 #include "cli.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "support/gltf_validator.hpp"

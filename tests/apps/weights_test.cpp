@@ -5,7 +5,7 @@
 
 #include "apps/cli_run.hpp"
 #include "cli.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "support/gltf_validator.hpp"
 #include "support/test_paths.hpp"

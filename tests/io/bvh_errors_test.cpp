@@ -3,7 +3,7 @@
 #include <string>
 
 #include "bvh_test_util.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/bvh.hpp"
 #include "support/test_paths.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "../../src/io/bvh_euler.hpp"
 #include "bvh_test_util.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/bvh.hpp"
 #include "support/test_paths.hpp"
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {
@@ -20,13 +20,15 @@ std::string copyAs(const std::string& source, const std::string& dir, const std:
 TEST(DetectFormat, RecognisesRealFiles) {
   EXPECT_EQ(*detectFormat(testing::modelPath("BVH/01_01.bvh")), FileFormat::kBvh);
   EXPECT_EQ(*detectFormat(testing::modelPath("glTF2/simple_skin/simple_skin.gltf")), FileFormat::kGltf);
-  EXPECT_EQ(*detectFormat(testing::modelPath("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")), FileFormat::kGlb);
+  EXPECT_EQ(*detectFormat(testing::modelPath("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")),
+            FileFormat::kGlb);
   EXPECT_EQ(*detectFormat(testing::modelPath("X/BCN_Epileptic.X")), FileFormat::kAssimp);
 }
 
 TEST(DetectFormat, RejectsContentThatContradictsTheExtension) {
   const std::string dir = testing::outputDir("detect_mismatch");
-  const std::string glbAsBvh = copyAs(testing::modelPath("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"), dir, "walk.bvh");
+  const std::string glbAsBvh =
+      copyAs(testing::modelPath("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"), dir, "walk.bvh");
   Result<FileFormat> format = detectFormat(glbAsBvh);
   ASSERT_FALSE(format.ok());
   EXPECT_EQ(format.error().file, glbAsBvh);

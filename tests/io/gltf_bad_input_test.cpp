@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/gltf_synthetic.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/gltf.hpp"
 #include "support/test_paths.hpp"
 

@@ -10,7 +10,7 @@
 
 #include "io/gltf_compare.hpp"
 #include "io/gltf_synthetic.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/io/gltf.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"

@@ -7,7 +7,7 @@
 
 #include "io/gltf_compare.hpp"
 #include "io/gltf_synthetic.hpp"
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/gltf.hpp"
 #include "support/gltf_validator.hpp"
 #include "support/test_paths.hpp"

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <map>
 
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "support/test_paths.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {

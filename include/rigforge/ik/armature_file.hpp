@@ -19,7 +19,7 @@ struct ArmatureFile {
   std::vector<std::string> warnings;  // one sentence per unknown key, naming its JSON path
 };
 
-// Reads an "ik-armature" JSON document (rigforge/io/json_document.hpp):
+// Reads an "ik-armature" JSON document (rigforge/document/json_document.hpp):
 //   { "rigforge": "ik-armature", "version": 1, "name": "...", "mode": "sequential",
 //     "settings": { "passes": 4, "damping": 0.1, "maxStepAngle": 0.3, "nullSpaceGain": 0 },
 //     "order": ["spine", "leftArm"],

@@ -1,4 +1,4 @@
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/json_document.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/json_document.hpp"
 
 #include <algorithm>
 
-#include "rigforge/io/atomic_file.hpp"
+#include "rigforge/document/atomic_file.hpp"
 
 namespace rigforge {
 
