@@ -136,12 +136,6 @@ Result<NameProfile> parseNameProfile(const std::string& text, const std::string&
   return profile;
 }
 
-Result<NameProfile> loadNameProfile(const std::string& path, std::vector<std::string>* warnings) {
-  Result<JsonDocument> document = readJsonDocument(path, "name-profile", kProfileVersion);
-  if (!document) return document.error();
-  return parseNameProfile(document->dump(), path, warnings);
-}
-
 std::span<const NameProfile> builtinNameProfiles() {
   static const std::vector<NameProfile> profiles = [] {
     const std::vector<std::string_view> order = {"mixamo", "cmu",   "biovision", "vrm",

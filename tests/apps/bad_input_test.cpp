@@ -10,6 +10,7 @@
 
 #include "cli_run.hpp"
 #include "rigforge/armature/name_profile.hpp"
+#include "rigforge/document/atomic_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {
@@ -132,10 +133,12 @@ TEST_P(BadInput, EveryVerbExitsOneWithOneLineNamingTheFileAndLeavesNoOutput) {
   }
 }
 
-TEST_P(BadNameProfile, LoadingFailsWithOneLineNamingTheFileAndPlace) {
+TEST_P(BadNameProfile, ParsingFailsWithOneLineNamingTheFileAndPlace) {
   const std::string name = GetParam();
   const std::string file = corpusDir() + "/" + name;
-  const Result<NameProfile> profile = loadNameProfile(file);
+  const Result<std::string> text = readFileText(file);
+  ASSERT_TRUE(text.ok()) << text.error().toString();
+  const Result<NameProfile> profile = parseNameProfile(*text, file);
   ASSERT_FALSE(profile.ok());
   EXPECT_EQ(profile.error().file, file);
   EXPECT_FALSE(profile.error().location.empty()) << profile.error().toString();

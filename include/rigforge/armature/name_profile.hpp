@@ -36,7 +36,6 @@ struct NameProfile {
 // Unknown top-level keys are returned in `warnings` (when given) as JSON paths.
 Result<NameProfile> parseNameProfile(const std::string& text, const std::string& nameForErrors,
                                      std::vector<std::string>* warnings = nullptr);
-Result<NameProfile> loadNameProfile(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 // The profiles compiled into the library, in a fixed order (mixamo, cmu, biovision, vrm, unity, godot, smpl,
 // unreal).

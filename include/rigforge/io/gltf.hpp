@@ -24,7 +24,7 @@ struct GltfWriteOptions {
 };
 
 // Writes a Character as glTF 2.0, atomically. Every exported file passes the Khronos glTF-Validator with no
-// errors. The format follows `options.binary`; writeCharacter picks it from the extension.
+// errors. The format follows `options.binary`; saveCharacter picks it from the extension.
 Status writeGltf(const Character& character, const std::string& path, const GltfWriteOptions& options = {});
 
 // The bytes writeGltf would write (GLB or .gltf JSON with everything embedded), for callers that keep files
