@@ -49,6 +49,10 @@ function(rigforge_add_test_executable target layer)
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} rigforge_test_support GTest::gtest_main GTest::gmock
                                           rigforge_options rigforge_test_options)
   target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
+  # Tests of a layer's internals include its private headers (src/<layer>/*.hpp) by file name.
+  if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/src/${layer})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/${layer})
+  endif()
   if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_(render|demo)$"))
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer}
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")

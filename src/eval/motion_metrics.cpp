@@ -1,4 +1,4 @@
-#include "rigforge/eval/motion_metrics.hpp"
+#include "motion_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>

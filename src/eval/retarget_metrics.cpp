@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rigforge/eval/motion_metrics.hpp"
+#include "motion_metrics.hpp"
 #include "rigforge/retarget/pose_world.hpp"
 
 namespace rigforge {

@@ -1,4 +1,4 @@
-#include "rigforge/eval/rig_evaluation_motion.hpp"
+#include "rig_evaluation_motion.hpp"
 
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/kinematics/skinning.hpp"

@@ -1,10 +1,10 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "rig_evaluation_motion.hpp"
+#include "rig_evaluation_steps.hpp"
 #include "rigforge/armature/name_profile.hpp"
 #include "rigforge/eval/rig_evaluation.hpp"
-#include "rigforge/eval/rig_evaluation_motion.hpp"
-#include "rigforge/eval/rig_evaluation_steps.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"

@@ -1,7 +1,7 @@
 #include <algorithm>
 
+#include "rig_evaluation_steps.hpp"
 #include "rigforge/eval/rig_evaluation.hpp"
-#include "rigforge/eval/rig_evaluation_steps.hpp"
 
 namespace rigforge {
 

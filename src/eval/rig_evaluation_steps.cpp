@@ -1,12 +1,12 @@
-#include "rigforge/eval/rig_evaluation_steps.hpp"
+#include "rig_evaluation_steps.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "rig_evaluation_motion.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
-#include "rigforge/eval/rig_evaluation_motion.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/clip_resample.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"

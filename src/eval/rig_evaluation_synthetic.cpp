@@ -1,8 +1,8 @@
 #include <cstdio>
 
+#include "rig_evaluation_motion.hpp"
+#include "rig_evaluation_steps.hpp"
 #include "rigforge/eval/rig_evaluation.hpp"
-#include "rigforge/eval/rig_evaluation_motion.hpp"
-#include "rigforge/eval/rig_evaluation_steps.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/humanoid_fitter.hpp"

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "chain_state.hpp"
 #include "multi_mode.hpp"
-#include "rigforge/ik/chain_state.hpp"
 
 namespace rigforge {
 

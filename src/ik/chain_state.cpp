@@ -1,4 +1,4 @@
-#include "rigforge/ik/chain_state.hpp"
+#include "chain_state.hpp"
 
 #include <algorithm>
 

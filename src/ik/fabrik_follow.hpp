@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <span>
 
-#include "rigforge/ik/chain_state.hpp"
+#include "chain_state.hpp"
 #include "rigforge/ik/ik_target.hpp"
 #include "rigforge/ik/solve_types.hpp"
 

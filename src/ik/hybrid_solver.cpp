@@ -1,9 +1,10 @@
 #include <algorithm>
 #include <vector>
 
+#include "chain_state.hpp"
 #include "fabrik_follow.hpp"
 #include "rigforge/ik/chain_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge {
 namespace {

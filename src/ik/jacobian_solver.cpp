@@ -3,10 +3,11 @@
 #include <memory>
 #include <vector>
 
+#include "chain_state.hpp"
+#include "jacobian_layout.hpp"
+#include "jacobian_step.hpp"
 #include "rigforge/ik/chain_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
-#include "rigforge/ik/jacobian_layout.hpp"
-#include "rigforge/ik/jacobian_step.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge {
 namespace {

@@ -1,4 +1,4 @@
-#include "rigforge/ik/jacobian_step.hpp"
+#include "jacobian_step.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

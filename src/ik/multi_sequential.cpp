@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <set>
 
+#include "chain_state.hpp"
 #include "multi_mode.hpp"
 #include "rigforge/ik/chain_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
 
 namespace rigforge {
 namespace {

@@ -1,4 +1,5 @@
 #include "rigforge/ik/chain_solver.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge {
 

@@ -3,9 +3,10 @@
 #include <string>
 
 #include "ccd_turn.hpp"
+#include "chain_state.hpp"
 #include "fabrik_follow.hpp"
 #include "rigforge/ik/chain_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge {
 namespace {

@@ -1,4 +1,4 @@
-#include "rigforge/rig/bone_segments.hpp"
+#include "bone_segments.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <queue>
 #include <string>
 
-#include "rigforge/rig/mesh_point_grid.hpp"
+#include "mesh_point_grid.hpp"
 
 namespace rigforge {
 

@@ -1,4 +1,4 @@
-#include "rigforge/rig/heat_weights.hpp"
+#include "heat_weights.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "nearest_bone.hpp"
 #include "rigforge/rig/laplacian.hpp"
-#include "rigforge/rig/nearest_bone.hpp"
 
 namespace rigforge {
 

@@ -1,4 +1,4 @@
-#include "rigforge/rig/humanoid_arm.hpp"
+#include "humanoid_arm.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

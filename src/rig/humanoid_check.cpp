@@ -6,10 +6,10 @@
 #include <limits>
 #include <random>
 
-#include "rigforge/rig/mesh_point_grid.hpp"
-#include "rigforge/rig/solid_field.hpp"
+#include "mesh_point_grid.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
-#include "rigforge/rig/voxel_paths.hpp"
+#include "solid_field.hpp"
+#include "voxel_paths.hpp"
 
 namespace rigforge {
 namespace {

@@ -7,12 +7,12 @@
 #include <optional>
 #include <sstream>
 
-#include "rigforge/rig/humanoid_arm.hpp"
-#include "rigforge/rig/humanoid_landmarks.hpp"
-#include "rigforge/rig/mesh_inside.hpp"
-#include "rigforge/rig/skeleton_from_positions.hpp"
-#include "rigforge/rig/surface_seams.hpp"
+#include "humanoid_arm.hpp"
+#include "humanoid_landmarks.hpp"
+#include "mesh_inside.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
+#include "skeleton_from_positions.hpp"
+#include "surface_seams.hpp"
 
 namespace rigforge {
 namespace {

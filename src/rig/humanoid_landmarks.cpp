@@ -1,11 +1,11 @@
-#include "rigforge/rig/humanoid_landmarks.hpp"
+#include "humanoid_landmarks.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "rigforge/rig/voxel_paths.hpp"
+#include "voxel_paths.hpp"
 
 namespace rigforge {
 namespace {

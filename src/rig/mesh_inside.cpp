@@ -1,4 +1,4 @@
-#include "rigforge/rig/mesh_inside.hpp"
+#include "mesh_inside.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "rigforge/rig/mesh_point_grid.hpp"
+#include "mesh_point_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

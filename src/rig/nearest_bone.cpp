@@ -1,4 +1,4 @@
-#include "rigforge/rig/nearest_bone.hpp"
+#include "nearest_bone.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "rigforge/rig/rignet_format.hpp"
+#include "rignet_format.hpp"
 
 #include <charconv>
 #include <cmath>

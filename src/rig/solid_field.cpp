@@ -1,4 +1,4 @@
-#include "rigforge/rig/solid_field.hpp"
+#include "solid_field.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "rigforge/rig/surface_seams.hpp"
+#include "surface_seams.hpp"
 
 #include <algorithm>
 #include <array>

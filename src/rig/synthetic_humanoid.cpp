@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "rigforge/rig/marching_cubes.hpp"
+#include "marching_cubes.hpp"
 
 namespace rigforge {
 

@@ -1,10 +1,10 @@
-#include "rigforge/rig/voxel_grid.hpp"
+#include "voxel_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "rigforge/rig/bone_segments.hpp"
+#include "bone_segments.hpp"
 
 namespace rigforge {
 

@@ -1,4 +1,4 @@
-#include "rigforge/rig/voxel_paths.hpp"
+#include "voxel_paths.hpp"
 
 #include <cmath>
 #include <limits>

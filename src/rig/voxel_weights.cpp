@@ -1,4 +1,4 @@
-#include "rigforge/rig/voxel_weights.hpp"
+#include "voxel_weights.hpp"
 
 #include <algorithm>
 #include <cmath>

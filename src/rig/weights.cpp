@@ -5,13 +5,13 @@
 #include <memory>
 #include <string>
 
-#include "rigforge/rig/bone_segments.hpp"
+#include "bone_segments.hpp"
+#include "heat_weights.hpp"
+#include "nearest_bone.hpp"
 #include "rigforge/rig/bone_visibility.hpp"
-#include "rigforge/rig/heat_weights.hpp"
-#include "rigforge/rig/nearest_bone.hpp"
-#include "rigforge/rig/voxel_weights.hpp"
-#include "rigforge/rig/weights_components.hpp"
-#include "rigforge/rig/weights_table.hpp"
+#include "voxel_weights.hpp"
+#include "weights_components.hpp"
+#include "weights_table.hpp"
 
 namespace rigforge {
 

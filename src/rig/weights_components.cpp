@@ -1,4 +1,4 @@
-#include "rigforge/rig/weights_components.hpp"
+#include "weights_components.hpp"
 
 #include <map>
 #include <numeric>

@@ -1,4 +1,4 @@
-#include "rigforge/rig/weights_table.hpp"
+#include "weights_table.hpp"
 
 #include <algorithm>
 #include <cmath>

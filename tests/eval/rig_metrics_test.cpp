@@ -3,7 +3,7 @@
 #include <array>
 #include <random>
 
-#include "rigforge/eval/rig_evaluation_motion.hpp"
+#include "rig_evaluation_motion.hpp"
 #include "rigforge/eval/rig_metrics_inside.hpp"
 #include "rigforge/eval/rig_metrics_joints.hpp"
 #include "rigforge/eval/rig_metrics_skin.hpp"

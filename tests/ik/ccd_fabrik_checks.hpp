@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
+#include "chain_state.hpp"
 #include "ik_test_chains.hpp"
 #include "rigforge/ik/chain_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "support/test_math.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "ccd_fabrik_checks.hpp"
 
-// The robustness list of issue 3 as one parameterised suite (its tests are in heuristic_robustness_test.cpp):
+// The IK robustness list as one parameterised suite (its tests are in heuristic_robustness_test.cpp):
 // each heuristic solver's test file instantiates it with its kind, settings and the chain length it solves
 // (three joints for the two-bone solver).
 namespace rigforge::testing {
@@ -27,7 +27,7 @@ inline IkTarget insideTarget(const BoundSolver& bound, unsigned seed) {
   return targetAtDistance(rootOf(bound, bound.start), reachOf(bound, bound.start), 0.7f, seed);
 }
 
-// Tolerance 1e-3 × reach, the issue's success criterion.
+// Tolerance 1e-3 × reach, the success criterion.
 inline SolveParameters relativeTolerance(const BoundSolver& bound) {
   SolveParameters parameters;
   parameters.tolerance = 1e-3 * reachOf(bound, bound.start);

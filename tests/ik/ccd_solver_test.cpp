@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "ccd_robustness_suite.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge::testing {
 namespace {
@@ -40,8 +41,8 @@ TEST_P(CcdKinds, ConvergesOnRandomReachableTargets) {
     // CCD converges slowly (linearly, with a rate near 1) on targets close to full extension, which random
     // poses of short chains produce often; these floors sit a little under the measured rates, which move by
     // a few percent between compilers (GCC -O2: 10 joints backward 0.90, forward 0.99; clang -O1: 0.85 and
-    // 0.977), since one rounding changes which near-straight targets converge within 50 iterations (issue 3
-    // asks 99.5 % at 10 joints: forward CCD comes close, backward CCD does not).
+    // 0.977), since one rounding changes which near-straight targets converge within 50 iterations (the
+    // target is 99.5 % at 10 joints: forward CCD comes close, backward CCD does not).
     const bool backward = GetParam() == SolverKind::kCcdBackward;
     const double floor = joints == 2    ? 0.99
                          : joints == 3  ? (backward ? 0.5 : 0.7)

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "ccd_robustness_suite.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge::testing {
 namespace {

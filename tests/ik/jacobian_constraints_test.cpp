@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "jacobian_layout.hpp"
 #include "jacobian_test_util.hpp"
-#include "rigforge/ik/jacobian_layout.hpp"
 
 namespace rigforge {
 namespace {

@@ -60,7 +60,7 @@ TEST_P(JacobianConvergence, ReachesRandomReachablePositionTargets) {
 }
 
 // Budgets and rates are the ones measured on these sets: pseudo-inverse, DLS and SDLS within 50 iterations
-// (≥ 99.5% on 10 joints, the target). DLS with the default fixed λ = 0.05 m is slow on the short
+// (≥ 99.5% on 10 joints, the target). DLS with the default fixed λ = 0.05 m is slow on the short
 // 3-joint chain (0.2 m reach) when the target lies near full extension, where λ swamps the small singular
 // value: about 90% there, 100% with adaptive damping. The transpose method needs far more iterations on
 // short chains near full extension (up to ~2000).

@@ -1,4 +1,4 @@
-#include "rigforge/ik/jacobian_layout.hpp"
+#include "jacobian_layout.hpp"
 
 #include <gtest/gtest.h>
 

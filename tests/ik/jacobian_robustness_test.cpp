@@ -2,8 +2,9 @@
 
 #include <limits>
 
+#include "jacobian_layout.hpp"
 #include "jacobian_test_util.hpp"
-#include "rigforge/ik/jacobian_layout.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge {
 namespace {

@@ -4,10 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "chain_state.hpp"
 #include "ik_test_chains.hpp"
 #include "rigforge/ik/chain_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "solver_families.hpp"
 #include "support/test_math.hpp"
 
 // Helpers shared by the Jacobian-family tests: the four kinds, a solver bound to a chain, and measurements

@@ -3,9 +3,9 @@
 #include <array>
 #include <limits>
 
+#include "chain_state.hpp"
 #include "multi_test_rigs.hpp"
 #include "rigforge/ik/armature_solver.hpp"
-#include "rigforge/ik/chain_state.hpp"
 
 namespace rigforge {
 namespace {

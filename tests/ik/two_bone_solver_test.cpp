@@ -3,6 +3,7 @@
 #include <random>
 
 #include "ccd_robustness_suite.hpp"
+#include "solver_families.hpp"
 
 namespace rigforge::testing {
 namespace {

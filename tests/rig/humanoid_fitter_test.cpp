@@ -4,9 +4,9 @@
 
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/native_rigger.hpp"
-#include "rigforge/rig/solid_field.hpp"
 #include "rigforge/rig/synthetic_damage.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
+#include "solid_field.hpp"
 
 namespace rigforge {
 namespace {

@@ -1,4 +1,4 @@
-#include "rigforge/rig/marching_cubes.hpp"
+#include "marching_cubes.hpp"
 
 #include <gtest/gtest.h>
 

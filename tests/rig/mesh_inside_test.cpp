@@ -1,6 +1,6 @@
 // The ray-parity inside test and the search for the nearest inside point, on a closed unit cube and on the
 // same cube with one face missing.
-#include "rigforge/rig/mesh_inside.hpp"
+#include "mesh_inside.hpp"
 
 #include <gtest/gtest.h>
 

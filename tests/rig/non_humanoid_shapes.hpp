@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "marching_cubes.hpp"
 #include "rigforge/core/math.hpp"
-#include "rigforge/rig/marching_cubes.hpp"
 
 namespace rigforge::testing {
 

@@ -7,14 +7,14 @@
 #include <cmath>
 #include <string>
 
+#include "mesh_inside.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/character_rigging.hpp"
 #include "rigforge/rig/mesh_gather.hpp"
-#include "rigforge/rig/mesh_inside.hpp"
 #include "rigforge/rig/mesh_prepare.hpp"
 #include "rigforge/rig/native_rigger.hpp"
-#include "rigforge/rig/solid_field.hpp"
+#include "solid_field.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {

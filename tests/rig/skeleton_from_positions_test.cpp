@@ -1,4 +1,4 @@
-#include "rigforge/rig/skeleton_from_positions.hpp"
+#include "skeleton_from_positions.hpp"
 
 #include <gtest/gtest.h>
 

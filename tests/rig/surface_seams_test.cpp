@@ -1,13 +1,13 @@
 // Cutting a solid field where two parts of the surface far apart along it touch: a hairpin (two legs 2 cm
 // apart joined at the top) voxelized coarsely enough that its legs merge, which the cut parts again.
-#include "rigforge/rig/surface_seams.hpp"
+#include "surface_seams.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "rigforge/rig/marching_cubes.hpp"
-#include "rigforge/rig/voxel_paths.hpp"
+#include "marching_cubes.hpp"
+#include "voxel_paths.hpp"
 
 namespace rigforge {
 namespace {

@@ -1,11 +1,11 @@
-#include "rigforge/rig/voxel_weights.hpp"
+#include "voxel_weights.hpp"
 
 #include <gtest/gtest.h>
 
 #include "rig/weights_checks.hpp"
 #include "rig/weights_shapes.hpp"
-#include "rigforge/rig/voxel_grid.hpp"
 #include "rigforge/rig/weights.hpp"
+#include "voxel_grid.hpp"
 
 namespace rigforge {
 namespace {

@@ -33,11 +33,4 @@ class ChainSolver {
 // A solver of `kind` with `settings` (copied).
 std::unique_ptr<ChainSolver> createSolver(SolverKind kind, const SolverSettings& settings = {});
 
-// Factories of the solver families (one source file each; `createSolver` dispatches to them).
-std::unique_ptr<ChainSolver> createJacobianSolver(SolverKind kind, const SolverSettings& settings);
-std::unique_ptr<ChainSolver> createCcdSolver(SolverKind kind, const SolverSettings& settings);
-std::unique_ptr<ChainSolver> createFabrikSolver(const SolverSettings& settings);
-std::unique_ptr<ChainSolver> createTwoBoneSolver(const SolverSettings& settings);
-std::unique_ptr<ChainSolver> createHybridSolver(const SolverSettings& settings);
-
 }  // namespace rigforge

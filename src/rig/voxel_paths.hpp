@@ -3,7 +3,7 @@
 #include <span>
 #include <vector>
 
-#include "rigforge/rig/solid_field.hpp"
+#include "solid_field.hpp"
 
 namespace rigforge {
 

@@ -4,11 +4,11 @@
 #include <span>
 #include <vector>
 
+#include "bone_segments.hpp"
 #include "rigforge/core/result.hpp"
-#include "rigforge/rig/bone_segments.hpp"
-#include "rigforge/rig/voxel_grid.hpp"
 #include "rigforge/rig/weights_options.hpp"
-#include "rigforge/rig/weights_table.hpp"
+#include "voxel_grid.hpp"
+#include "weights_table.hpp"
 
 namespace rigforge {
 

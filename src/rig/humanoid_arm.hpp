@@ -2,9 +2,9 @@
 
 #include <string>
 
+#include "humanoid_landmarks.hpp"
 #include "rigforge/core/math.hpp"
-#include "rigforge/rig/humanoid_landmarks.hpp"
-#include "rigforge/rig/solid_field.hpp"
+#include "solid_field.hpp"
 
 namespace rigforge {
 

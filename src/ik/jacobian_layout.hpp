@@ -4,8 +4,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "chain_state.hpp"
 #include "rigforge/core/skeleton.hpp"
-#include "rigforge/ik/chain_state.hpp"
 #include "rigforge/ik/ik_target.hpp"
 
 namespace rigforge {

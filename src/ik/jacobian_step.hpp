@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
-#include "rigforge/ik/jacobian_layout.hpp"
+#include "jacobian_layout.hpp"
 #include "rigforge/ik/solver_kind.hpp"
 #include "rigforge/ik/solver_settings.hpp"
 

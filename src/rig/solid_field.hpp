@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "rigforge/core/result.hpp"
-#include "rigforge/rig/voxel_grid.hpp"
+#include "voxel_grid.hpp"
 
 namespace rigforge {
 

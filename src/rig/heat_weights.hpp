@@ -4,10 +4,10 @@
 #include <span>
 #include <string>
 
-#include "rigforge/rig/bone_segments.hpp"
+#include "bone_segments.hpp"
 #include "rigforge/rig/bone_visibility.hpp"
 #include "rigforge/rig/weights_options.hpp"
-#include "rigforge/rig/weights_table.hpp"
+#include "weights_table.hpp"
 
 namespace rigforge {
 

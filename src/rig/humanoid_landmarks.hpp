@@ -6,7 +6,7 @@
 
 #include "rigforge/core/math.hpp"
 #include "rigforge/core/result.hpp"
-#include "rigforge/rig/solid_field.hpp"
+#include "solid_field.hpp"
 
 namespace rigforge {
 

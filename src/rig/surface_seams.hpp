@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <span>
 
-#include "rigforge/rig/solid_field.hpp"
+#include "solid_field.hpp"
 
 namespace rigforge {
 
