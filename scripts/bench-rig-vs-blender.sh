@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rigging speed against the issue-5 targets and against Blender 3.4's automatic weights, in one run:
+# Rigging speed against the rigging targets (docs/PERFORMANCE.md) and against Blender 3.4's automatic weights, in one run:
 #   1. bench_rig_rig_end_to_end: RigForge's whole rig (prepare, fit, heat weights) of a 50k-vertex humanoid,
 #      a damaged 50k scan with loose pieces and fins, HUMAN.blend and a 540k-triangle damaged scan, with the
 #      stage split and peak memory;

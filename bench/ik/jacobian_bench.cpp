@@ -1,4 +1,4 @@
-// µs per solve of the Jacobian-family solvers on a 10-joint chain (issue 3 targets: DLS ≤ 12 µs cold start,
+// µs per solve of the Jacobian-family solvers on a 10-joint chain (targets: DLS ≤ 12 µs cold start,
 // ≤ 1.5 µs per frame tracking), tolerance 1e-3 of the chain's reach. Cold: seeded reachable targets, each
 // solved from a bent start pose. Tracking: a target moving a little each frame along a smooth closed path,
 // each solve warm-started from the previous frame's solution. Counters give the success rate and mean

@@ -1,4 +1,4 @@
-// Retarget throughput (issue 4): a 65-joint humanoid (seven-joint spine, arms with forearm twist joints,
+// Retarget throughput: a 65-joint humanoid (seven-joint spine, arms with forearm twist joints,
 // five-joint legs, five three-joint fingers per hand) retargeted onto a differently proportioned copy with
 // four limb chains plus spine IK and foot contacts, single core and as a batch over threads; and the full
 // CMU 01_01 clip onto BCN_Epileptic end to end (load, analyse and match, retarget, write a GLB).

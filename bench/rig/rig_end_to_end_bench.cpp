@@ -1,7 +1,7 @@
 // The whole rig of a mesh, as `rigforge rig` runs it (rigCharacter: gather, mesh preparation, skeleton fit,
 // heat weights, transfer back to every original vertex), single thread, on a ~50k-vertex synthetic humanoid,
 // the same with scan damage (holes, loose pieces, duplicated vertices, fins), Assimp's BLEND/HUMAN.blend and
-// ~550k-triangle scans, damaged or with noise only (analysed on their decimated copies). Targets (issue 5):
+// ~550k-triangle scans, damaged or with noise only (analysed on their decimated copies). Targets:
 // 50k vertices ≤ 3 s, 500k triangles ≤ 30 s within 4 GB. Counters: the stage split in seconds (prep_s =
 // everything but fit and weights: gather, weld, components, frame, decimation, transfer back), the peak
 // resident memory of the process during the rig (input included), and CPU time over wall time (1.0 = one

@@ -1,5 +1,5 @@
 // Skin weights on a generated ~50k-vertex humanoid (A-pose) with its 20 deforming joints (the 23 ground-truth
-// joints minus head top and toes), single thread: bone heat (the target: full rig ≤ 3 s including
+// joints minus head top and toes), single thread: bone heat (the target: full rig ≤ 3 s including
 // the skeleton), geodesic voxel binding and nearest bone, plus the visibility BVH alone.
 #include <benchmark/benchmark.h>
 

@@ -11,7 +11,7 @@
 
 namespace rigforge {
 
-// The target sets of issue 3's IK comparison.
+// The target sets of the IK comparison.
 enum class IkTargetSet {
   kReachable,    // random targets inside the reach, cold start from a bent pose
   kUnreachable,  // the same directions beyond the reach (1.2–2× it), cold start from the bent pose

@@ -6,7 +6,7 @@
 
 namespace rigforge {
 
-// The quality figures of one retarget run (issue 4's metrics), computed from its record. Distances in
+// The quality figures of one retarget run, computed from its record. Distances in
 // metres unless the name says cm; angles in radians.
 struct RetargetMetrics {
   int frames = 0;

@@ -57,7 +57,7 @@ struct RigCaseResult {
   double seconds = 0.0;            // rig + measurements, wall time
 };
 
-// The run's aggregate against the targets: 100 % valid rigs, mean joint error ≤ 2 % and max ≤ 5 %
+// The run's aggregate against the rigging targets: 100 % valid rigs, mean joint error ≤ 2 % and max ≤ 5 %
 // of the height over the synthetic humanoids.
 struct RigEvaluationSummary {
   int cases = 0;                  // synthetic
