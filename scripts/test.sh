@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start (2): installs what is needed, then runs the whole test suite:
-#   1. a Release build with warnings as errors (library, CLI, benchmarks, tests) and every GoogleTest
-#      (glTF-Validator and Blender checks included);
+#   1. a Release build with warnings as errors (library, CLI, benchmarks, tests, every public header compiled
+#      on its own) and every CTest test: each GoogleTest (glTF-Validator and Blender checks included) and the
+#      layer check (scripts/check-layers.py);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
 #      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
 #      first stage already wrote) and the whole-pipeline tests listed in tests/sanitizer-long-tests.txt
@@ -20,7 +21,8 @@ ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)"
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) =="
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
-  -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_BENCH=OFF
+  -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_BENCH=OFF \
+  -DRIGFORGE_HEADER_CHECK=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200 \

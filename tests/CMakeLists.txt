@@ -85,3 +85,9 @@ rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
+
+# The layers' includes follow the link graph of src/CMakeLists.txt (docs/ARCHITECTURE.md, "Checks").
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME LayerIncludes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers.py
+                                    ${PROJECT_SOURCE_DIR})
+set_tests_properties(LayerIncludes PROPERTIES LABELS layers)
