@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <optional>
 
-#include "rigforge/io/unit_detection.hpp"
 #include "rigforge/kinematics/character_transform.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "unit_detection.hpp"
 
 namespace rigforge::assimp_detail {
 

@@ -9,9 +9,9 @@
 #include "bvh_parser.hpp"
 #include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/bvh.hpp"
-#include "rigforge/io/unit_detection.hpp"
 #include "rigforge/kinematics/character_transform.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "unit_detection.hpp"
 
 namespace rigforge {
 

@@ -1,4 +1,4 @@
-#include "rigforge/io/unit_detection.hpp"
+#include "unit_detection.hpp"
 
 #include <array>
 #include <cmath>

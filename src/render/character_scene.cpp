@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "heat_map.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/kinematics/skinning.hpp"
-#include "rigforge/render/heat_map.hpp"
 
 namespace rigforge {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "rigforge/render/bitmap_font.hpp"
+#include "bitmap_font.hpp"
 #include "rigforge/render/character_scene.hpp"
 #include "rigforge/render/offscreen_target.hpp"
 #include "rigforge/render/renderer.hpp"

@@ -1,4 +1,4 @@
-#include "rigforge/render/heat_map.hpp"
+#include "heat_map.hpp"
 
 #include <algorithm>
 #include <array>

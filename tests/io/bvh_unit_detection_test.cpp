@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "rigforge/io/unit_detection.hpp"
+#include "unit_detection.hpp"
 
 namespace rigforge {
 namespace {

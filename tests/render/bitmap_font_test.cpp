@@ -1,4 +1,4 @@
-#include "rigforge/render/bitmap_font.hpp"
+#include "bitmap_font.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "heat_map.hpp"
 #include "rigforge/io/character_file.hpp"
-#include "rigforge/render/heat_map.hpp"
 #include "support/test_paths.hpp"
 #include "synthetic_figure.hpp"
 

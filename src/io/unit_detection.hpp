@@ -22,6 +22,7 @@ struct UnitDetection {
 // figure's height a plausible human height (1.4–2.1 m, closest to 1.7 m), honouring the overrides in
 // `options`. `points` are joint rest positions in model space or mesh vertices; `pointsAreJoints` allows for
 // joints stopping short of the top of the head.
-UnitDetection detectUnitsAndUp(std::span<const Vec3> points, bool pointsAreJoints, const ImportOptions& options);
+UnitDetection detectUnitsAndUp(std::span<const Vec3> points, bool pointsAreJoints,
+                               const ImportOptions& options);
 
 }  // namespace rigforge
