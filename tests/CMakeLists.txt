@@ -49,6 +49,10 @@ function(rigforge_add_test_executable target layer)
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} rigforge_test_support GTest::gtest_main GTest::gmock
                                           rigforge_options rigforge_test_options)
   target_precompile_headers(${target} REUSE_FROM rigforge_test_pch)
+  # Tests of a layer's internals include its private headers (src/<layer>/*.hpp) by file name.
+  if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/src/${layer})
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/${layer})
+  endif()
   if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_(render|demo)$"))
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer}
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
@@ -71,6 +75,7 @@ endfunction()
 
 rigforge_add_tests(core rigforge::core)
 rigforge_add_tests(kinematics rigforge::kinematics)
+rigforge_add_tests(document rigforge::document)
 rigforge_add_tests(io rigforge::io)
 # The allocation tests replace the global allocation functions (operator new, malloc): each is its own program.
 rigforge_add_tests(ik rigforge::ik rigforge::io OWN_EXECUTABLE fabrik_allocation jacobian_allocation multi_allocation)
@@ -80,3 +85,9 @@ rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
+
+# The layers' includes follow the link graph of src/CMakeLists.txt (docs/ARCHITECTURE.md, "Checks").
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME LayerIncludes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers.py
+                                    ${PROJECT_SOURCE_DIR})
+set_tests_properties(LayerIncludes PROPERTIES LABELS layers)

@@ -6,7 +6,7 @@
 #include <mutex>
 
 #include "name_tokens.hpp"
-#include "rigforge/io/json_document.hpp"
+#include "rigforge/document/json_document.hpp"
 
 namespace rigforge::embedded {
 extern const std::size_t profilesCount;
@@ -134,12 +134,6 @@ Result<NameProfileFile> parseNameProfile(std::string_view text, const std::strin
   for (const std::string& key : reader.unknownKeys())
     file.warnings.push_back(nameForErrors + ": unknown key " + key);
   return file;
-}
-
-Result<NameProfileFile> loadNameProfile(const std::string& path) {
-  Result<JsonDocument> document = loadJsonDocument(path, "name-profile", kProfileVersion);
-  if (!document) return document.error();
-  return parseNameProfile(document->dump(), path);
 }
 
 std::span<const NameProfile> builtinNameProfiles() {

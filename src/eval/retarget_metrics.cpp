@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rigforge/eval/motion_metrics.hpp"
+#include "motion_metrics.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 
 namespace rigforge {

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <random>
 
+#include "mesh_point_grid.hpp"
 #include "rigforge/core/length_unit.hpp"
-#include "rigforge/rig/mesh_point_grid.hpp"
 
 namespace rigforge {
 

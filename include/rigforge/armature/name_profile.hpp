@@ -42,7 +42,6 @@ struct NameProfileFile {
 // Parses a name-profile document; errors carry `nameForErrors` and the JSON path ("/joints/upperArm.X").
 // Unknown top-level keys are warnings.
 Result<NameProfileFile> parseNameProfile(std::string_view text, const std::string& nameForErrors);
-Result<NameProfileFile> loadNameProfile(const std::string& path);
 
 // The profiles compiled into the library, in a fixed order (mixamo, cmu, biovision, vrm, unity, godot, smpl,
 // unreal).
