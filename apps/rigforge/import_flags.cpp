@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <map>
 
 #include "rigforge/core/length_unit.hpp"
 
@@ -36,13 +35,8 @@ Result<ImportOptions> ImportFlags::toOptions() const {
     }
   }
   if (!up.empty()) {
-    static const std::map<std::string, UpAxis> kAxes = {
-        {"y", UpAxis::kY},     {"+y", UpAxis::kY}, {"z", UpAxis::kZ}, {"+z", UpAxis::kZ},
-        {"-z", UpAxis::kNegZ}, {"x", UpAxis::kX},  {"+x", UpAxis::kX}};
-    const auto axis = kAxes.find(up);
-    if (axis == kAxes.end())
-      return makeError(ErrorCode::kUsage, "--up: expected y, z, -z or x, found '" + up + "'");
-    options.up = axis->second;
+    options.up = parseUpAxis(up);
+    if (!options.up) return makeError(ErrorCode::kUsage, "--up: expected y, z, -z or x, found '" + up + "'");
   }
   return options;
 }

@@ -97,12 +97,10 @@ Status runRig(const RigOptions& options) {
   rigOptions.rig.weights.influences = options.influences;
   rigOptions.rig.force = options.force;
   rigOptions.normalize = options.normalize;
-  if (options.up == "y") {
-    rigOptions.prepare.frame.up = UpHint::kY;
-  } else if (options.up == "z") {
-    rigOptions.prepare.frame.up = UpHint::kZ;
-  } else if (options.up != "auto") {
-    return makeError(ErrorCode::kUsage, "--up: expected auto, y or z, found '" + options.up + "'");
+  if (options.up != "auto") {
+    rigOptions.prepare.frame.up = parseUpAxis(options.up);
+    if (!rigOptions.prepare.frame.up)
+      return makeError(ErrorCode::kUsage, "--up: expected auto, y, z, -z or x, found '" + options.up + "'");
   }
   const NameProfile* profile = findNameProfile(options.profile);
   const NameProfile* mixamo = findNameProfile("mixamo");
@@ -159,7 +157,7 @@ VerbAction addRigVerb(CLI::App& app) {
   app.add_option("--rigger", options->rigger,
                  "native (default) or the name of an external rigger in --config");
   app.add_option("--config", options->config, "RigForge config file listing external riggers (JSON)");
-  app.add_option("--up", options->up, "Up axis of the mesh: auto (default), y or z");
+  app.add_option("--up", options->up, "Up axis of the mesh: auto (default), y, z, -z or x");
   app.add_option("--report", options->report, "Write what was detected, assumed and warned as JSON");
   app.add_flag("--force", options->force, "Rig a mesh that does not look humanoid (with a warning)");
   app.add_flag("--normalize", options->normalize,

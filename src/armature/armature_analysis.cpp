@@ -1,7 +1,7 @@
 #include "rigforge/armature/armature_analysis.hpp"
 
+#include "limb_labels.hpp"
 #include "name_tokens.hpp"
-#include "rigforge/armature/limb_labels.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 
 namespace rigforge {

@@ -1,4 +1,4 @@
-#include "rigforge/armature/limb_labels.hpp"
+#include "limb_labels.hpp"
 
 #include <algorithm>
 #include <array>

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hungarian.hpp"
 #include "joint_index.hpp"
-#include "rigforge/armature/hungarian.hpp"
 
 namespace rigforge {
 

@@ -1,4 +1,4 @@
-#include "rigforge/retarget/correction_smoothing.hpp"
+#include "correction_smoothing.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "rigforge/retarget/ik_cleanup.hpp"
+#include "ik_cleanup.hpp"
 
 #include <cmath>
 

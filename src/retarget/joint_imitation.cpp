@@ -1,4 +1,4 @@
-#include "rigforge/retarget/joint_imitation.hpp"
+#include "joint_imitation.hpp"
 
 namespace rigforge {
 

@@ -9,8 +9,8 @@
 #include "rigforge/kinematics/pose_clip.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
 #include "rigforge/retarget/retargeter.hpp"
-#include "rigforge/retarget/root_motion.hpp"
-#include "rigforge/retarget/target_rescale.hpp"
+#include "root_motion.hpp"
+#include "target_rescale.hpp"
 
 namespace rigforge {
 

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "rigforge/retarget/ik_cleanup.hpp"
-#include "rigforge/retarget/joint_imitation.hpp"
+#include "ik_cleanup.hpp"
+#include "joint_imitation.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 
 namespace rigforge {

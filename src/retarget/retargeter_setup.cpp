@@ -2,12 +2,12 @@
 #include <limits>
 #include <string>
 
+#include "ik_cleanup.hpp"
 #include "rigforge/armature/name_profile.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
-#include "rigforge/retarget/ik_cleanup.hpp"
 #include "rigforge/retarget/joint_indexing.hpp"
 #include "rigforge/retarget/retargeter.hpp"
-#include "rigforge/retarget/root_motion.hpp"
+#include "root_motion.hpp"
 
 namespace rigforge {
 

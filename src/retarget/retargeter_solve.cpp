@@ -1,10 +1,10 @@
 #include <algorithm>
 
+#include "correction_smoothing.hpp"
 #include "retargeter_run_context.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
-#include "rigforge/retarget/correction_smoothing.hpp"
 #include "rigforge/retarget/retargeter.hpp"
-#include "rigforge/retarget/target_rescale.hpp"
+#include "target_rescale.hpp"
 
 namespace rigforge {
 

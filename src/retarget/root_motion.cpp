@@ -1,4 +1,4 @@
-#include "rigforge/retarget/root_motion.hpp"
+#include "root_motion.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "rigforge/retarget/target_rescale.hpp"
+#include "target_rescale.hpp"
 
 namespace rigforge {
 

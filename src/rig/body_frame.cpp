@@ -193,9 +193,9 @@ void chooseAxes(FrameSearch& search) {
 
 // Step 2 with a hint: up is the hinted mesh axis; of the surface's principal axes in the horizontal plane,
 // left-right is the one with the better mirror plane.
-void chooseAxesAround(FrameSearch& search, UpHint hint) {
+void chooseAxesAround(FrameSearch& search, UpAxis hint) {
   const SurfaceMoments& m = search.moments;
-  search.up = hint == UpHint::kY ? Vec3::UnitY() : Vec3::UnitZ();
+  search.up = upVector(hint);
   const Eigen::Vector3d u = search.up.cast<double>();
   const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - u * u.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> planar(projector * m.covariance * projector);
@@ -211,7 +211,7 @@ void chooseAxesAround(FrameSearch& search, UpHint hint) {
   search.left = e1 <= e2 ? horizontal[0] : horizontal[1];
   search.facing = e1 <= e2 ? horizontal[1] : horizontal[0];
   search.frame.notes.push_back(
-      std::string("Up is +") + (hint == UpHint::kY ? "Y" : "Z") +
+      std::string("Up is ") + toString(hint) +
       format(" as requested; the mirror test picks left-right (error %.3g against %.3g).", std::min(e1, e2),
              std::max(e1, e2)));
 }
@@ -344,12 +344,12 @@ Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
       sampleSurface(positions, indices, moments->cumulativeArea, 4 * options.samples, options.seed + 1));
   MeshBodyFrame frame;
   FrameSearch search{*moments, queries, targets, frame};
-  if (options.up == UpHint::kAuto) {
+  if (!options.up) {
     chooseAxes(search);
     measureAlongUp(search, positions);
     chooseUpSign(search);
   } else {
-    chooseAxesAround(search, options.up);
+    chooseAxesAround(search, *options.up);
     measureAlongUp(search, positions);
     frame.upConfidence = 1.0f;
   }

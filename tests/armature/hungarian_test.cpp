@@ -1,4 +1,4 @@
-#include "rigforge/armature/hungarian.hpp"
+#include "hungarian.hpp"
 
 #include <gtest/gtest.h>
 

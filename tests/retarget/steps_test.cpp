@@ -2,11 +2,11 @@
 
 #include <random>
 
+#include "correction_smoothing.hpp"
+#include "ik_cleanup.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
-#include "rigforge/retarget/correction_smoothing.hpp"
-#include "rigforge/retarget/ik_cleanup.hpp"
-#include "rigforge/retarget/root_motion.hpp"
-#include "rigforge/retarget/target_rescale.hpp"
+#include "root_motion.hpp"
+#include "target_rescale.hpp"
 
 namespace rigforge {
 namespace {

@@ -114,10 +114,10 @@ TEST(MeshBodyFrame, RandomHumanoidsAreOrientedCorrectly) {
   }
 }
 
-TEST(MeshBodyFrame, UpHintFixesUpAndStillFindsFacing) {
+TEST(MeshBodyFrame, AGivenUpAxisFixesUpAndStillFindsFacing) {
   const Placed placed = place(coarse(tPose()), zUpFacingMinusX(), 1.0f, Vec3::Zero());
   MeshBodyFrameOptions options;
-  options.up = UpHint::kZ;
+  options.up = UpAxis::kZ;
   Result<MeshBodyFrame> frame = detectMeshBodyFrame(placed.positions, placed.indices, options);
   ASSERT_TRUE(frame.ok());
   EXPECT_EQ(frame->up, Vec3::UnitZ());

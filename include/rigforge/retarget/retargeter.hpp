@@ -82,7 +82,7 @@ struct RetargetResult {
   RetargetRecord record;
 };
 
-// The retargeting pipeline (issue 4, "Transfer"): built once for a source skeleton, a target skeleton and the
+// The retargeting pipeline: built once for a source skeleton, a target skeleton and the
 // chain map between them (skeleton matching's output or a loaded, resolved chain-map file), then run on any
 // number of source clips. Per frame: rest-pose alignment and joint-angle imitation (steps 1–2), root motion
 // (3), target rescaling (4), IK cleanup per chain (5); per clip: foot contacts (6), smoothing (7) and baking

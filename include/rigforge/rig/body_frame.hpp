@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -8,22 +9,20 @@
 #include "rigforge/core/body_axes.hpp"
 #include "rigforge/core/math.hpp"
 #include "rigforge/core/result.hpp"
+#include "rigforge/core/up_axis.hpp"
 
 namespace rigforge {
 
-// Which way is up, when the caller knows (`--up auto|y|z`).
-enum class UpHint { kAuto, kY, kZ };
-
 struct MeshBodyFrameOptions {
-  UpHint up = UpHint::kAuto;
-  std::uint32_t seed = 1;  // for the surface samples of the mirror and slab tests
-  int samples = 6000;      // area-weighted surface samples
+  std::optional<UpAxis> up;  // the mesh axis that is up, when the caller knows it; nullopt detects it
+  std::uint32_t seed = 1;    // for the surface samples of the mirror and slab tests
+  int samples = 6000;        // area-weighted surface samples
 };
 
 // The body's own axes found on a static mesh, in the mesh's space and units: what a rigger needs to bring
 // any scan to RigForge's frame (metres, +Y up, facing +Z, left = +X, feet on y = 0). `meshToCanonical()` is
-// that change. Confidences are in [0, 1]: near 0 means the rule that picked the axis or its sign was close to a
-// tie, and the notes say which cue decided.
+// that change. Confidences are in [0, 1]: near 0 means the rule that picked the axis or its sign was close to
+// a tie, and the notes say which cue decided.
 struct MeshBodyFrame : BodyAxes {
   Vec3 origin = Vec3::Zero();      // floor centre below the area centroid, mesh units
   float height = 0.0f;             // extent along `up`, mesh units
@@ -51,7 +50,7 @@ struct MeshBodyFrame : BodyAxes {
 // 4. facing's sign: the feet reach forward of the shins (fallback: the nose and face ahead of the skull);
 // 5. the unit: the first of m, cm, mm, inch, dm, ft giving a height in 1.4–2.1 m closest to 1.7 m, else a
 //    rescale to 1.75 m, with a note.
-// With an UpHint, up is +Y or +Z of the mesh and only steps 2, 4 and 5 run. Errors: no triangle, non-finite
+// With `options.up`, up is that mesh axis and only steps 2, 4 and 5 run. Errors: no triangle, non-finite
 // positions, an index out of range, or zero total area.
 Result<MeshBodyFrame> detectMeshBodyFrame(std::span<const Vec3> positions,
                                           std::span<const std::uint32_t> indices,
