@@ -28,16 +28,36 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/te
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200 \
   --exclude-regex "^BlenderImport\\.|$(bash "$root/scripts/sanitizer-long-tests.sh")"
 
-echo "== fuzz smoke runs (${fuzz_seconds} s each) =="
-for fuzzer in "$root"/build/sanitize/fuzz/fuzz_*; do
+echo "== fuzz smoke runs (${fuzz_seconds} s each, $(nproc) at a time) =="
+# One fuzzer for RIGFORGE_FUZZ_SECONDS from a copy of its seed corpus, its last lines into $2.
+fuzz_one() {
+  local fuzzer=$1 log=$2
+  local name work status=0
   name=$(basename "$fuzzer")
-  corpus="$root/fuzz/corpus/${name#fuzz_}"
   work=$(mktemp -d)
-  cp -r "$corpus"/. "$work"/ 2>/dev/null || true
-  echo "-- $name"
+  cp -r "$root/fuzz/corpus/${name#fuzz_}"/. "$work"/ 2>/dev/null || true
   LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$fuzzer" -max_total_time="$fuzz_seconds" -max_len=65536 \
     -rss_limit_mb=4096 -timeout=30 -print_final_stats=1 -artifact_prefix="$root/build/sanitize/$name-" "$work" \
-    2>&1 | tail -n 12
-  rm -rf "$work"
+    >"$log.full" 2>&1 || status=$?
+  { echo "-- $name (exit $status)"; tail -n 12 "$log.full"; } >"$log"
+  rm -rf "$work" "$log.full"
+  return "$status"
+}
+fuzzers=("$root"/build/sanitize/fuzz/fuzz_*)
+logs=$(mktemp -d)
+failed=0
+for ((first = 0; first < ${#fuzzers[@]}; first += $(nproc))); do
+  pids=()
+  for ((i = first; i < first + $(nproc) && i < ${#fuzzers[@]}; ++i)); do
+    fuzz_one "${fuzzers[i]}" "$logs/$i.log" &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
 done
+cat "$logs"/*.log
+rm -rf "$logs"
+if [[ $failed -ne 0 ]]; then
+  echo "a fuzz smoke run failed (see its exit status above)" >&2
+  exit 1
+fi
 echo "all test stages passed"

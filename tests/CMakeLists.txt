@@ -82,6 +82,7 @@ rigforge_add_tests(ik rigforge::ik rigforge::io OWN_EXECUTABLE fabrik_allocation
 rigforge_add_tests(armature rigforge::armature rigforge::io)
 rigforge_add_tests(retarget rigforge::retarget rigforge::io)
 rigforge_add_tests(rig rigforge::rig rigforge::io)
+rigforge_add_tests(editor rigforge::editor rigforge::kinematics)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)

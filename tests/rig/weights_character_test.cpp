@@ -60,9 +60,9 @@ TEST_P(RealCharacters, HeatWeightsRecomputeAndExportValidates) {
   }
   EXPECT_LT(restPoseError(character), 1e-4f);
   const std::string out =
-      testing::outputDir(
-          "weights_" +
-          std::to_string(::testing::UnitTest::GetInstance()->current_test_info()->value_param()[0])) +
+      testing::outputDir("weights_" +
+                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())
+                             .substr(std::string("HeatWeightsRecomputeAndExportValidates/").size())) +
       "/reweighted.glb";
   ASSERT_TRUE(saveCharacter(character, out).ok());
   EXPECT_TRUE(testing::passesGltfValidator(out));
