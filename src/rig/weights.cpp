@@ -78,7 +78,7 @@ struct ComponentMesh {
   std::vector<std::uint32_t> indices;
 };
 
-std::vector<ComponentMesh> splitComponents(const WeightsMesh& mesh, const MeshComponents& components) {
+std::vector<ComponentMesh> splitComponents(const WeightsMesh& mesh, const VertexComponents& components) {
   std::vector<ComponentMesh> parts(components.count);
   std::vector<std::uint32_t> local(mesh.positions.size());
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
@@ -182,8 +182,8 @@ Result<SkinWeights> computeSkinWeights(const WeightsMesh& mesh, const Skeleton& 
   if (!boneSet) return boneSet.error();
   const BoneSet& bones = *boneSet;
 
-  const MeshComponents components =
-      mesh.componentIds.empty() ? findMeshComponents(static_cast<int>(mesh.positions.size()), mesh.indices)
+  const VertexComponents components =
+      mesh.componentIds.empty() ? findVertexComponents(static_cast<int>(mesh.positions.size()), mesh.indices)
                                 : compactComponents(mesh.componentIds);
   const std::vector<ComponentMesh> parts = splitComponents(mesh, components);
   Vec3 lower = mesh.positions[0], upper = mesh.positions[0];

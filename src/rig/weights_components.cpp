@@ -17,7 +17,7 @@ int findRoot(std::vector<int>& parent, int v) {
 
 }  // namespace
 
-MeshComponents findMeshComponents(int vertexCount, std::span<const std::uint32_t> indices) {
+VertexComponents findVertexComponents(int vertexCount, std::span<const std::uint32_t> indices) {
   std::vector<int> parent(vertexCount);
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
@@ -32,7 +32,7 @@ MeshComponents findMeshComponents(int vertexCount, std::span<const std::uint32_t
       }
     }
   }
-  MeshComponents components;
+  VertexComponents components;
   components.ofVertex.assign(vertexCount, -1);
   std::vector<int> idOfRoot(vertexCount, -1);
   for (int v = 0; v < vertexCount; ++v) {
@@ -43,8 +43,8 @@ MeshComponents findMeshComponents(int vertexCount, std::span<const std::uint32_t
   return components;
 }
 
-MeshComponents compactComponents(std::span<const int> componentIds) {
-  MeshComponents components;
+VertexComponents compactComponents(std::span<const int> componentIds) {
+  VertexComponents components;
   components.ofVertex.resize(componentIds.size());
   std::map<int, int> remap;
   for (std::size_t v = 0; v < componentIds.size(); ++v) {
