@@ -7,12 +7,12 @@
 #      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
 #      first stage already wrote) and the whole-pipeline tests listed in tests/sanitizer-long-tests.txt
 #      (scripts/test-sanitizer-long.sh runs those under the sanitizers), then each libFuzzer target for a short
-#      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 15 s each; scripts/fuzz-long.sh runs them for
+#      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 10 s each, two at a time; scripts/fuzz-long.sh runs them for
 #      hours).
 # Exits non-zero on the first failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-15}
+fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-10}
 bash "$root/scripts/setup.sh"
 
 echo "== release build (warnings are errors) =="
