@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Quick start (2): installs what is needed, then runs the whole test suite:
-#   1. a Release build with warnings as errors (library, CLI, benchmarks, tests, every public header compiled
-#      on its own) and every CTest test: each GoogleTest (glTF-Validator and Blender checks included) and the
-#      layer check (scripts/check-layers.py);
+#   1. a Release build with warnings as errors (library, CLI, tests, every public header compiled on its
+#      own; the benchmarks are left to scripts/build-benchmarks.sh) and every CTest test: each GoogleTest
+#      (glTF-Validator and Blender checks included) and the layer check (scripts/check-layers.py);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
 #      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
 #      first stage already wrote) and the whole-pipeline tests listed in tests/sanitizer-long-tests.txt
@@ -16,7 +16,7 @@ fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-10}
 bash "$root/scripts/setup.sh"
 
 echo "== release build (warnings are errors) =="
-bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON
+bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON -DRIGFORGE_BUILD_BENCH=OFF
 ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)" --timeout 600
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) =="
