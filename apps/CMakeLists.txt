@@ -1,1 +1,4 @@
 add_subdirectory(rigforge)
+if(RIGFORGE_BUILD_STUDIO)
+  add_subdirectory(studio)
+endif()

@@ -5,7 +5,8 @@
 #      (glTF-Validator and Blender checks included) and the layer check (scripts/check-layers.py);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
 #      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
-#      first stage already wrote) and the whole-pipeline tests listed in tests/sanitizer-long-tests.txt
+#      first stage already wrote), the editor app's end-to-end runs (its editor layer is tested there) and the
+#      whole-pipeline tests listed in tests/sanitizer-long-tests.txt
 #      (scripts/test-sanitizer-long.sh runs those under the sanitizers), then each libFuzzer target for a short
 #      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 10 s each, two at a time; scripts/fuzz-long.sh runs them for
 #      hours).
@@ -22,7 +23,7 @@ ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)"
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) =="
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
   -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_BENCH=OFF \
-  -DRIGFORGE_HEADER_CHECK=OFF
+  -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_STUDIO=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200 \

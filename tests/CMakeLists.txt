@@ -86,6 +86,12 @@ rigforge_add_tests(editor rigforge::editor rigforge::kinematics)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
+# The editor end to end: each test runs rigforge-studio with a script on an Xvfb display of its own.
+if(TARGET rigforge-studio)
+  rigforge_add_tests(studio rigforge::io rigforge::render)
+  target_compile_definitions(test_studio PRIVATE RIGFORGE_STUDIO_EXE="$<TARGET_FILE:rigforge-studio>")
+  add_dependencies(test_studio rigforge-studio)
+endif()
 
 # The layers' includes follow the link graph of src/CMakeLists.txt (docs/ARCHITECTURE.md, "Checks").
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -19,6 +19,11 @@ void printError(const Error& error) {
 }
 
 int run(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "studio") {
+    const Status status = launchStudio(std::vector<std::string>(argv + 2, argv + argc));
+    printError(status.error());
+    return kExitBadInput;
+  }
   CLI::App app{"RigForge: load, convert, rig, solve IK and retarget humanoid characters and motion.",
                "rigforge"};
   app.require_subcommand(1);
@@ -53,6 +58,7 @@ int run(int argc, char** argv) {
       addRetargetVerb);
   add("eval-rig", "Measure the native rigger on synthetic humanoids and real meshes against the targets.",
       addEvalRigVerb);
+  add("studio", "Open the interactive editor (rigforge-studio) on the given files.", addStudioVerb);
 
   try {
     app.parse(argc, argv);

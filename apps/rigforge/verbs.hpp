@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "rigforge/core/result.hpp"
 
@@ -23,6 +25,9 @@ VerbAction addWeightsVerb(CLI::App& app);
 VerbAction addRetargetVerb(CLI::App& app);
 VerbAction addRigVerb(CLI::App& app);
 VerbAction addEvalRigVerb(CLI::App& app);
+VerbAction addStudioVerb(CLI::App& app);
+// Replaces this process with the editor, rigforge-studio, given `arguments`; returns only on failure.
+Status launchStudio(const std::vector<std::string>& arguments);
 
 // Prints an error the way every verb does: `rigforge: <file>:<place>: <message>` on stderr.
 void printError(const Error& error);

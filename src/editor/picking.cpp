@@ -5,10 +5,12 @@
 
 namespace rigforge::editor {
 
-PickHit pickJointSphere(const Ray& ray, std::span<const Vec3> joints, float radius) {
+PickHit pickJointSphere(const Ray& ray, std::span<const Vec3> joints, float radius,
+                        std::span<const std::uint8_t> skipped) {
   PickHit best;
   const float radius2 = radius * radius;
   for (size_t j = 0; j < joints.size(); ++j) {
+    if (j < skipped.size() && skipped[j] != 0) continue;
     const Vec3 toCentre = joints[j] - ray.origin;
     const float along = toCentre.dot(ray.direction);
     const float miss2 = toCentre.squaredNorm() - along * along;

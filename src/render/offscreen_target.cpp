@@ -35,12 +35,17 @@ Result<std::unique_ptr<OffscreenTarget>> OffscreenTarget::create(int width, int 
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, target->depthBuffer_);
   const GLenum drawStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
-  glGenRenderbuffers(1, &target->resolveBuffer_);
-  glBindRenderbuffer(GL_RENDERBUFFER, target->resolveBuffer_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glGenTextures(1, &target->resolveTexture_);
+  glBindTexture(GL_TEXTURE_2D, target->resolveTexture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glGenFramebuffers(1, &target->resolveFramebuffer_);
   glBindFramebuffer(GL_FRAMEBUFFER, target->resolveFramebuffer_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target->resolveBuffer_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target->resolveTexture_, 0);
   const GLenum resolveStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
@@ -58,7 +63,7 @@ OffscreenTarget::~OffscreenTarget() {
   glDeleteFramebuffers(1, &resolveFramebuffer_);
   glDeleteRenderbuffers(1, &colorBuffer_);
   glDeleteRenderbuffers(1, &depthBuffer_);
-  glDeleteRenderbuffers(1, &resolveBuffer_);
+  glDeleteTextures(1, &resolveTexture_);
 }
 
 void OffscreenTarget::bind() const {
@@ -66,10 +71,16 @@ void OffscreenTarget::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-RgbaImage OffscreenTarget::read() const {
+unsigned OffscreenTarget::resolve() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, drawFramebuffer_);
+  return resolveTexture_;
+}
+
+RgbaImage OffscreenTarget::read() const {
+  resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_);
   RgbaImage image;
   image.width = width_;

@@ -101,6 +101,7 @@ struct Renderer::Impl {
   render_detail::TriangleBatch batch;
   render_detail::LineBatch gridLines;
   render_detail::LineBatch axisLines;
+  render_detail::LineBatch sceneLines;
 
   ~Impl() {
     glDeleteBuffers(1, &surfaceVertices);
@@ -215,6 +216,18 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     impl.batch.clear();
     render_detail::appendMesh(mesh, impl.batch);
     impl.drawBatch();
+  }
+
+  if (!scene.lines.empty()) {
+    glUseProgram(impl.lineProgram);
+    for (const SceneLines& lines : scene.lines) {
+      impl.sceneLines.vertices.clear();
+      for (size_t i = 0; i + 1 < lines.segments.size(); i += 2) {
+        impl.sceneLines.addLine(lines.segments[i], lines.segments[i + 1], lines.color);
+      }
+      impl.drawLines(impl.sceneLines, lines.width);
+    }
+    glUseProgram(impl.surfaceProgram);
   }
 
   glClear(GL_DEPTH_BUFFER_BIT);

@@ -18,9 +18,11 @@ inline constexpr CharacterId kNoCharacter = 0;
 struct DocumentCharacter {
   CharacterId id = kNoCharacter;
   Character character;
-  std::string path;     // file it was opened from or last saved to, "" for one made in the editor
-  bool visible = true;  // drawn in the viewport
-  int clip = -1;        // index of the clip shown and played, -1 for the rest pose
+  std::string path;               // file it was opened from or last saved to, "" for one made in the editor
+  bool visible = true;            // drawn in the viewport
+  int clip = -1;                  // index of the clip shown and played, -1 for the rest pose
+  Vec3 placement = Vec3::Zero();  // world space, metres: where the viewport shows the character's origin, so
+                                  // that characters opened together stand side by side
 };
 
 // What the user has selected: a character, or one joint of its first skeleton.
@@ -41,6 +43,7 @@ struct Document {
   CharacterId primary = kNoCharacter;    // retarget source, kNoCharacter when unset
   CharacterId secondary = kNoCharacter;  // retarget target, kNoCharacter when unset
   CharacterId nextId = 1;                // the id the next added character gets
+  std::uint64_t revision = 0;            // changes whenever a command applies or reverts (views re-read then)
 
   const DocumentCharacter* find(CharacterId id) const;
   DocumentCharacter* find(CharacterId id);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <span>
 
@@ -16,8 +17,10 @@ struct PickHit {
 };
 
 // The first joint whose sphere of `radius` metres around its model-space position (`joints`) the ray meets
-// in front of its origin; a ray starting inside a sphere meets it at 0.
-PickHit pickJointSphere(const Ray& ray, std::span<const Vec3> joints, float radius);
+// in front of its origin; a ray starting inside a sphere meets it at 0. Joints whose entry in `skipped` is
+// non-zero (helpers the viewport does not draw) are never hit; `skipped` is empty or one entry per joint.
+PickHit pickJointSphere(const Ray& ray, std::span<const Vec3> joints, float radius,
+                        std::span<const std::uint8_t> skipped = {});
 
 // The sphere radius that makes joints easy to hit but keeps neighbours apart: a fraction of the skeleton's
 // extent, at least `minimum` metres.

@@ -38,6 +38,14 @@ struct SceneMarker {
   Vec4 color = Vec4(1.0f, 0.2f, 0.8f, 1.0f);  // display RGBA
 };
 
+// Line segments of one colour and width drawn after the meshes, depth-tested against them (a wireframe box
+// around a character, a joint limit's outline).
+struct SceneLines {
+  std::vector<Vec3> segments;                 // 2 × #segments model space, metres: start and end of each
+  Vec4 color = Vec4(1.0f, 1.0f, 1.0f, 1.0f);  // display RGBA
+  float width = 1.0f;                         // pixels
+};
+
 // The floor: grey lines on the plane y = centre.y every `spacing` metres (multiples of it in x and z) around
 // `centre`, with the world axes through the point (0, centre.y, 0) drawn thicker in colour: X red and Z blue
 // along the floor, Y green upwards.
@@ -54,6 +62,7 @@ struct Scene {
   std::vector<SceneMesh> meshes;
   std::vector<SceneSkeleton> skeletons;
   std::vector<SceneMarker> markers;
+  std::vector<SceneLines> lines;
   GroundGrid grid;
   Vec4 background = Vec4(0.16f, 0.17f, 0.19f, 1.0f);  // display RGBA
 };

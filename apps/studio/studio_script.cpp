@@ -1,0 +1,256 @@
+#include "studio_script.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "rigforge/document/json_document.hpp"
+#include "rigforge/editor/document_commands.hpp"
+#include "studio_actions.hpp"
+
+namespace rigforge::studio {
+namespace {
+
+constexpr int kScriptVersion = 1;
+constexpr float kScriptDegrees = 0.0174532925f;
+
+Result<editor::SnapView> scriptSnapView(const std::string& name, const std::string& file,
+                                        const std::string& place) {
+  if (name == "front") return editor::SnapView::kFront;
+  if (name == "right") return editor::SnapView::kRight;
+  if (name == "top") return editor::SnapView::kTop;
+  return makeError(ErrorCode::kUsage, "expected \"front\", \"right\" or \"top\", found \"" + name + "\"",
+                   file, place + "/view");
+}
+
+Status scriptRunCommand(StudioSession& session, std::unique_ptr<editor::Command> command) {
+  return session.history.execute(session.document, std::move(command));
+}
+
+nlohmann::json scriptVector(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+Result<StudioScript> StudioScript::load(const std::string& path) {
+  Result<JsonDocument> document = loadJsonDocument(path, "studio-script", kScriptVersion);
+  if (!document) return document.error();
+  const nlohmann::json& actions = document->body.value("actions", nlohmann::json());
+  if (!actions.is_array()) {
+    return makeError(ErrorCode::kParse, "expected an array of actions", path, "/actions");
+  }
+  StudioScript script;
+  script.path_ = path;
+  for (size_t a = 0; a < actions.size(); ++a) {
+    if (!actions[a].is_object() || !actions[a].contains("do") || !actions[a]["do"].is_string()) {
+      return makeError(ErrorCode::kParse, "expected an object with a \"do\" string", path,
+                       "/actions/" + std::to_string(a));
+    }
+    script.actions_.push_back(actions[a]);
+  }
+  return script;
+}
+
+ScriptEffect StudioScript::step(StudioSession& session) {
+  ScriptEffect effect;
+  if (finished()) return effect;
+  if (waitFrames_ > 0) {
+    --waitFrames_;
+    return effect;
+  }
+  const std::string place = "/actions/" + std::to_string(next_);
+  status_ = run(session, actions_[next_], place, effect);
+  if (!status_) {
+    Error error = status_.error();
+    if (error.file.empty() || error.file == path_) {
+      error.file = path_;
+      if (error.location.empty()) error.location = place;
+    } else {
+      error.message = path_ + ":" + place + ": " + error.message;
+    }
+    status_ = error;
+    session.log.error(error.toString());
+  }
+  ++next_;
+  return effect;
+}
+
+Status StudioScript::run(StudioSession& session, const nlohmann::json& action, const std::string& place,
+                         ScriptEffect& effect) {
+  JsonFieldReader reader(action, place, path_);
+  const std::string verb = reader.require<std::string>("do");
+  const auto character = [&]() -> editor::CharacterId {
+    return reader.require<editor::CharacterId>("character");
+  };
+  Status status;
+  if (verb == "open") {
+    const std::string file = reader.require<std::string>("path");
+    if (!reader.status()) return reader.status();
+    status = openFile(session, file);
+  } else if (verb == "select") {
+    const editor::CharacterId id = character();
+    const std::string joint = reader.get<std::string>("joint", "");
+    if (!reader.status()) return reader.status();
+    status = selectJoint(session, id, joint);
+  } else if (verb == "select-none") {
+    status = scriptRunCommand(session, std::make_unique<editor::Select>(editor::Selection{}));
+  } else if (verb == "click") {
+    const float x = reader.require<float>("x");
+    const float y = reader.require<float>("y");
+    if (!reader.status()) return reader.status();
+    updateViewport(session);
+    status = selectAt(session, x, y);
+  } else if (verb == "undo") {
+    status = undo(session);
+  } else if (verb == "redo") {
+    status = redo(session);
+  } else if (verb == "snap") {
+    Result<editor::SnapView> view = scriptSnapView(reader.require<std::string>("view"), path_, place);
+    const bool opposite = reader.get<bool>("opposite", false);
+    if (!reader.status()) return reader.status();
+    if (!view) return view.error();
+    snapView(session, *view, opposite);
+  } else if (verb == "orthographic") {
+    session.camera.orthographic = reader.get<bool>("on", true);
+  } else if (verb == "orbit") {
+    session.camera.orbit(reader.get<float>("yaw", 0.0f) * kScriptDegrees,
+                         reader.get<float>("pitch", 0.0f) * kScriptDegrees);
+  } else if (verb == "zoom") {
+    session.camera.zoom(reader.require<float>("steps"));
+  } else if (verb == "frame") {
+    updateViewport(session);
+    frameSelection(session);
+  } else if (verb == "frame-all") {
+    updateViewport(session);
+    frameAll(session);
+  } else if (verb == "show-clip") {
+    const editor::CharacterId id = character();
+    const int clip = reader.require<int>("clip");
+    if (!reader.status()) return reader.status();
+    status = scriptRunCommand(session, std::make_unique<editor::ShowClip>(id, clip));
+  } else if (verb == "set-role") {
+    const editor::CharacterId id = character();
+    const std::string role = reader.require<std::string>("role");
+    if (!reader.status()) return reader.status();
+    if (role != "source" && role != "target") {
+      return makeError(ErrorCode::kUsage, "expected \"source\" or \"target\", found \"" + role + "\"", path_,
+                       place + "/role");
+    }
+    status = scriptRunCommand(
+        session, std::make_unique<editor::SetRole>(id, role == "source" ? editor::CharacterRole::kPrimary
+                                                                        : editor::CharacterRole::kSecondary));
+  } else if (verb == "visibility") {
+    const editor::CharacterId id = character();
+    const bool visible = reader.require<bool>("visible");
+    if (!reader.status()) return reader.status();
+    status = scriptRunCommand(session, std::make_unique<editor::SetVisibility>(id, visible));
+  } else if (verb == "close") {
+    const editor::CharacterId id = character();
+    if (!reader.status()) return reader.status();
+    status = scriptRunCommand(session, std::make_unique<editor::RemoveCharacter>(id));
+  } else if (verb == "seek" || verb == "play" || verb == "pause" || verb == "step") {
+    const TimelineRange range = timelineRange(session);
+    if (verb == "seek") session.playback.seek(reader.require<float>("time"), range.start, range.end);
+    if (verb == "play") session.playback.playing = true;
+    if (verb == "pause") session.playback.playing = false;
+    if (verb == "step")
+      session.playback.step(reader.require<int>("frames"), range.fps, range.start, range.end);
+  } else if (verb == "play-for") {
+    // Plays `seconds` of wall clock at once (a script runs frames as fast as it can).
+    const TimelineRange range = timelineRange(session);
+    const float seconds = reader.require<float>("seconds");
+    if (!reader.status()) return reader.status();
+    session.playback.playing = true;
+    session.playback.advance(seconds, range.start, range.end);
+  } else if (verb == "set-joint-location") {
+    const editor::CharacterId id = character();
+    const std::string joint = reader.require<std::string>("joint");
+    const std::vector<float> location = reader.require<std::vector<float>>("location");
+    if (!reader.status()) return reader.status();
+    const editor::DocumentCharacter* each = session.document.find(id);
+    const int index = each == nullptr || each->character.skeletons.empty()
+                          ? -1
+                          : each->character.skeletons[0].findJoint(joint);
+    if (index < 0 || location.size() != 3) {
+      return makeError(ErrorCode::kUsage, "expected an open character's joint and three numbers", path_,
+                       place);
+    }
+    Transform rest = each->character.skeletons[0].restPose[index];
+    rest.translation = Vec3(location[0], location[1], location[2]);
+    status = scriptRunCommand(session, std::make_unique<editor::SetJointRest>(id, index, rest));
+  } else if (verb == "export") {
+    const std::string file = reader.require<std::string>("path");
+    if (!reader.status()) return reader.status();
+    status = exportSelected(session, file);
+  } else if (verb == "screenshot") {
+    effect.screenshotPath = reader.require<std::string>("path");
+  } else if (verb == "wait") {
+    waitFrames_ = reader.get<int>("frames", 1);
+  } else if (verb == "quit") {
+    session.quitAsked = true;
+  } else {
+    return makeError(ErrorCode::kUsage, "expected a known action, found \"" + verb + "\"", path_,
+                     place + "/do");
+  }
+  if (!reader.status()) return reader.status();
+  return status;
+}
+
+nlohmann::json describeSession(const StudioSession& session) {
+  nlohmann::json characters = nlohmann::json::array();
+  for (const editor::DocumentCharacter& each : session.document.characters) {
+    int joints = 0;
+    for (const Skeleton& skeleton : each.character.skeletons) joints += skeleton.jointCount();
+    characters.push_back({{"id", each.id},
+                          {"name", each.character.name},
+                          {"path", each.path},
+                          {"visible", each.visible},
+                          {"clip", each.clip},
+                          {"joints", joints},
+                          {"meshes", each.character.meshes.size()},
+                          {"clips", each.character.clips.size()},
+                          {"placement", scriptVector(each.placement)}});
+  }
+  const editor::Selection& selection = session.document.selection;
+  nlohmann::json selected = {{"character", selection.character}, {"joint", selection.joint}};
+  const editor::DocumentCharacter* owner = session.document.find(selection.character);
+  if (owner != nullptr && selection.joint >= 0 && !owner->character.skeletons.empty()) {
+    selected["jointName"] = owner->character.skeletons[0].jointNames[selection.joint];
+    selected["rest"] = scriptVector(owner->character.skeletons[0].restPose[selection.joint].translation);
+    if (const editor::PosedCharacter* posed = session.viewport.find(selection.character);
+        posed != nullptr && selection.joint < static_cast<int>(posed->joints.size())) {
+      const Vec3 world = posed->joints[selection.joint];
+      const Vec3 pixel = session.camera.project(world, session.viewportWidth, session.viewportHeight);
+      selected["world"] = scriptVector(world);
+      selected["windowPixel"] = {session.viewportOrigin[0] + pixel.x(),
+                                 session.viewportOrigin[1] + pixel.y()};
+    }
+  }
+  nlohmann::json log = nlohmann::json::array();
+  for (const editor::LogMessage& message : session.log.messages()) {
+    log.push_back({{"level", editor::toString(message.level)}, {"text", message.text}});
+  }
+  return {{"characters", characters},
+          {"selection", selected},
+          {"primary", session.document.primary},
+          {"secondary", session.document.secondary},
+          {"history",
+           {{"undo", session.history.undoCount()},
+            {"canRedo", session.history.canRedo()},
+            {"modified", session.history.modified()},
+            {"undoLabel", session.history.undoLabel()}}},
+          {"playback", {{"time", session.playback.time}, {"playing", session.playback.playing}}},
+          {"quitAsked", session.quitAsked},
+          {"camera",
+           {{"yaw", session.camera.yaw},
+            {"pitch", session.camera.pitch},
+            {"distance", session.camera.distance},
+            {"target", scriptVector(session.camera.target)},
+            {"orthographic", session.camera.orthographic}}},
+          {"viewport",
+           {{"x", session.viewportOrigin[0]},
+            {"y", session.viewportOrigin[1]},
+            {"width", session.viewportWidth},
+            {"height", session.viewportHeight}}},
+          {"log", log}};
+}
+
+}  // namespace rigforge::studio

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "rigforge/core/result.hpp"
+#include "rigforge/editor/document.hpp"
+#include "rigforge/editor/orbit_camera.hpp"
+#include "rigforge/render/character_scene.hpp"
+#include "rigforge/render/scene.hpp"
+
+namespace rigforge::editor {
+
+// One visible character as the viewport shows it at the current time: its first skeleton's posed joints
+// and its posed bounds, world space (placement applied), for picking and framing.
+struct PosedCharacter {
+  CharacterId id = kNoCharacter;
+  std::vector<Vec3> joints;          // #J world space, metres
+  std::vector<std::uint8_t> hidden;  // #J 1 = a helper joint the viewport neither draws nor picks
+  Eigen::AlignedBox3f bounds;        // world space, metres: joints and skinned vertices
+};
+
+// A joint under the mouse.
+struct JointPick {
+  CharacterId character = kNoCharacter;
+  int joint = -1;
+  float distance = 0.0f;  // metres along the ray
+  bool hit() const { return character != kNoCharacter; }
+};
+
+// What the viewport draws over the characters besides the selection: the joint under the mouse.
+struct ViewportHighlights {
+  Selection hover;  // the character or joint under the mouse, or empty
+};
+
+// The viewport's picture of the document at one time: the render layer's Scene of every visible character
+// (sampled, skinned and placed), the selection, the hover and the two roles drawn over it (the selected joint
+// as a bright ball, the primary character in a solid box, the secondary in a faint one), and the posed
+// joints for picking. It keeps one CharacterPoser per character and makes them again when the document's
+// revision changes, so an unchanged document is only re-posed.
+class ViewportScene {
+ public:
+  // Poses every visible character at `timeSeconds` of its shown clip. Fails (naming the character) only on
+  // a character the poser refuses (an invalid one); the others are still drawn.
+  Status update(const Document& document, float timeSeconds, const ViewportHighlights& highlights);
+
+  const Scene& scene() const { return scene_; }
+  const std::vector<PosedCharacter>& characters() const { return posed_; }
+  const PosedCharacter* find(CharacterId id) const;
+  // World-space box around every visible character (empty when none is visible).
+  Eigen::AlignedBox3f bounds() const;
+
+  // The nearest visible joint whose pick sphere the ray meets.
+  JointPick pickJoint(const Ray& ray) const;
+
+ private:
+  struct CharacterPosers {
+    CharacterId id = kNoCharacter;
+    std::unique_ptr<CharacterPoser> poser;
+  };
+  std::uint64_t posedRevision_ = ~std::uint64_t{0};
+  std::vector<CharacterPosers> posers_;
+  std::vector<PosedCharacter> posed_;
+  Scene scene_;
+};
+
+}  // namespace rigforge::editor

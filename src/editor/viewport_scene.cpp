@@ -1,0 +1,144 @@
+#include "rigforge/editor/viewport_scene.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "rigforge/editor/picking.hpp"
+
+namespace rigforge::editor {
+namespace {
+
+const Vec4 kSelectedJointColor(1.0f, 0.55f, 0.1f, 1.0f);
+const Vec4 kHoveredJointColor(0.45f, 0.85f, 1.0f, 1.0f);
+const Vec4 kPrimaryBoxColor(1.0f, 0.75f, 0.3f, 1.0f);
+const Vec4 kSecondaryBoxColor(1.0f, 0.75f, 0.3f, 0.35f);
+const Vec4 kSelectedBoneColor(1.0f, 0.6f, 0.2f, 1.0f);
+constexpr float kPrimaryBoxWidth = 2.5f;    // pixels
+constexpr float kSecondaryBoxWidth = 1.0f;  // pixels
+
+void viewportAppendBox(const Eigen::AlignedBox3f& box, SceneLines& lines) {
+  const Vec3& lo = box.min();
+  const Vec3& hi = box.max();
+  const std::array<Vec3, 8> corner = {Vec3(lo.x(), lo.y(), lo.z()), Vec3(hi.x(), lo.y(), lo.z()),
+                                      Vec3(hi.x(), hi.y(), lo.z()), Vec3(lo.x(), hi.y(), lo.z()),
+                                      Vec3(lo.x(), lo.y(), hi.z()), Vec3(hi.x(), lo.y(), hi.z()),
+                                      Vec3(hi.x(), hi.y(), hi.z()), Vec3(lo.x(), hi.y(), hi.z())};
+  constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                 {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  for (const auto& edge : kEdges) {
+    lines.segments.push_back(corner[edge[0]]);
+    lines.segments.push_back(corner[edge[1]]);
+  }
+}
+
+float viewportJointRadius(const PosedCharacter& posed) { return jointPickRadius(posed.joints, 0.01f); }
+
+}  // namespace
+
+Status ViewportScene::update(const Document& document, float timeSeconds,
+                             const ViewportHighlights& highlights) {
+  Status firstError;
+  if (posedRevision_ != document.revision) {
+    posers_.clear();
+    for (const DocumentCharacter& each : document.characters) {
+      CharacterSceneOptions options;
+      options.clip = each.clip;
+      Result<std::unique_ptr<CharacterPoser>> poser = CharacterPoser::create(each.character, options);
+      CharacterPosers& entry = posers_.emplace_back();
+      entry.id = each.id;
+      if (poser) {
+        entry.poser = std::move(*poser);
+      } else if (firstError) {
+        firstError = poser.error();
+      }
+    }
+    posedRevision_ = document.revision;
+  }
+
+  scene_ = Scene{};
+  posed_.clear();
+  for (const CharacterPosers& entry : posers_) {
+    const DocumentCharacter* each = document.find(entry.id);
+    if (each == nullptr || !each->visible || !entry.poser) continue;
+    Scene part = entry.poser->pose(timeSeconds);
+    PosedCharacter& posed = posed_.emplace_back();
+    posed.id = each->id;
+    for (SceneMesh& mesh : part.meshes) {
+      for (Vec3& position : mesh.positions) {
+        position += each->placement;
+        posed.bounds.extend(position);
+      }
+      scene_.meshes.push_back(std::move(mesh));
+    }
+    for (size_t s = 0; s < part.skeletons.size(); ++s) {
+      SceneSkeleton& skeleton = part.skeletons[s];
+      for (Vec3& joint : skeleton.jointPositions) {
+        joint += each->placement;
+        posed.bounds.extend(joint);
+      }
+      if (s == 0) {
+        posed.joints = skeleton.jointPositions;
+        posed.hidden = skeleton.hidden;
+        if (document.selection.character == each->id && document.selection.joint < 0) {
+          skeleton.boneColor = kSelectedBoneColor;
+        }
+      }
+      scene_.skeletons.push_back(std::move(skeleton));
+    }
+    const bool primary = document.primary == each->id;
+    if ((primary || document.secondary == each->id) && !posed.bounds.isEmpty()) {
+      SceneLines& box = scene_.lines.emplace_back();
+      box.color = primary ? kPrimaryBoxColor : kSecondaryBoxColor;
+      box.width = primary ? kPrimaryBoxWidth : kSecondaryBoxWidth;
+      viewportAppendBox(posed.bounds, box);
+    }
+    const float radius = viewportJointRadius(posed);
+    const auto mark = [&](const Selection& which, const Vec4& color, float scale) {
+      if (which.character != each->id || which.joint < 0 ||
+          which.joint >= static_cast<int>(posed.joints.size())) {
+        return;
+      }
+      scene_.markers.push_back(SceneMarker{posed.joints[which.joint], radius * scale, color});
+    };
+    mark(highlights.hover, kHoveredJointColor, 1.1f);
+    mark(document.selection, kSelectedJointColor, 1.3f);
+  }
+
+  const Eigen::AlignedBox3f all = bounds();
+  if (!all.isEmpty()) {
+    const float extent = std::max(all.sizes().x(), all.sizes().z());
+    scene_.grid.halfExtent = std::max(2.0f, 0.75f * extent + 1.0f);
+    scene_.grid.centre =
+        Vec3(0.5f * (all.min().x() + all.max().x()), 0.0f, 0.5f * (all.min().z() + all.max().z()));
+    scene_.grid.spacing = scene_.grid.halfExtent > 8.0f ? 1.0f : 0.5f;
+  }
+  return firstError;
+}
+
+const PosedCharacter* ViewportScene::find(CharacterId id) const {
+  for (const PosedCharacter& posed : posed_) {
+    if (posed.id == id) return &posed;
+  }
+  return nullptr;
+}
+
+Eigen::AlignedBox3f ViewportScene::bounds() const {
+  Eigen::AlignedBox3f box;
+  for (const PosedCharacter& posed : posed_) {
+    if (!posed.bounds.isEmpty()) box.extend(posed.bounds);
+  }
+  return box;
+}
+
+JointPick ViewportScene::pickJoint(const Ray& ray) const {
+  JointPick best;
+  for (const PosedCharacter& posed : posed_) {
+    const PickHit hit = pickJointSphere(ray, posed.joints, viewportJointRadius(posed), posed.hidden);
+    if (hit.hit() && (!best.hit() || hit.distance < best.distance)) {
+      best = JointPick{posed.id, hit.index, hit.distance};
+    }
+  }
+  return best;
+}
+
+}  // namespace rigforge::editor
