@@ -25,5 +25,5 @@ rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge
 rigforge_embed_files(rigforge_eval NAME evalProfiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/eval/*.json)
 # The editor's document, commands, file actions, viewport scene and mathematics, without window code (the studio
 # app draws it).
-rigforge_add_layer(editor PUBLIC_DEPS rigforge::core rigforge::io rigforge::render
+rigforge_add_layer(editor PUBLIC_DEPS rigforge::core rigforge::io rigforge::render rigforge::eval
                    PRIVATE_DEPS rigforge::kinematics rigforge::document)

@@ -10,6 +10,7 @@
 
 #include "panels.hpp"
 #include "studio_actions.hpp"
+#include "studio_retarget.hpp"
 
 namespace rigforge::studio {
 namespace {
@@ -77,6 +78,12 @@ void drawDialogs(StudioSession& session) {
   if (dialogPathPrompt("Open", "Open", session.openPrompt)) (void)openFile(session, session.openPrompt.path);
   if (dialogPathPrompt("Export Selected", "Export", session.exportPrompt)) {
     (void)exportSelected(session, session.exportPrompt.path);
+  }
+  if (dialogPathPrompt("Load Chain Map", "Load", session.loadMapPrompt)) {
+    (void)loadChainMapFile(session, session.loadMapPrompt.path);
+  }
+  if (dialogPathPrompt("Save Chain Map", "Save", session.saveMapPrompt)) {
+    (void)saveChainMapFile(session, session.saveMapPrompt.path);
   }
   if (session.quitAsked && !session.history.modified()) {
     session.quitConfirmed = true;

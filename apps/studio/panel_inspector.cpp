@@ -94,23 +94,42 @@ void inspectorCharacter(StudioSession& session, const editor::DocumentCharacter&
   }
 }
 
+void inspectorSelection(StudioSession& session) {
+  const editor::Selection& selection = session.document.selection;
+  const editor::DocumentCharacter* each = session.document.find(selection.character);
+  if (each == nullptr) {
+    ImGui::TextDisabled("Nothing selected. Click a joint in the viewport or a name in the outliner.");
+    return;
+  }
+  inspectorCharacter(session, *each);
+  if (selection.joint >= 0 && !each->character.skeletons.empty()) {
+    ImGui::Separator();
+    inspectorJoint(session, *each, selection.joint);
+  }
+}
+
 }  // namespace
 
 void drawInspector(StudioSession& session, const PanelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y));
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height));
-  ImGui::Begin("Inspector", nullptr,
-               ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
-  const editor::Selection& selection = session.document.selection;
-  const editor::DocumentCharacter* each = session.document.find(selection.character);
-  if (each == nullptr) {
-    ImGui::TextDisabled("Nothing selected. Click a joint in the viewport or a name in the outliner.");
-  } else {
-    inspectorCharacter(session, *each);
-    if (selection.joint >= 0 && !each->character.skeletons.empty()) {
-      ImGui::Separator();
-      inspectorJoint(session, *each, selection.joint);
+  ImGui::Begin("Properties", nullptr,
+               ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar);
+  if (ImGui::BeginTabBar("properties-tabs")) {
+    const auto bringForward = [&](PropertiesTab tab) {
+      return session.bringTabForward == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    };
+    if (ImGui::BeginTabItem("Inspector", nullptr, bringForward(PropertiesTab::kInspector))) {
+      inspectorSelection(session);
+      ImGui::EndTabItem();
     }
+    if (ImGui::BeginTabItem("Retarget", nullptr, bringForward(PropertiesTab::kRetarget))) {
+      drawRetargetTab(session);
+      ImGui::EndTabItem();
+    }
+    session.bringTabForward = PropertiesTab::kNone;
+    ImGui::EndTabBar();
   }
   ImGui::End();
 }

@@ -5,7 +5,9 @@
 
 #include "rigforge/document/json_document.hpp"
 #include "rigforge/editor/document_commands.hpp"
+#include "rigforge/editor/retarget_commands.hpp"
 #include "studio_actions.hpp"
+#include "studio_retarget.hpp"
 
 namespace rigforge::studio {
 namespace {
@@ -27,6 +29,55 @@ Status scriptRunCommand(StudioSession& session, std::unique_ptr<editor::Command>
 }
 
 nlohmann::json scriptVector(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+// A limb of the pairing's source or target named by its label ("leg.L") or "ROOT>EFFECTOR".
+Result<ChainEnds> scriptLimb(const editor::RetargetPairing& pairing, bool source, const std::string& name,
+                             const std::string& file, const std::string& place) {
+  const std::vector<editor::PairingLimb>& limbs = source ? pairing.sourceLimbs : pairing.targetLimbs;
+  for (const editor::PairingLimb& limb : limbs) {
+    if (name == toString(limb.label) || name == limb.ends.root + ">" + limb.ends.effector) return limb.ends;
+  }
+  std::string known;
+  for (const editor::PairingLimb& limb : limbs)
+    known += (known.empty() ? "" : ", ") + std::string(toString(limb.label));
+  return makeError(ErrorCode::kUsage,
+                   "expected a " + std::string(source ? "source" : "target") + " limb (" + known +
+                       "), found \"" + name + "\"",
+                   file, place);
+}
+
+nlohmann::json scriptRetargetState(const StudioSession& session) {
+  const editor::RetargetSetup& setup = session.document.retarget;
+  nlohmann::json state = {{"mapOrigin", setup.map ? setup.mapOrigin : "automatic"},
+                          {"limbScale", setup.limbScale},
+                          {"rootScale", setup.rootScale},
+                          {"contacts", setup.contacts},
+                          {"ik", setup.ik},
+                          {"solver", setup.solver ? toString(*setup.solver) : "default"},
+                          {"pairingError", session.pairingError}};
+  if (session.pairing) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const ChainPair& pair : editor::effectiveChainMap(session.document, *session.pairing).pairs) {
+      pairs.push_back({{"label", toString(pair.label)},
+                       {"source", pair.sourceRoot + ">" + pair.sourceEffector},
+                       {"target", pair.targetRoot + ">" + pair.targetEffector},
+                       {"score", pair.score}});
+    }
+    state["pairs"] = pairs;
+  }
+  nlohmann::json results = nlohmann::json::array();
+  for (const editor::DocumentCharacter& each : session.document.characters) {
+    if (!each.retargeted) continue;
+    results.push_back({{"id", each.id},
+                       {"run", each.retargeted->run},
+                       {"label", each.retargeted->label},
+                       {"source", each.retargeted->source},
+                       {"target", each.retargeted->target},
+                       {"metrics", toJson(each.retargeted->metrics)}});
+  }
+  state["results"] = results;
+  return state;
+}
 
 }  // namespace
 
@@ -176,6 +227,58 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
     Transform rest = each->character.skeletons[0].restPose[index];
     rest.translation = Vec3(location[0], location[1], location[2]);
     status = scriptRunCommand(session, std::make_unique<editor::SetJointRest>(id, index, rest));
+  } else if (verb == "tab") {
+    const std::string name = reader.require<std::string>("name");
+    if (!reader.status()) return reader.status();
+    if (name != "inspector" && name != "retarget") {
+      return makeError(ErrorCode::kUsage, "expected \"inspector\" or \"retarget\", found \"" + name + "\"",
+                       path_, place + "/name");
+    }
+    session.bringTabForward = name == "retarget" ? PropertiesTab::kRetarget : PropertiesTab::kInspector;
+  } else if (verb == "retarget") {
+    status = retargetNow(session);
+  } else if (verb == "retarget-options") {
+    editor::RetargetSetup setup = session.document.retarget;
+    setup.limbScale = reader.get<float>("limbScale", setup.limbScale);
+    setup.rootScale = reader.get<float>("rootScale", setup.rootScale);
+    setup.contacts = reader.get<bool>("contacts", setup.contacts);
+    setup.inPlace = reader.get<bool>("inPlace", setup.inPlace);
+    setup.ik = reader.get<bool>("ik", setup.ik);
+    setup.smoothing = reader.get<bool>("smoothing", setup.smoothing);
+    const std::string solver = reader.get<std::string>("solver", "");
+    if (!reader.status()) return reader.status();
+    if (solver == "default") {
+      setup.solver.reset();
+    } else if (!solver.empty()) {
+      setup.solver = parseSolverKind(solver);
+      if (!setup.solver) {
+        return makeError(ErrorCode::kUsage,
+                         "expected an IK solver name or \"default\", found \"" + solver + "\"", path_,
+                         place + "/solver");
+      }
+    }
+    status = scriptRunCommand(session, std::make_unique<editor::SetRetargetSetup>(setup, "Retarget options"));
+  } else if (verb == "map-source" || verb == "map-drop") {
+    if (Status ready = ensurePairing(session); !ready) return ready;
+    Result<ChainEnds> target =
+        scriptLimb(*session.pairing, false, reader.require<std::string>("target"), path_, place + "/target");
+    if (!reader.status()) return reader.status();
+    if (!target) return target.error();
+    if (verb == "map-drop") {
+      status = dropChainPair(session, *target);
+    } else {
+      Result<ChainEnds> source =
+          scriptLimb(*session.pairing, true, reader.require<std::string>("source"), path_, place + "/source");
+      if (!reader.status()) return reader.status();
+      if (!source) return source.error();
+      status = setChainSource(session, *target, *source);
+    }
+  } else if (verb == "map-auto") {
+    status = useAutomaticChainMap(session);
+  } else if (verb == "map-load" || verb == "map-save") {
+    const std::string file = reader.require<std::string>("path");
+    if (!reader.status()) return reader.status();
+    status = verb == "map-load" ? loadChainMapFile(session, file) : saveChainMapFile(session, file);
   } else if (verb == "export") {
     const std::string file = reader.require<std::string>("path");
     if (!reader.status()) return reader.status();
@@ -239,6 +342,7 @@ nlohmann::json describeSession(const StudioSession& session) {
             {"undoLabel", session.history.undoLabel()}}},
           {"playback", {{"time", session.playback.time}, {"playing", session.playback.playing}}},
           {"quitAsked", session.quitAsked},
+          {"retarget", scriptRetargetState(session)},
           {"camera",
            {{"yaw", session.camera.yaw},
             {"pitch", session.camera.pitch},

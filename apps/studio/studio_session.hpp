@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "rigforge/editor/orbit_camera.hpp"
 #include "rigforge/editor/playback.hpp"
 #include "rigforge/editor/preferences.hpp"
+#include "rigforge/editor/retarget_actions.hpp"
 #include "rigforge/editor/viewport_scene.hpp"
 
 namespace rigforge::studio {
@@ -35,6 +37,9 @@ struct ViewportPointer {
   float y = -1.0f;  // pixels from the picture's top edge
 };
 
+// The tabs of the right column.
+enum class PropertiesTab { kNone, kInspector, kRetarget };
+
 // Everything one studio window works on: the document and its history, the log, the transport, the camera,
 // the viewport's posed scene, the preferences, and what the panels show (sizes, prompts, the quit question).
 // One per window, owned by main and handed to every panel by reference: no panel keeps state of its own.
@@ -53,9 +58,16 @@ struct StudioSession {
   // the document while another one is drawing from it).
   std::vector<std::unique_ptr<editor::Command>> pending;
 
+  // The retarget panel's prepared sides for the current source and target (made again when they change).
+  std::optional<editor::RetargetPairing> pairing;
+  std::string pairingError;  // why there is no pairing, for the panel
+
   StudioLayout layout;
   PathPrompt openPrompt;
   PathPrompt exportPrompt;
+  PropertiesTab bringTabForward = PropertiesTab::kNone;  // a tab to show at the next frame (menus, scripts)
+  PathPrompt loadMapPrompt;
+  PathPrompt saveMapPrompt;
   ViewportPointer pointer;
   int viewportWidth = 1;                   // pixels of the viewport's picture
   float viewportOrigin[2] = {0.0f, 0.0f};  // window pixels of the picture's top-left corner

@@ -16,9 +16,12 @@ std::string nameOf(const DocumentCharacter& each) {
 
 }  // namespace
 
-std::string AddCharacter::label() const { return "Open " + nameOf(added_); }
+std::string AddCharacter::label() const {
+  return (added_.retargeted ? "Retarget onto " : "Open ") + nameOf(added_);
+}
 
 Status AddCharacter::apply(Document& document) {
+  previousRetargetRuns_ = document.retargetRuns;
   previousSelection_ = document.selection;
   previousPrimary_ = document.primary;
   previousSecondary_ = document.secondary;
@@ -30,6 +33,7 @@ Status AddCharacter::apply(Document& document) {
   }
   if (added_.clip >= static_cast<int>(added_.character.clips.size())) added_.clip = -1;
   document.nextId = std::max(document.nextId, added_.id + 1);
+  if (added_.retargeted) added_.retargeted->run = ++document.retargetRuns;
   document.characters.push_back(added_);
   document.selection = Selection{added_.id, -1};
   if (document.primary == kNoCharacter) {
@@ -47,6 +51,7 @@ void AddCharacter::revert(Document& document) {
   document.primary = previousPrimary_;
   document.secondary = previousSecondary_;
   document.nextId = previousNextId_;
+  document.retargetRuns = previousRetargetRuns_;
 }
 
 std::string RemoveCharacter::label() const { return "Close " + nameOf(removed_); }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "rigforge/armature/chain_map_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "studio_run.hpp"
 #include "support/gltf_validator.hpp"
@@ -247,6 +248,80 @@ TEST(StudioApp, QuitWithNothingChangedLeavesAtOnce) {
   const StudioRun run = runStudio(folder, {"--script", script}, false);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_FALSE(run.state["history"]["modified"].get<bool>());
+}
+
+}  // namespace
+}  // namespace rigforge::testing
+
+namespace rigforge::testing {
+namespace {
+
+TEST(StudioRetarget, RetargetsFixesAChainComparesAndExports) {
+  const std::string folder = outputDir("StudioRetarget.Compare");
+  const std::string map = folder + "/map.json";
+  const std::string out = folder + "/bcn_walk.glb";
+  const std::string script = writeStudioScript(folder, "retarget.json", R"([
+    {"do": "open", "path": ")" + modelPath("BVH/01_01.bvh") + R"("},
+    {"do": "open", "path": ")" + modelPath("X/BCN_Epileptic.X") + R"("},
+    {"do": "tab", "name": "retarget"},
+    {"do": "retarget"},
+    {"do": "map-drop", "target": "arm.L"},
+    {"do": "retarget-options", "solver": "fabrik"},
+    {"do": "retarget"},
+    {"do": "map-save", "path": ")" + map + R"("},
+    {"do": "select", "character": 4},
+    {"do": "export", "path": ")" + out + R"("},
+    {"do": "visibility", "character": 2, "visible": false},
+    {"do": "seek", "time": 4.0},
+    {"do": "frame-all"}])");
+  const StudioRun run = runStudio(folder, {"--script", script});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const nlohmann::json& retarget = run.state["retarget"];
+  ASSERT_EQ(retarget["results"].size(), 2u);
+  EXPECT_EQ(retarget["results"][0]["label"], "auto map, two-bone+fabrik, contacts");
+  EXPECT_EQ(retarget["results"][1]["label"], "edited map, fabrik, contacts");
+  EXPECT_EQ(retarget["results"][1]["metrics"]["frames"], 2752);
+  for (const nlohmann::json& pair : retarget["pairs"]) EXPECT_NE(pair["label"], "arm.L");
+  EXPECT_GE(retarget["pairs"].size(), 6u);  // spine, neck, arm.R, legs, and BCN's fingers
+
+  Result<ChainMapFile> saved = loadChainMap(map);
+  ASSERT_TRUE(saved) << saved.error().toString();
+  EXPECT_EQ(saved->map.pairs.size(), retarget["pairs"].size());
+  EXPECT_EQ(saved->map.find(LimbLabel::kArmL), nullptr);
+  EXPECT_TRUE(passesGltfValidator(out));
+  Result<Character> exported = loadCharacter(out);
+  ASSERT_TRUE(exported) << exported.error().toString();
+  ASSERT_EQ(exported->clips.size(), 1u);
+  EXPECT_FALSE(exported->meshes.empty());
+}
+
+TEST(StudioRetarget, UndoTakesBackTheResultAndTheMapEdit) {
+  const std::string folder = outputDir("StudioRetarget.Undo");
+  const std::string script = writeStudioScript(folder, "undo.json", R"([
+    {"do": "open", "path": ")" + modelPath("BVH/01_01.bvh") + R"("},
+    {"do": "open", "path": ")" + modelPath("X/BCN_Epileptic.X") + R"("},
+    {"do": "map-source", "target": "leg.L", "source": "leg.R"},
+    {"do": "retarget"},
+    {"do": "undo"},
+    {"do": "undo"}])");
+  const StudioRun run = runStudio(folder, {"--script", script}, false);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(run.state["retarget"]["results"].empty());
+  EXPECT_EQ(run.state["retarget"]["mapOrigin"], "automatic");
+  EXPECT_EQ(run.state["characters"].size(), 2u);
+}
+
+TEST(StudioRetarget, ANonHumanTargetSaysWhyInsteadOfRetargeting) {
+  const std::string folder = outputDir("StudioRetarget.NonHuman");
+  const std::string script = writeStudioScript(folder, "box.json", R"([
+    {"do": "open", "path": ")" + modelPath("BVH/01_01.bvh") + R"("},
+    {"do": "open", "path": ")" + modelPath("OBJ/box.obj") + R"("},
+    {"do": "retarget"}])");
+  const StudioRun run = runStudio(folder, {"--script", script}, false);
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.state["retarget"]["pairingError"].get<std::string>().find("rig it first"), std::string::npos)
+      << run.state["retarget"]["pairingError"];
+  EXPECT_TRUE(run.state["retarget"]["results"].empty());
 }
 
 }  // namespace

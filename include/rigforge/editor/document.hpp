@@ -1,11 +1,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rigforge/core/character.hpp"
 #include "rigforge/core/result.hpp"
+#include "rigforge/editor/retarget_setup.hpp"
 
 namespace rigforge::editor {
 
@@ -23,6 +25,7 @@ struct DocumentCharacter {
   int clip = -1;                  // index of the clip shown and played, -1 for the rest pose
   Vec3 placement = Vec3::Zero();  // world space, metres: where the viewport shows the character's origin, so
                                   // that characters opened together stand side by side
+  std::optional<RetargetProvenance> retargeted;  // set on the result of a retarget run
 };
 
 // What the user has selected: a character, or one joint of its first skeleton.
@@ -43,6 +46,8 @@ struct Document {
   CharacterId primary = kNoCharacter;    // retarget source, kNoCharacter when unset
   CharacterId secondary = kNoCharacter;  // retarget target, kNoCharacter when unset
   CharacterId nextId = 1;                // the id the next added character gets
+  RetargetSetup retarget;                // the retarget panel's chain map and options
+  int retargetRuns = 0;                  // retarget results made so far (numbers the next one)
   std::uint64_t revision = 0;            // changes whenever a command applies or reverts (views re-read then)
 
   const DocumentCharacter* find(CharacterId id) const;

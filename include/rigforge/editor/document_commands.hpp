@@ -8,7 +8,7 @@ namespace rigforge::editor {
 
 // Opens a character in the document (a loaded file or a made one): it gets the next id, is selected, and
 // takes the primary role when none is set, else the secondary when that is free, so that the first two files
-// opened are the retarget source and target.
+// opened are the retarget source and target. A retarget result (`retargeted` set) gets the next run number.
 class AddCharacter : public Command {
  public:
   explicit AddCharacter(DocumentCharacter added) : added_(std::move(added)) {}
@@ -24,6 +24,7 @@ class AddCharacter : public Command {
   CharacterId previousPrimary_ = kNoCharacter;
   CharacterId previousSecondary_ = kNoCharacter;
   CharacterId previousNextId_ = 1;
+  int previousRetargetRuns_ = 0;
 };
 
 // Closes a character; the selection and roles that named it are cleared. Undo puts it back where it was.
