@@ -8,6 +8,7 @@
 #include "rigforge/core/character.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/editor/retarget_setup.hpp"
+#include "rigforge/ik/ik_armature.hpp"
 
 namespace rigforge::editor {
 
@@ -26,6 +27,7 @@ struct DocumentCharacter {
   Vec3 placement = Vec3::Zero();  // world space, metres: where the viewport shows the character's origin, so
                                   // that characters opened together stand side by side
   std::optional<RetargetProvenance> retargeted;  // set on the result of a retarget run
+  IkArmature ik;  // the IK chains the user made on the first skeleton, how they solve together
 };
 
 // What the user has selected: a character, or one joint of its first skeleton.
