@@ -9,7 +9,7 @@ foreach(source IN LISTS bench_sources)
   set(target bench_${layer}_${stem})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE rigforge::io rigforge::kinematics rigforge::ik rigforge::armature rigforge::retarget
-                                          rigforge::rig rigforge::render benchmark::benchmark rigforge_options)
+                                          rigforge::rig rigforge::render rigforge::editor benchmark::benchmark rigforge_options)
   if(layer STREQUAL "ik")
     target_link_libraries(${target} PRIVATE rigforge::eval orocos_kdl_peer)
   endif()
