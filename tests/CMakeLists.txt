@@ -89,8 +89,9 @@ rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
 # The editor end to end: each test runs rigforge-studio with a script on an Xvfb display of its own.
 if(TARGET rigforge-studio)
   rigforge_add_tests(studio rigforge::io rigforge::render rigforge::armature)
-  target_compile_definitions(test_studio PRIVATE RIGFORGE_STUDIO_EXE="$<TARGET_FILE:rigforge-studio>")
-  add_dependencies(test_studio rigforge-studio)
+  target_compile_definitions(test_studio PRIVATE RIGFORGE_STUDIO_EXE="$<TARGET_FILE:rigforge-studio>"
+                                                 RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
+  add_dependencies(test_studio rigforge-studio rigforge)
 endif()
 
 # The layers' includes follow the link graph of src/CMakeLists.txt (docs/ARCHITECTURE.md, "Checks").

@@ -72,6 +72,12 @@ bool dialogPathPrompt(const char* title, const char* action, PathPrompt& prompt)
   return confirmed;
 }
 
+// Shows the gizmo in `mode`.
+void showGizmo(ViewportTools& tools, editor::GizmoMode mode) {
+  tools.gizmoShown = true;
+  tools.gizmoMode = mode;
+}
+
 }  // namespace
 
 void drawDialogs(StudioSession& session) {
@@ -122,6 +128,9 @@ void handleShortcuts(StudioSession& session) {
   if (io.KeyCtrl && pressed(GLFW_KEY_E)) session.exportPrompt = {true, session.preferences.lastFolder + "/"};
   if (io.KeyCtrl && pressed(GLFW_KEY_Q)) session.quitAsked = true;
   // ImGui 1.86 indexes keys by the backend's codes, GLFW's here.
+  if (!io.KeyCtrl && pressed(GLFW_KEY_G)) showGizmo(session.tools, editor::GizmoMode::kTranslate);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_R)) showGizmo(session.tools, editor::GizmoMode::kRotate);
+  if (!io.KeyCtrl && pressed(GLFW_KEY_S)) showGizmo(session.tools, editor::GizmoMode::kScale);
   if (pressed(GLFW_KEY_KP_1)) snapView(session, editor::SnapView::kFront, io.KeyCtrl);
   if (pressed(GLFW_KEY_KP_3)) snapView(session, editor::SnapView::kRight, io.KeyCtrl);
   if (pressed(GLFW_KEY_KP_7)) snapView(session, editor::SnapView::kTop, io.KeyCtrl);

@@ -128,6 +128,10 @@ void drawInspector(StudioSession& session, const PanelRect& rect) {
       drawRetargetTab(session);
       ImGui::EndTabItem();
     }
+    if (ImGui::BeginTabItem("IK", nullptr, bringForward(PropertiesTab::kIk))) {
+      drawIkTab(session);
+      ImGui::EndTabItem();
+    }
     session.bringTabForward = PropertiesTab::kNone;
     ImGui::EndTabBar();
   }

@@ -6,6 +6,7 @@
 #include "panels.hpp"
 #include "rigforge/render/camera.hpp"
 #include "studio_actions.hpp"
+#include "studio_viewport_tools.hpp"
 
 namespace rigforge::studio {
 namespace {
@@ -57,11 +58,47 @@ void viewportHandleMouse(StudioSession& session) {
     }
   }
   if (io.MouseWheel != 0.0f) session.camera.zoom(io.MouseWheel);
-  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && !io.KeyAlt &&
-      io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < io.MouseDragThreshold * io.MouseDragThreshold) {
-    if (Status status = selectAt(session, session.pointer.x, session.pointer.y); !status) {
-      session.log.error(status.error().toString());
+  const Vec2 pixel(session.pointer.x, session.pointer.y);
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.KeyAlt)
+    session.toolPressed = pressTool(session, pixel);
+  if (session.toolPressed && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+      (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+    dragTool(session, pixel);
+  }
+  if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    const bool clicked =
+        !io.KeyAlt && !session.toolPressed &&
+        io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < io.MouseDragThreshold * io.MouseDragThreshold;
+    releaseTool(session);
+    session.toolPressed = false;
+    if (clicked) {
+      if (Status status = selectAt(session, session.pointer.x, session.pointer.y); !status) {
+        session.log.error(status.error().toString());
+      }
     }
+  }
+}
+
+// The tool buttons over the picture's top-left corner: the gizmo's mode and axes.
+void viewportToolBar(StudioSession& session, const ImVec2& origin) {
+  ImGui::SetCursorScreenPos(ImVec2(origin.x + 8.0f, origin.y + 28.0f));
+  ViewportTools& tools = session.tools;
+  const auto modeButton = [&](const char* label, editor::GizmoMode mode) {
+    const bool on = tools.gizmoShown && tools.gizmoMode == mode;
+    if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::SmallButton(label)) {
+      tools.gizmoShown = !on;
+      tools.gizmoMode = mode;
+    }
+    if (on) ImGui::PopStyleColor();
+    ImGui::SameLine();
+  };
+  modeButton("Move (G)", editor::GizmoMode::kTranslate);
+  modeButton("Rotate (R)", editor::GizmoMode::kRotate);
+  modeButton("Scale (S)", editor::GizmoMode::kScale);
+  if (ImGui::SmallButton(tools.gizmoSpace == editor::GizmoSpace::kWorld ? "World" : "Local")) {
+    tools.gizmoSpace = tools.gizmoSpace == editor::GizmoSpace::kWorld ? editor::GizmoSpace::kLocal
+                                                                      : editor::GizmoSpace::kWorld;
   }
 }
 
@@ -94,6 +131,7 @@ void drawViewport(StudioSession& session, ViewportTarget& gpu, const PanelRect& 
   if (hovered || active) {
     session.pointer.x = mouse.x - origin.x;
     session.pointer.y = mouse.y - origin.y;
+    if (!session.toolPressed) hoverTools(session, Vec2(session.pointer.x, session.pointer.y));
     viewportHandleMouse(session);
     const editor::JointPick pick = session.viewport.pickJoint(session.camera.rayThrough(
         session.pointer.x, session.pointer.y, session.viewportWidth, session.viewportHeight));
@@ -122,6 +160,8 @@ void drawViewport(StudioSession& session, ViewportTarget& gpu, const PanelRect& 
     std::string header = std::string(viewportViewName(session.camera)) +
                          (session.camera.orthographic ? " Orthographic" : " Perspective");
     draw->AddText(ImVec2(origin.x + 10.0f, origin.y + 8.0f), IM_COL32(230, 230, 230, 255), header.c_str());
+    drawViewportTools(session, *draw, origin);
+    viewportToolBar(session, origin);
   }
   ImGui::End();
 }

@@ -5,6 +5,7 @@
 
 #include "rigforge/editor/document_commands.hpp"
 #include "rigforge/editor/file_actions.hpp"
+#include "rigforge/editor/ik_edit.hpp"
 
 namespace rigforge::studio {
 
@@ -133,6 +134,26 @@ void frameSelection(StudioSession& session) {
 
 void snapView(StudioSession& session, editor::SnapView view, bool opposite) {
   session.camera.snap(view, opposite);
+}
+
+Status addIkChain(StudioSession& session, editor::CharacterId id, const std::string& root,
+                  const std::string& effector, std::optional<SolverKind> solver) {
+  session.tools.ikChainRoot = {};
+  const editor::DocumentCharacter* character = session.document.find(id);
+  if (character == nullptr) {
+    return makeError(ErrorCode::kUsage,
+                     "expected an open character with id " + std::to_string(id) + ", found none");
+  }
+  Result<IkChain> chain = editor::makeEditorChain(*character, root, effector, SolverKind::kFabrik);
+  if (!chain) {
+    session.log.error(chain.error().toString());
+    return chain.error();
+  }
+  chain->solver = solver ? *solver : chain->joints.size() == 3 ? SolverKind::kTwoBone : SolverKind::kFabrik;
+  Status status =
+      session.history.execute(session.document, std::make_unique<editor::AddIkChain>(id, std::move(*chain)));
+  if (!status) session.log.error(status.error().toString());
+  return status;
 }
 
 void updateViewport(StudioSession& session) {

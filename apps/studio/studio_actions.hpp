@@ -1,10 +1,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "rigforge/core/result.hpp"
 #include "rigforge/editor/orbit_camera.hpp"
+#include "rigforge/ik/solver_kind.hpp"
 #include "studio_session.hpp"
 
 namespace rigforge::studio {
@@ -39,6 +41,10 @@ Status selectJoint(StudioSession& session, editor::CharacterId id, const std::st
 void frameSelection(StudioSession& session);
 void frameAll(StudioSession& session);
 void snapView(StudioSession& session, editor::SnapView view, bool opposite);
+// Adds an IK chain from joint `root` to joint `effector` of a character: `solver`, or two-bone for a chain of
+// three joints and FABRIK otherwise. Clears the pending chain root.
+Status addIkChain(StudioSession& session, editor::CharacterId id, const std::string& root,
+                  const std::string& effector, std::optional<SolverKind> solver);
 // Re-poses the viewport's scene at the playback time (after any change of document or time).
 void updateViewport(StudioSession& session);
 

@@ -5,6 +5,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <cfloat>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -52,9 +53,12 @@ Status studioCapture(GLFWwindow* window, const std::string& path) {
 }
 
 // One frame of the whole window: panels, the viewport's picture, ImGui's draw data.
-void studioFrame(StudioSession& session, ViewportTarget& gpu, GLFWwindow* window) {
+void studioFrame(StudioSession& session, ViewportTarget& gpu, GLFWwindow* window, bool scripted) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  // A scripted run is driven by its actions alone: the X server's pointer (in the middle of the screen) must
+  // not hover or click anything.
+  if (scripted) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
   ImGui::NewFrame();
   drawMenuBar(session);
   const ImGuiIO& io = ImGui::GetIO();
@@ -196,7 +200,7 @@ int runStudio(const StudioOptions& options) {
       shotDelay = 3;
     }
 
-    studioFrame(session, gpu, window);
+    studioFrame(session, gpu, window, !options.scriptPath.empty());
     runPending(session);
     if (!pendingShot.empty() && shotDelay-- <= 0) {
       if (pendingShot != "-") {

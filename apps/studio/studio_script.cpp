@@ -5,9 +5,13 @@
 
 #include "rigforge/document/json_document.hpp"
 #include "rigforge/editor/document_commands.hpp"
+#include "rigforge/editor/ik_edit.hpp"
+#include "rigforge/editor/joint_edit.hpp"
+#include "rigforge/editor/pose_keys.hpp"
 #include "rigforge/editor/retarget_commands.hpp"
 #include "studio_actions.hpp"
 #include "studio_retarget.hpp"
+#include "studio_viewport_tools.hpp"
 
 namespace rigforge::studio {
 namespace {
@@ -29,6 +33,27 @@ Status scriptRunCommand(StudioSession& session, std::unique_ptr<editor::Command>
 }
 
 nlohmann::json scriptVector(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+Vec2 scriptPixel(const StudioSession& session, const Vec3& world) {
+  const Vec3 pixel = session.camera.project(world, session.viewportWidth, session.viewportHeight);
+  return Vec2(pixel.x(), pixel.y());
+}
+
+// A left-button drag through the viewport's tools, as the mouse does it; an error when the press is on no
+// handle.
+Status scriptDrag(StudioSession& session, const Vec2& from, const Vec2& to, int steps) {
+  updateViewport(session);
+  if (!pressTool(session, from)) {
+    return makeError(ErrorCode::kUsage, "expected an IK handle or a gizmo handle at pixel " +
+                                            std::to_string(from.x()) + "," + std::to_string(from.y()) +
+                                            ", found none");
+  }
+  for (int step = 1; step <= steps; ++step) {
+    dragTool(session, from + (to - from) * (static_cast<float>(step) / static_cast<float>(steps)));
+  }
+  releaseTool(session);
+  return {};
+}
 
 // A limb of the pairing's source or target named by its label ("leg.L") or "ROOT>EFFECTOR".
 Result<ChainEnds> scriptLimb(const editor::RetargetPairing& pairing, bool source, const std::string& name,
@@ -230,11 +255,14 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
   } else if (verb == "tab") {
     const std::string name = reader.require<std::string>("name");
     if (!reader.status()) return reader.status();
-    if (name != "inspector" && name != "retarget") {
-      return makeError(ErrorCode::kUsage, "expected \"inspector\" or \"retarget\", found \"" + name + "\"",
-                       path_, place + "/name");
+    if (name != "inspector" && name != "retarget" && name != "ik") {
+      return makeError(ErrorCode::kUsage,
+                       "expected \"inspector\", \"retarget\" or \"ik\", found \"" + name + "\"", path_,
+                       place + "/name");
     }
-    session.bringTabForward = name == "retarget" ? PropertiesTab::kRetarget : PropertiesTab::kInspector;
+    session.bringTabForward = name == "retarget" ? PropertiesTab::kRetarget
+                              : name == "ik"     ? PropertiesTab::kIk
+                                                 : PropertiesTab::kInspector;
   } else if (verb == "retarget") {
     status = retargetNow(session);
   } else if (verb == "retarget-options") {
@@ -279,6 +307,80 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
     const std::string file = reader.require<std::string>("path");
     if (!reader.status()) return reader.status();
     status = verb == "map-load" ? loadChainMapFile(session, file) : saveChainMapFile(session, file);
+  } else if (verb == "ik-chain") {
+    const editor::CharacterId id = character();
+    const std::string root = reader.require<std::string>("root");
+    const std::string effector = reader.require<std::string>("effector");
+    const std::string solver = reader.get<std::string>("solver", "");
+    if (!reader.status()) return reader.status();
+    std::optional<SolverKind> kind;
+    if (!solver.empty() && !(kind = parseSolverKind(solver))) {
+      return makeError(ErrorCode::kUsage, "expected an IK solver name, found \"" + solver + "\"", path_,
+                       place + "/solver");
+    }
+    status = addIkChain(session, id, root, effector, kind);
+  } else if (verb == "ik-drag") {
+    // Drags the handle of chain `chain` of the selected character by `by` (world metres, in the view plane)
+    // in `steps` mouse moves, as the mouse would.
+    const int chain = reader.require<int>("chain");
+    const std::vector<float> by = reader.require<std::vector<float>>("by");
+    const int steps = reader.get<int>("steps", 10);
+    if (!reader.status()) return reader.status();
+    const editor::DocumentCharacter* selected = session.document.find(session.document.selection.character);
+    if (selected == nullptr || chain < 0 || chain >= static_cast<int>(selected->ik.chains.size()) ||
+        by.size() != 3 || steps < 1) {
+      return makeError(ErrorCode::kUsage,
+                       "expected a chain of the selected character, by [x, y, z] and steps ≥ 1", path_,
+                       place);
+    }
+    const Vec3 effector = editor::shownJointWorld(
+                              *selected, selected->ik.chains[static_cast<size_t>(chain)].chain.joints.back(),
+                              session.playback.time)
+                              .translation;
+    status = scriptDrag(session, scriptPixel(session, effector),
+                        scriptPixel(session, effector + Vec3(by[0], by[1], by[2])), steps);
+  } else if (verb == "gizmo") {
+    const std::string mode = reader.get<std::string>("mode", "translate");
+    const std::string space = reader.get<std::string>("space", "world");
+    if (!reader.status()) return reader.status();
+    if (mode != "translate" && mode != "rotate" && mode != "scale") {
+      return makeError(ErrorCode::kUsage, "expected translate, rotate or scale, found \"" + mode + "\"",
+                       path_, place + "/mode");
+    }
+    session.tools.gizmoShown = true;
+    session.tools.gizmoMode = mode == "translate" ? editor::GizmoMode::kTranslate
+                              : mode == "rotate"  ? editor::GizmoMode::kRotate
+                                                  : editor::GizmoMode::kScale;
+    session.tools.gizmoSpace = space == "local" ? editor::GizmoSpace::kLocal : editor::GizmoSpace::kWorld;
+  } else if (verb == "drag") {
+    // A left-button drag in the viewport from `from` to `to` (viewport pixels) in `steps` moves.
+    const std::vector<float> from = reader.require<std::vector<float>>("from");
+    const std::vector<float> to = reader.require<std::vector<float>>("to");
+    const int steps = reader.get<int>("steps", 10);
+    if (!reader.status()) return reader.status();
+    if (from.size() != 2 || to.size() != 2 || steps < 1) {
+      return makeError(ErrorCode::kUsage, "expected from [x, y], to [x, y] and steps ≥ 1", path_, place);
+    }
+    status = scriptDrag(session, Vec2(from[0], from[1]), Vec2(to[0], to[1]), steps);
+  } else if (verb == "set-key" || verb == "delete-key") {
+    const editor::Selection& selection = session.document.selection;
+    const editor::DocumentCharacter* selected = session.document.find(selection.character);
+    if (selected == nullptr || selection.joint < 0) {
+      return makeError(ErrorCode::kUsage, "expected a selected joint", path_, place);
+    }
+    if (verb == "set-key") {
+      const Pose pose = editor::shownPose(*selected, session.playback.time);
+      status = scriptRunCommand(session,
+                                std::make_unique<editor::SetPoseKeys>(
+                                    selected->id, session.playback.time,
+                                    std::vector<editor::JointKey>{
+                                        {selection.joint, pose.local[static_cast<size_t>(selection.joint)]}},
+                                    "Set key"));
+    } else {
+      status =
+          scriptRunCommand(session, std::make_unique<editor::DeleteKeys>(selected->id, session.playback.time,
+                                                                         std::vector<int>{selection.joint}));
+    }
   } else if (verb == "export") {
     const std::string file = reader.require<std::string>("path");
     if (!reader.status()) return reader.status();
@@ -302,7 +404,18 @@ nlohmann::json describeSession(const StudioSession& session) {
   for (const editor::DocumentCharacter& each : session.document.characters) {
     int joints = 0;
     for (const Skeleton& skeleton : each.character.skeletons) joints += skeleton.jointCount();
+    nlohmann::json chains = nlohmann::json::array();
+    for (const ArmatureChain& entry : each.ik.chains) {
+      const int effector = entry.chain.joints.back();
+      chains.push_back(
+          {{"name", entry.chain.name},
+           {"solver", toString(entry.chain.solver)},
+           {"limits", entry.chain.constraints.size()},
+           {"effector",
+            scriptVector(editor::shownJointWorld(each, effector, session.playback.time).translation)}});
+    }
     characters.push_back({{"id", each.id},
+                          {"ik", chains},
                           {"name", each.character.name},
                           {"path", each.path},
                           {"visible", each.visible},

@@ -7,7 +7,9 @@
 
 #include "rigforge/editor/command.hpp"
 #include "rigforge/editor/document.hpp"
+#include "rigforge/editor/gizmo.hpp"
 #include "rigforge/editor/history.hpp"
+#include "rigforge/editor/joint_edit.hpp"
 #include "rigforge/editor/message_log.hpp"
 #include "rigforge/editor/orbit_camera.hpp"
 #include "rigforge/editor/playback.hpp"
@@ -37,8 +39,26 @@ struct ViewportPointer {
   float y = -1.0f;  // pixels from the picture's top edge
 };
 
+// The viewport's tools and the drag in progress: the gizmo on the selected joint (its mode and axes, the
+// handle under the mouse, a drag of it) and IK handles on the effectors of the selected character's chains
+// (a drag of one). Plain state the viewport panel reads and the mouse or a script changes.
+struct ViewportTools {
+  editor::GizmoMode gizmoMode = editor::GizmoMode::kTranslate;
+  editor::GizmoSpace gizmoSpace = editor::GizmoSpace::kWorld;
+  bool gizmoShown = true;
+  editor::GizmoHandle gizmoHover = editor::GizmoHandle::kNone;
+  std::optional<editor::GizmoDrag> gizmoDrag;
+  std::optional<editor::JointEditStart> gizmoEdit;
+  int ikHover = -1;                     // chain whose handle is under the mouse, -1 for none
+  int ikDragChain = -1;                 // chain being dragged, -1 for none
+  editor::CharacterId ikCharacter = 0;  // whose chain
+  Vec3 ikPlanePoint = Vec3::Zero();     // world metres: the drag plane goes through it, facing the camera
+  editor::Selection ikChainRoot;        // the root picked for a new chain ("Chain from here"), or empty
+  bool dragged = false;                 // a tool drag ran since the press (the release then selects nothing)
+};
+
 // The tabs of the right column.
-enum class PropertiesTab { kNone, kInspector, kRetarget };
+enum class PropertiesTab { kNone, kInspector, kRetarget, kIk };
 
 // Everything one studio window works on: the document and its history, the log, the transport, the camera,
 // the viewport's posed scene, the preferences, and what the panels show (sizes, prompts, the quit question).
@@ -69,7 +89,9 @@ struct StudioSession {
   PathPrompt loadMapPrompt;
   PathPrompt saveMapPrompt;
   ViewportPointer pointer;
-  int viewportWidth = 1;                   // pixels of the viewport's picture
+  ViewportTools tools;
+  bool toolPressed = false;  // the left button went down on a tool handle (an IK handle or the gizmo)
+  int viewportWidth = 1;     // pixels of the viewport's picture
   float viewportOrigin[2] = {0.0f, 0.0f};  // window pixels of the picture's top-left corner
   int viewportHeight = 1;                  // pixels
   bool quitAsked = false;                  // the window's close button was pressed with unsaved changes

@@ -12,7 +12,8 @@ namespace {
 Result<DocumentCharacter*> ikCharacter(Document& document, CharacterId id) {
   DocumentCharacter* character = document.find(id);
   if (character == nullptr || character->character.skeletons.empty()) {
-    return makeError(ErrorCode::kUsage, "expected an open character with a skeleton, found id " + std::to_string(id));
+    return makeError(ErrorCode::kUsage,
+                     "expected an open character with a skeleton, found id " + std::to_string(id));
   }
   return character;
 }
@@ -34,7 +35,8 @@ Status AddIkChain::apply(Document& document) {
   if (Status status = validateChain((*character)->character.skeletons[0], chain_); !status) return status;
   for (const ArmatureChain& existing : (*character)->ik.chains) {
     if (existing.chain.name == chain_.name) {
-      return makeError(ErrorCode::kUsage, "expected a new IK chain, found '" + chain_.name + "' already there");
+      return makeError(ErrorCode::kUsage,
+                       "expected a new IK chain, found '" + chain_.name + "' already there");
     }
   }
   (*character)->ik.chains.push_back(ArmatureChain{chain_, 0});
@@ -43,7 +45,8 @@ Status AddIkChain::apply(Document& document) {
 }
 
 void AddIkChain::revert(Document& document) {
-  if (DocumentCharacter* character = document.find(id_); character != nullptr && !character->ik.chains.empty()) {
+  if (DocumentCharacter* character = document.find(id_);
+      character != nullptr && !character->ik.chains.empty()) {
     character->ik.chains.pop_back();
   }
 }
@@ -125,8 +128,8 @@ Pose shownPose(const DocumentCharacter& character, float timeSeconds) {
   return Pose::rest(skeleton);
 }
 
-Result<std::vector<JointKey>> solveIkDrag(const DocumentCharacter& character, int dragged, const Vec3& targetWorld,
-                                          float timeSeconds, Vec3* reached) {
+Result<std::vector<JointKey>> solveIkDrag(const DocumentCharacter& character, int dragged,
+                                          const Vec3& targetWorld, float timeSeconds, Vec3* reached) {
   if (character.character.skeletons.empty()) {
     return makeError(ErrorCode::kUsage, "expected a character with a skeleton, found none", character.path);
   }
@@ -136,7 +139,8 @@ Result<std::vector<JointKey>> solveIkDrag(const DocumentCharacter& character, in
   const std::vector<Vec3> joints = computeJointPositions(skeleton, pose);
   const size_t chains = character.ik.chains.size();
   std::vector<IkTarget> targets(chains);
-  for (size_t c = 0; c < chains; ++c) targets[c].position = joints[character.ik.chains[c].chain.joints.back()];
+  for (size_t c = 0; c < chains; ++c)
+    targets[c].position = joints[character.ik.chains[c].chain.joints.back()];
   targets[static_cast<size_t>(dragged)].position = targetWorld - character.placement;
   ArmatureSolver solver;
   if (Status status = solver.bind(skeleton, character.ik); !status) return status.error();
@@ -146,7 +150,8 @@ Result<std::vector<JointKey>> solveIkDrag(const DocumentCharacter& character, in
   std::vector<JointKey> keys;
   for (const ArmatureChain& entry : character.ik.chains) {
     for (int joint : entry.chain.joints) {
-      const bool known = std::any_of(keys.begin(), keys.end(), [joint](const JointKey& key) { return key.joint == joint; });
+      const bool known =
+          std::any_of(keys.begin(), keys.end(), [joint](const JointKey& key) { return key.joint == joint; });
       if (!known) keys.push_back(JointKey{joint, pose.local[static_cast<size_t>(joint)]});
     }
   }

@@ -30,7 +30,8 @@ Transform shownJointWorld(const DocumentCharacter& character, int joint, float t
 }
 
 Result<JointEditStart> beginJointEdit(const DocumentCharacter& character, int joint, float timeSeconds) {
-  if (character.character.skeletons.empty() || joint < 0 || joint >= character.character.skeletons[0].jointCount()) {
+  if (character.character.skeletons.empty() || joint < 0 ||
+      joint >= character.character.skeletons[0].jointCount()) {
     return makeError(ErrorCode::kUsage, "expected a joint of " + character.character.name + ", found index " +
                                             std::to_string(joint));
   }
@@ -41,14 +42,16 @@ Result<JointEditStart> beginJointEdit(const DocumentCharacter& character, int jo
   start.character = character.id;
   start.joint = joint;
   start.time = timeSeconds;
-  start.keyed = character.clip >= 0 && character.character.clips[static_cast<size_t>(character.clip)].skeleton == 0;
+  start.keyed =
+      character.clip >= 0 && character.character.clips[static_cast<size_t>(character.clip)].skeleton == 0;
   const int parent = skeleton.parents[static_cast<size_t>(joint)];
   if (parent == kNoParent) {
     start.parentWorld.translation = character.placement;
   } else {
     start.parentWorld = world[static_cast<size_t>(parent)];
   }
-  start.localAtPress = start.keyed ? pose.local[static_cast<size_t>(joint)] : skeleton.restPose[static_cast<size_t>(joint)];
+  start.localAtPress =
+      start.keyed ? pose.local[static_cast<size_t>(joint)] : skeleton.restPose[static_cast<size_t>(joint)];
   start.worldAtPress = world[static_cast<size_t>(joint)];
   return start;
 }
@@ -56,8 +59,8 @@ Result<JointEditStart> beginJointEdit(const DocumentCharacter& character, int jo
 std::unique_ptr<Command> jointEditCommand(const JointEditStart& start, const GizmoDelta& delta) {
   const Transform local = applyWorldDelta(start.parentWorld, start.localAtPress, delta);
   if (start.keyed) {
-    return std::make_unique<SetPoseKeys>(start.character, start.time, std::vector<JointKey>{{start.joint, local}},
-                                         "Move joint");
+    return std::make_unique<SetPoseKeys>(start.character, start.time,
+                                         std::vector<JointKey>{{start.joint, local}}, "Move joint");
   }
   return std::make_unique<SetJointRest>(start.character, start.joint, local);
 }

@@ -21,7 +21,8 @@ Quat poseKeysZero<Quat>() {
 
 // The clip a key edit of `character` goes into: its shown clip, or nullptr when it shows its rest pose.
 AnimationClip* poseKeysShownClip(DocumentCharacter& character) {
-  if (character.clip < 0 || character.clip >= static_cast<int>(character.character.clips.size())) return nullptr;
+  if (character.clip < 0 || character.clip >= static_cast<int>(character.character.clips.size()))
+    return nullptr;
   return &character.character.clips[static_cast<size_t>(character.clip)];
 }
 
@@ -38,7 +39,8 @@ void poseKeysRemember(const AnimationClip& clip, int joint, std::vector<JointTra
   had.push_back(tracks != nullptr);
 }
 
-void poseKeysRestore(AnimationClip& clip, const std::vector<JointTracks>& previous, const std::vector<bool>& had) {
+void poseKeysRestore(AnimationClip& clip, const std::vector<JointTracks>& previous,
+                     const std::vector<bool>& had) {
   for (size_t i = 0; i < previous.size(); ++i) {
     const int joint = previous[i].joint;
     std::erase_if(clip.tracks, [joint](const JointTracks& tracks) { return tracks.joint == joint; });
@@ -49,7 +51,8 @@ void poseKeysRestore(AnimationClip& clip, const std::vector<JointTracks>& previo
 }
 
 Error poseKeysNotOpen(CharacterId id) {
-  return makeError(ErrorCode::kUsage, "expected an open character with a skeleton, found id " + std::to_string(id));
+  return makeError(ErrorCode::kUsage,
+                   "expected an open character with a skeleton, found id " + std::to_string(id));
 }
 
 }  // namespace
@@ -99,7 +102,8 @@ Status SetPoseKeys::apply(Document& document) {
   for (const JointKey& key : keys_) {
     if (key.joint < 0 || key.joint >= skeleton.jointCount() || !isFinite(key.local)) {
       return makeError(ErrorCode::kUsage, "expected keys of joints of " + character->character.name +
-                                              " with finite transforms, found joint " + std::to_string(key.joint));
+                                              " with finite transforms, found joint " +
+                                              std::to_string(key.joint));
     }
   }
   previousShownClip_ = character->clip;
@@ -152,7 +156,8 @@ bool SetPoseKeys::absorb(const Command& next) {
     }
   }
   for (const JointKey& key : same->keys_) {
-    auto existing = std::find_if(keys_.begin(), keys_.end(), [&](const JointKey& k) { return k.joint == key.joint; });
+    auto existing =
+        std::find_if(keys_.begin(), keys_.end(), [&](const JointKey& k) { return k.joint == key.joint; });
     if (existing != keys_.end()) {
       existing->local = key.local;
     } else {
@@ -167,7 +172,8 @@ Status DeleteKeys::apply(Document& document) {
   if (character == nullptr) return poseKeysNotOpen(id_);
   AnimationClip* clip = poseKeysShownClip(*character);
   if (clip == nullptr) {
-    return makeError(ErrorCode::kUsage, "expected a clip shown on " + character->character.name + " to delete keys from");
+    return makeError(ErrorCode::kUsage,
+                     "expected a clip shown on " + character->character.name + " to delete keys from");
   }
   previousTracks_.clear();
   hadTracks_.clear();
@@ -185,7 +191,8 @@ Status DeleteKeys::apply(Document& document) {
   }
   if (!erased) {
     poseKeysRestore(*clip, previousTracks_, hadTracks_);
-    return makeError(ErrorCode::kUsage, "expected a key at " + std::to_string(time_) + " s on the selected joints, found none");
+    return makeError(ErrorCode::kUsage,
+                     "expected a key at " + std::to_string(time_) + " s on the selected joints, found none");
   }
   return {};
 }

@@ -36,17 +36,20 @@ struct IkFixture {
 
 TEST(IkEdit, ChainsAreAddedCheckedAndUndone) {
   IkFixture fixture;
-  Result<IkChain> leg = makeEditorChain(fixture.character(), "mixamorig:LeftUpLeg", "mixamorig:LeftFoot", SolverKind::kTwoBone);
+  Result<IkChain> leg =
+      makeEditorChain(fixture.character(), "mixamorig:LeftUpLeg", "mixamorig:LeftFoot", SolverKind::kTwoBone);
   ASSERT_TRUE(leg) << leg.error().toString();
   EXPECT_EQ(leg->joints.size(), 3u);
-  EXPECT_FALSE(makeEditorChain(fixture.character(), "mixamorig:LeftFoot", "mixamorig:Head", SolverKind::kFabrik));
+  EXPECT_FALSE(
+      makeEditorChain(fixture.character(), "mixamorig:LeftFoot", "mixamorig:Head", SolverKind::kFabrik));
   ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<AddIkChain>(fixture.id, *leg)));
   EXPECT_FALSE(fixture.history.execute(fixture.document, std::make_unique<AddIkChain>(fixture.id, *leg)))
       << "the same chain twice";
   ASSERT_EQ(fixture.character().ik.chains.size(), 1u);
   IkChain changed = *leg;
   changed.solver = SolverKind::kDampedLeastSquares;
-  ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<SetIkChain>(fixture.id, 0, changed, "Solver")));
+  ASSERT_TRUE(fixture.history.execute(fixture.document,
+                                      std::make_unique<SetIkChain>(fixture.id, 0, changed, "Solver")));
   EXPECT_EQ(fixture.character().ik.chains[0].chain.solver, SolverKind::kDampedLeastSquares);
   ASSERT_TRUE(fixture.history.undo(fixture.document));
   EXPECT_EQ(fixture.character().ik.chains[0].chain.solver, SolverKind::kTwoBone);
@@ -56,8 +59,10 @@ TEST(IkEdit, ChainsAreAddedCheckedAndUndone) {
 
 TEST(IkEdit, DraggingAFootMovesItToTheTargetKeysThePoseAndUndoesAtOnce) {
   IkFixture fixture;
-  Result<IkChain> leg = makeEditorChain(fixture.character(), "mixamorig:LeftUpLeg", "mixamorig:LeftFoot", SolverKind::kTwoBone);
-  Result<IkChain> arm = makeEditorChain(fixture.character(), "mixamorig:RightArm", "mixamorig:RightHand", SolverKind::kFabrik);
+  Result<IkChain> leg =
+      makeEditorChain(fixture.character(), "mixamorig:LeftUpLeg", "mixamorig:LeftFoot", SolverKind::kTwoBone);
+  Result<IkChain> arm =
+      makeEditorChain(fixture.character(), "mixamorig:RightArm", "mixamorig:RightHand", SolverKind::kFabrik);
   ASSERT_TRUE(leg && arm);
   ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<AddIkChain>(fixture.id, *leg)));
   ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<AddIkChain>(fixture.id, *arm)));
@@ -70,7 +75,8 @@ TEST(IkEdit, DraggingAFootMovesItToTheTargetKeysThePoseAndUndoesAtOnce) {
     const Vec3 target = foot + Vec3(0.0f, 0.2f, 0.1f) * (static_cast<float>(step) / 10.0f);
     Result<std::vector<JointKey>> keys = solveIkDrag(fixture.character(), 0, target, 0.0f, &reached);
     ASSERT_TRUE(keys) << keys.error().toString();
-    ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<SetPoseKeys>(fixture.id, 0.0f, *keys, "IK drag")));
+    ASSERT_TRUE(fixture.history.execute(fixture.document,
+                                        std::make_unique<SetPoseKeys>(fixture.id, 0.0f, *keys, "IK drag")));
   }
   EXPECT_LT((reached - (foot + Vec3(0.0f, 0.2f, 0.1f))).norm(), 1e-3f);
   // The rest pose was shown: a "pose" clip now holds the keys, and the shown pose has the foot there.
@@ -99,25 +105,30 @@ TEST(IkEdit, KeysGoIntoTheShownClipAtTheTimeAndRevertExactly) {
   const JointTracks before = *fixture.character().character.clips[0].findTracks(knee);
   Transform bent = fixture.character().character.skeletons[0].restPose[knee];
   bent.rotation = Quat(Eigen::AngleAxisf(1.0f, Vec3::UnitX()));
-  ASSERT_TRUE(fixture.history.execute(fixture.document,
-                                      std::make_unique<SetPoseKeys>(fixture.id, 0.5f, std::vector<JointKey>{{knee, bent}})));
+  ASSERT_TRUE(fixture.history.execute(
+      fixture.document,
+      std::make_unique<SetPoseKeys>(fixture.id, 0.5f, std::vector<JointKey>{{knee, bent}})));
   const JointTracks& after = *fixture.character().character.clips[0].findTracks(knee);
   ASSERT_EQ(after.rotation.times, (std::vector<float>{0.0f, 0.5f, 1.0f}));
   EXPECT_TRUE(after.rotation.values[1].isApprox(bent.rotation));
   ASSERT_EQ(after.translation.times, (std::vector<float>{0.5f}));
   // Keying the same time again replaces the key.
-  ASSERT_TRUE(fixture.history.execute(fixture.document,
-                                      std::make_unique<SetPoseKeys>(fixture.id, 0.5002f, std::vector<JointKey>{{knee, bent}}, "Other")));
+  ASSERT_TRUE(fixture.history.execute(
+      fixture.document,
+      std::make_unique<SetPoseKeys>(fixture.id, 0.5002f, std::vector<JointKey>{{knee, bent}}, "Other")));
   EXPECT_EQ(fixture.character().character.clips[0].findTracks(knee)->rotation.keyCount(), 3);
   ASSERT_TRUE(fixture.history.undo(fixture.document));
   ASSERT_TRUE(fixture.history.undo(fixture.document));
   const JointTracks& reverted = *fixture.character().character.clips[0].findTracks(knee);
   EXPECT_EQ(reverted.rotation.times, before.rotation.times);
   EXPECT_TRUE(reverted.translation.empty());
-  // Deleting the key at 1 s leaves the key at 0; deleting where there is none is an error that changes nothing.
-  ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<DeleteKeys>(fixture.id, 1.0f, std::vector<int>{knee})));
+  // Deleting the key at 1 s leaves the key at 0; deleting where there is none is an error that changes
+  // nothing.
+  ASSERT_TRUE(fixture.history.execute(
+      fixture.document, std::make_unique<DeleteKeys>(fixture.id, 1.0f, std::vector<int>{knee})));
   EXPECT_EQ(fixture.character().character.clips[0].findTracks(knee)->rotation.keyCount(), 1);
-  EXPECT_FALSE(fixture.history.execute(fixture.document, std::make_unique<DeleteKeys>(fixture.id, 0.7f, std::vector<int>{knee})));
+  EXPECT_FALSE(fixture.history.execute(
+      fixture.document, std::make_unique<DeleteKeys>(fixture.id, 0.7f, std::vector<int>{knee})));
   EXPECT_EQ(fixture.character().character.clips[0].findTracks(knee)->rotation.keyCount(), 1);
   ASSERT_TRUE(fixture.history.undo(fixture.document));
   EXPECT_EQ(fixture.character().character.clips[0].findTracks(knee)->rotation.keyCount(), 2);
@@ -139,12 +150,14 @@ TEST(IkEdit, TrackKeysKeepCubicSplineTripletsInStep) {
 
 TEST(IkEdit, AnUnreachableTargetStretchesTowardsItWithoutNaN) {
   IkFixture fixture;
-  Result<IkChain> leg = makeEditorChain(fixture.character(), "mixamorig:LeftUpLeg", "mixamorig:LeftFoot", SolverKind::kTwoBone);
+  Result<IkChain> leg =
+      makeEditorChain(fixture.character(), "mixamorig:LeftUpLeg", "mixamorig:LeftFoot", SolverKind::kTwoBone);
   ASSERT_TRUE(leg);
   ASSERT_TRUE(fixture.history.execute(fixture.document, std::make_unique<AddIkChain>(fixture.id, *leg)));
   Vec3 reached;
   Result<std::vector<JointKey>> keys =
-      solveIkDrag(fixture.character(), 0, fixture.worldJoint("mixamorig:LeftUpLeg") + Vec3(0.0f, -5.0f, 0.0f), 0.0f, &reached);
+      solveIkDrag(fixture.character(), 0, fixture.worldJoint("mixamorig:LeftUpLeg") + Vec3(0.0f, -5.0f, 0.0f),
+                  0.0f, &reached);
   ASSERT_TRUE(keys) << keys.error().toString();
   for (const JointKey& key : *keys) EXPECT_TRUE(isFinite(key.local));
   EXPECT_TRUE(reached.allFinite());
@@ -153,7 +166,6 @@ TEST(IkEdit, AnUnreachableTargetStretchesTowardsItWithoutNaN) {
 
 }  // namespace
 }  // namespace rigforge::editor
-
 
 namespace rigforge::editor {
 namespace {
@@ -174,7 +186,9 @@ TEST(JointEdit, AGizmoMoveOfTheRestPoseMovesTheJointByTheDelta) {
   const size_t steps = fixture.history.undoCount();
   ASSERT_TRUE(fixture.history.undo(fixture.document));
   EXPECT_EQ(fixture.history.undoCount(), steps - 1);
-  EXPECT_LT((shownJointWorld(fixture.character(), hand, 0.0f).translation - start->worldAtPress.translation).norm(), 1e-6f);
+  EXPECT_LT(
+      (shownJointWorld(fixture.character(), hand, 0.0f).translation - start->worldAtPress.translation).norm(),
+      1e-6f);
   EXPECT_FALSE(beginJointEdit(fixture.character(), 999, 0.0f));
 }
 
@@ -192,7 +206,8 @@ TEST(JointEdit, AGizmoTurnOnAShownClipKeysThePoseAtTheTime) {
   const Transform turned = shownJointWorld(fixture.character(), elbow, 0.25f);
   EXPECT_LT(turned.rotation.angularDistance(delta.rotation * start->worldAtPress.rotation), 1e-4f);
   EXPECT_LT((turned.translation - start->worldAtPress.translation).norm(), 1e-5f);  // turned about itself
-  EXPECT_EQ(fixture.character().character.clips[0].findTracks(elbow)->rotation.times, (std::vector<float>{0.25f}));
+  EXPECT_EQ(fixture.character().character.clips[0].findTracks(elbow)->rotation.times,
+            (std::vector<float>{0.25f}));
 }
 
 }  // namespace

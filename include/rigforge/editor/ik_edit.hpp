@@ -81,8 +81,9 @@ Result<IkChain> makeEditorChain(const DocumentCharacter& character, const std::s
 // `targetWorld` (world space, metres: the character's placement is taken off) and every other chain held
 // where its effector is, solved together by the armature. Returns the new local transforms of every chain
 // joint, to key with SetPoseKeys, and in `reached` the dragged effector's world position after the solve.
-Result<std::vector<JointKey>> solveIkDrag(const DocumentCharacter& character, int dragged, const Vec3& targetWorld,
-                                          float timeSeconds, Vec3* reached = nullptr);
+Result<std::vector<JointKey>> solveIkDrag(const DocumentCharacter& character, int dragged,
+                                          const Vec3& targetWorld, float timeSeconds,
+                                          Vec3* reached = nullptr);
 
 // The shown pose of a character at a time: its shown clip sampled (when that clip animates the first
 // skeleton), else the rest pose.

@@ -14,11 +14,11 @@ namespace rigforge::editor {
 struct JointEditStart {
   CharacterId character = kNoCharacter;
   int joint = -1;
-  float time = 0.0f;          // seconds on the shown clip
-  bool keyed = false;         // true: SetPoseKeys at `time`; false: SetJointRest
-  Transform parentWorld;      // world space, metres: the parent's transform (the placement for a root)
-  Transform localAtPress;     // the joint's local transform at the press, parent space
-  Transform worldAtPress;     // the joint's world transform at the press
+  float time = 0.0f;       // seconds on the shown clip
+  bool keyed = false;      // true: SetPoseKeys at `time`; false: SetJointRest
+  Transform parentWorld;   // world space, metres: the parent's transform (the placement for a root)
+  Transform localAtPress;  // the joint's local transform at the press, parent space
+  Transform worldAtPress;  // the joint's world transform at the press
 };
 
 // The joint's world transform in the shown pose at `timeSeconds` (placement included).

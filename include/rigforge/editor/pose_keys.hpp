@@ -11,8 +11,8 @@ namespace rigforge::editor {
 
 // One joint's local transform to key at a time (the sequencer's "set key", an IK drag's result).
 struct JointKey {
-  int joint = -1;       // index into the character's first skeleton
-  Transform local;      // in the parent's space, metres
+  int joint = -1;   // index into the character's first skeleton
+  Transform local;  // in the parent's space, metres
 };
 
 // Writes rotation and translation keys of some joints at one time into a character's shown clip: a key at
