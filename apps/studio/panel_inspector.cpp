@@ -26,6 +26,10 @@ void inspectorJoint(StudioSession& session, const editor::DocumentCharacter& eac
     const Vec3& world = posed->joints[joint];
     ImGui::TextDisabled("world %.3f %.3f %.3f m", world.x(), world.y(), world.z());
   }
+  if (!each.character.skins.empty()) {
+    ImGui::Checkbox("Show its skin weights", &session.highlights.weightsOfSelection);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Colour the meshes by this joint's weights (blue 0, red 1)");
+  }
   ImGui::Separator();
   ImGui::TextUnformatted("Rest pose (parent space)");
   Transform edited = rest;

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <cstdio>
 #include <vector>
 
 #include "panels.hpp"
+#include "rigforge/editor/ik_edit.hpp"
+#include "rigforge/editor/pose_keys.hpp"
 #include "studio_actions.hpp"
 
 namespace rigforge::studio {
@@ -79,6 +82,29 @@ void sequencerTimeline(StudioSession& session, const TimelineRange& range) {
   draw->AddLine(ImVec2(playhead, origin.y), ImVec2(playhead, end.y), IM_COL32(90, 160, 255, 255), 2.0f);
 }
 
+// "Key" and "Delete key" for the selected joint at the playhead: the first keys its shown pose into the
+// shown clip (a rest pose gets a "pose" clip), the second removes its keys at that time.
+void sequencerKeyButtons(StudioSession& session) {
+  const editor::Selection& selection = session.document.selection;
+  const editor::DocumentCharacter* character = session.document.find(selection.character);
+  const bool joint = character != nullptr && selection.joint >= 0 && !character->character.skeletons.empty();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!joint);
+  if (ImGui::Button("Key") && joint) {
+    const Pose pose = editor::shownPose(*character, session.playback.time);
+    submit(session, std::make_unique<editor::SetPoseKeys>(
+                        character->id, session.playback.time,
+                        std::vector<editor::JointKey>{{selection.joint, pose.local[static_cast<size_t>(selection.joint)]}},
+                        "Set key"));
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Delete key") && joint) {
+    submit(session, std::make_unique<editor::DeleteKeys>(character->id, session.playback.time,
+                                                         std::vector<int>{selection.joint}));
+  }
+  ImGui::EndDisabled();
+}
+
 }  // namespace
 
 void drawSequencer(StudioSession& session, const PanelRect& rect) {
@@ -110,6 +136,7 @@ void drawSequencer(StudioSession& session, const PanelRect& rect) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110.0f);
   ImGui::SliderFloat("Speed", &playback.speed, 0.1f, 4.0f, "%.2f×", ImGuiSliderFlags_Logarithmic);
+  sequencerKeyButtons(session);
   const int frame = static_cast<int>(std::lround((playback.time - range.start) * range.fps));
   const int frames = static_cast<int>(std::lround((range.end - range.start) * range.fps));
   std::vector<std::uint8_t> noColumns;

@@ -133,10 +133,8 @@ void drawViewport(StudioSession& session, ViewportTarget& gpu, const PanelRect& 
     session.pointer.y = mouse.y - origin.y;
     if (!session.toolPressed) hoverTools(session, Vec2(session.pointer.x, session.pointer.y));
     viewportHandleMouse(session);
-    const editor::JointPick pick = session.viewport.pickJoint(session.camera.rayThrough(
-        session.pointer.x, session.pointer.y, session.viewportWidth, session.viewportHeight));
-    session.highlights.hover =
-        pick.hit() ? editor::Selection{pick.character, pick.joint} : editor::Selection{};
+    session.highlights.hover = pickAt(session, session.camera.rayThrough(session.pointer.x, session.pointer.y,
+                                                                         session.viewportWidth, session.viewportHeight));
   } else {
     session.highlights.hover = {};
   }

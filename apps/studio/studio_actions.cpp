@@ -80,11 +80,17 @@ Status redo(StudioSession& session) {
   return {};
 }
 
+editor::Selection pickAt(StudioSession& session, const editor::Ray& ray) {
+  const editor::JointPick joint = session.viewport.pickJoint(ray);
+  if (joint.hit()) return editor::Selection{joint.character, joint.joint};
+  const editor::MeshPick mesh = session.viewport.pickMesh(ray);
+  if (mesh.hit()) return editor::Selection{mesh.character, mesh.joint};
+  return {};
+}
+
 Status selectAt(StudioSession& session, float x, float y) {
   const editor::Ray ray = session.camera.rayThrough(x, y, session.viewportWidth, session.viewportHeight);
-  const editor::JointPick pick = session.viewport.pickJoint(ray);
-  editor::Selection selection;
-  if (pick.hit()) selection = editor::Selection{pick.character, pick.joint};
+  const editor::Selection selection = pickAt(session, ray);
   if (selection == session.document.selection) return {};
   return session.history.execute(session.document, std::make_unique<editor::Select>(selection));
 }

@@ -33,6 +33,9 @@ Status openFile(StudioSession& session, const std::string& path);
 Status exportSelected(StudioSession& session, const std::string& path);
 Status undo(StudioSession& session);
 Status redo(StudioSession& session);
+// What a ray through the viewport meets first: a joint's pick sphere (bones are drawn over the meshes), else
+// a mesh triangle, which names the joint moving the surface there most (or the character), else nothing.
+editor::Selection pickAt(StudioSession& session, const editor::Ray& ray);
 // Selects what is under viewport pixel (x, y): a joint, or nothing (an empty selection).
 Status selectAt(StudioSession& session, float x, float y);
 // Selects a joint by name (or the character itself with an empty name).

@@ -381,6 +381,8 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
           scriptRunCommand(session, std::make_unique<editor::DeleteKeys>(selected->id, session.playback.time,
                                                                          std::vector<int>{selection.joint}));
     }
+  } else if (verb == "weights") {
+    session.highlights.weightsOfSelection = reader.get<bool>("on", true);
   } else if (verb == "export") {
     const std::string file = reader.require<std::string>("path");
     if (!reader.status()) return reader.status();

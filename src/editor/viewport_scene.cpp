@@ -31,6 +31,24 @@ void viewportAppendBox(const Eigen::AlignedBox3f& box, SceneLines& lines) {
   }
 }
 
+// Where each mesh a CharacterPoser draws for `character` comes from, in its order: every instance's
+// primitives, then the primitives of meshes no instance places.
+void viewportDrawnMeshes(const DocumentCharacter& character, std::vector<SceneMeshSource>& drawn) {
+  const Character& c = character.character;
+  std::vector<bool> placed(c.meshes.size(), false);
+  for (const MeshInstance& instance : c.instances) {
+    placed[static_cast<size_t>(instance.mesh)] = true;
+    const Skin* skin = instance.skin >= 0 ? &c.skins[static_cast<size_t>(instance.skin)] : nullptr;
+    for (const Primitive& primitive : c.meshes[static_cast<size_t>(instance.mesh)].primitives) {
+      drawn.push_back({character.id, &primitive, skin, instance.node});
+    }
+  }
+  for (size_t m = 0; m < c.meshes.size(); ++m) {
+    if (placed[m]) continue;
+    for (const Primitive& primitive : c.meshes[m].primitives) drawn.push_back({character.id, &primitive, nullptr, -1});
+  }
+}
+
 float viewportJointRadius(const PosedCharacter& posed) { return jointPickRadius(posed.joints, 0.01f); }
 
 }  // namespace
@@ -38,11 +56,18 @@ float viewportJointRadius(const PosedCharacter& posed) { return jointPickRadius(
 Status ViewportScene::update(const Document& document, float timeSeconds,
                              const ViewportHighlights& highlights) {
   Status firstError;
-  if (posedRevision_ != document.revision) {
+  const Selection weights = highlights.weightsOfSelection ? document.selection : Selection{};
+  if (posedRevision_ != document.revision || !(posedWeights_ == weights)) {
     posers_.clear();
     for (const DocumentCharacter& each : document.characters) {
       CharacterSceneOptions options;
       options.clip = each.clip;
+      if (weights.character == each.id && weights.joint >= 0 && !each.character.skeletons.empty()) {
+        CharacterSceneOptions heat = options;
+        heat.weightsJoint = each.character.skeletons[0].jointNames[static_cast<size_t>(weights.joint)];
+        // A joint that weights no vertex keeps the material colours.
+        if (!each.character.skins.empty() && CharacterPoser::create(each.character, heat)) options = heat;
+      }
       Result<std::unique_ptr<CharacterPoser>> poser = CharacterPoser::create(each.character, options);
       CharacterPosers& entry = posers_.emplace_back();
       entry.id = each.id;
@@ -53,16 +78,21 @@ Status ViewportScene::update(const Document& document, float timeSeconds,
       }
     }
     posedRevision_ = document.revision;
+    posedWeights_ = weights;
   }
 
   scene_ = Scene{};
   posed_.clear();
+  drawn_.clear();
+  bvhStale_ = bvhStale_ || timeSeconds != posedTime_;
+  posedTime_ = timeSeconds;
   for (const CharacterPosers& entry : posers_) {
     const DocumentCharacter* each = document.find(entry.id);
     if (each == nullptr || !each->visible || !entry.poser) continue;
     Scene part = entry.poser->pose(timeSeconds);
     PosedCharacter& posed = posed_.emplace_back();
     posed.id = each->id;
+    viewportDrawnMeshes(*each, drawn_);
     for (SceneMesh& mesh : part.meshes) {
       for (Vec3& position : mesh.positions) {
         position += each->placement;
@@ -136,6 +166,40 @@ JointPick ViewportScene::pickJoint(const Ray& ray) const {
     const PickHit hit = pickJointSphere(ray, posed.joints, viewportJointRadius(posed), posed.hidden);
     if (hit.hit() && (!best.hit() || hit.distance < best.distance)) {
       best = JointPick{posed.id, hit.index, hit.distance};
+    }
+  }
+  return best;
+}
+
+MeshPick ViewportScene::pickMesh(const Ray& ray) {
+  if (drawn_.size() != scene_.meshes.size()) return {};
+  if (bvhRevision_ != posedRevision_ || meshBvhs_.size() != scene_.meshes.size()) {
+    meshBvhs_.clear();
+    for (const SceneMesh& mesh : scene_.meshes) {
+      Result<TriangleBvh> bvh = TriangleBvh::build(mesh.positions, mesh.indices);
+      meshBvhs_.push_back(bvh ? std::move(*bvh) : TriangleBvh{});
+    }
+    bvhRevision_ = posedRevision_;
+    bvhStale_ = false;
+  } else if (bvhStale_) {
+    for (size_t m = 0; m < meshBvhs_.size(); ++m) (void)meshBvhs_[m].refit(scene_.meshes[m].positions);
+    bvhStale_ = false;
+  }
+  MeshPick best;
+  for (size_t m = 0; m < meshBvhs_.size(); ++m) {
+    const TrianglePick hit = meshBvhs_[m].pick(ray);
+    if (!hit.hit() || (best.hit() && hit.distance >= best.distance)) continue;
+    const SceneMeshSource& source = drawn_[m];
+    best.character = source.character;
+    best.distance = hit.distance;
+    best.joint = source.node;
+    const VertexInfluences& influences = source.primitive->influences;
+    if (source.skin != nullptr && !influences.empty()) {
+      const int vertex = nearestVertexOfTriangle(scene_.meshes[m].positions, scene_.meshes[m].indices, hit);
+      if (vertex >= 0 && vertex < influences.vertexCount()) {
+        const std::uint16_t slot = influences.joints[static_cast<size_t>(vertex * influences.perVertex)];
+        if (slot < source.skin->joints.size()) best.joint = source.skin->joints[slot];
+      }
     }
   }
   return best;

@@ -6,8 +6,10 @@
 
 #include "document_fixtures.hpp"
 #include "rigforge/editor/document_commands.hpp"
+#include "rigforge/editor/file_actions.hpp"
 #include "rigforge/editor/history.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "support/test_paths.hpp"
 
 namespace rigforge::editor {
 namespace {
@@ -108,6 +110,64 @@ TEST(ViewportScene, AnEditIsSeenAtTheNextUpdate) {
   ASSERT_TRUE(fixture.history.undo(fixture.document));
   ASSERT_TRUE(viewport.update(fixture.document, 0.0f, {}));
   EXPECT_TRUE(viewport.find(fixture.first)->joints[0].isApprox(before));
+}
+
+}  // namespace
+}  // namespace rigforge::editor
+
+
+namespace rigforge::editor {
+namespace {
+
+TEST(ViewportScene, AClickOnTheSkinPicksTheJointMovingItMost) {
+  Document document;
+  History history;
+  MessageLog log;
+  Result<CharacterId> bcn = openCharacterFile(document, history, log, rigforge::testing::modelPath("X/BCN_Epileptic.X"));
+  ASSERT_TRUE(bcn) << bcn.error().toString();
+  ViewportScene viewport;
+  ASSERT_TRUE(viewport.update(document, 0.0f, {}));
+  const Skeleton& skeleton = document.find(*bcn)->character.skeletons[0];
+  const PosedCharacter& posed = *viewport.find(*bcn);
+  // From the front, level with the left knee, a little beside the joint (off its pick sphere, on the leg).
+  const Vec3 knee = posed.joints[skeleton.findJoint("B_Knee_Left")];
+  const Ray ray{knee + Vec3(0.0f, 0.06f, 2.0f), -Vec3::UnitZ()};
+  EXPECT_FALSE(viewport.pickJoint(ray).hit());
+  const MeshPick pick = viewport.pickMesh(ray);
+  ASSERT_TRUE(pick.hit());
+  EXPECT_EQ(pick.character, *bcn);
+  ASSERT_GE(pick.joint, 0);
+  const std::string& name = skeleton.jointNames[pick.joint];
+  EXPECT_TRUE(name == "B_Knee_Left" || name == "B_Hip_Left") << name;
+  EXPECT_LT(pick.distance, 2.0f);
+  // Empty space misses; a second pick after the pose changes refits and still hits.
+  EXPECT_FALSE(viewport.pickMesh(Ray{Vec3(0.0f, 10.0f, 2.0f), -Vec3::UnitZ()}).hit());
+  ASSERT_TRUE(viewport.update(document, 0.5f, {}));
+  EXPECT_TRUE(viewport.pickMesh(Ray{viewport.find(*bcn)->joints[skeleton.findJoint("B_Spine2")] + Vec3(0.0f, 0.0f, 2.0f),
+                                    -Vec3::UnitZ()})
+                  .hit());
+}
+
+TEST(ViewportScene, TheSelectedJointsWeightsColourItsMeshes) {
+  Document document;
+  History history;
+  MessageLog log;
+  Result<CharacterId> bcn = openCharacterFile(document, history, log, rigforge::testing::modelPath("X/BCN_Epileptic.X"));
+  ASSERT_TRUE(bcn);
+  const int knee = document.find(*bcn)->character.skeletons[0].findJoint("B_Knee_Left");
+  ASSERT_TRUE(history.execute(document, std::make_unique<Select>(Selection{*bcn, knee})));
+  ViewportScene viewport;
+  ASSERT_TRUE(viewport.update(document, 0.0f, {}));
+  const Vec4 plain = viewport.scene().meshes[0].colors[0];
+  ViewportHighlights heat;
+  heat.weightsOfSelection = true;
+  ASSERT_TRUE(viewport.update(document, 0.0f, heat));
+  // Some vertex of some mesh is coloured differently from the material colour (the heat map's red end).
+  bool coloured = false;
+  for (const SceneMesh& mesh : viewport.scene().meshes) {
+    for (const Vec4& color : mesh.colors) coloured = coloured || (color - plain).norm() > 0.3f;
+  }
+  EXPECT_TRUE(coloured);
 }
 
 }  // namespace

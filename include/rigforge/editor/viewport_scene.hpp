@@ -8,6 +8,7 @@
 #include "rigforge/core/result.hpp"
 #include "rigforge/editor/document.hpp"
 #include "rigforge/editor/orbit_camera.hpp"
+#include "rigforge/editor/triangle_bvh.hpp"
 #include "rigforge/render/character_scene.hpp"
 #include "rigforge/render/scene.hpp"
 
@@ -30,9 +31,28 @@ struct JointPick {
   bool hit() const { return character != kNoCharacter; }
 };
 
-// What the viewport draws over the characters besides the selection: the joint under the mouse.
+// Where one mesh of the viewport's scene comes from, for the joint a mesh pick names. The pointers are into
+// the document's character and valid until its next change.
+struct SceneMeshSource {
+  CharacterId character = kNoCharacter;
+  const Primitive* primitive = nullptr;
+  const Skin* skin = nullptr;  // nullptr for a rigid mesh
+  int node = -1;               // the joint a rigid mesh hangs from, -1 for none
+};
+
+// A mesh triangle under the mouse and the joint that moves the vertex nearest the hit most.
+struct MeshPick {
+  CharacterId character = kNoCharacter;
+  int joint = -1;         // the nearest vertex's strongest influence (or the joint a rigid mesh hangs from)
+  float distance = 0.0f;  // metres along the ray
+  bool hit() const { return character != kNoCharacter; }
+};
+
+// What the viewport draws over the characters besides the selection: the joint under the mouse, and whether
+// the selected joint's skin weights colour its character's meshes as a heat map.
 struct ViewportHighlights {
-  Selection hover;  // the character or joint under the mouse, or empty
+  Selection hover;             // the character or joint under the mouse, or empty
+  bool weightsOfSelection = false;
 };
 
 // The viewport's picture of the document at one time: the render layer's Scene of every visible character
@@ -54,6 +74,9 @@ class ViewportScene {
 
   // The nearest visible joint whose pick sphere the ray meets.
   JointPick pickJoint(const Ray& ray) const;
+  // The nearest triangle of a visible character's meshes the ray meets, through a TriangleBvh per mesh made
+  // at the first pick after an edit and refitted at the first pick after the pose changed.
+  MeshPick pickMesh(const Ray& ray);
 
  private:
   struct CharacterPosers {
@@ -61,7 +84,13 @@ class ViewportScene {
     std::unique_ptr<CharacterPoser> poser;
   };
   std::uint64_t posedRevision_ = ~std::uint64_t{0};
+  Selection posedWeights_;  // the joint whose weights the posers colour, or empty
   std::vector<CharacterPosers> posers_;
+  std::vector<SceneMeshSource> drawn_;  // one per scene_.meshes entry
+  std::vector<TriangleBvh> meshBvhs_;   // one per scene_.meshes entry once picked; empty before
+  std::uint64_t bvhRevision_ = ~std::uint64_t{0};
+  bool bvhStale_ = true;                // the meshes moved since the hierarchies were fitted
+  float posedTime_ = -1.0f;             // seconds: the time scene_ was posed at
   std::vector<PosedCharacter> posed_;
   Scene scene_;
 };
