@@ -133,8 +133,16 @@ void drawViewport(StudioSession& session, ViewportTarget& gpu, const PanelRect& 
     session.pointer.y = mouse.y - origin.y;
     if (!session.toolPressed) hoverTools(session, Vec2(session.pointer.x, session.pointer.y));
     viewportHandleMouse(session);
-    session.highlights.hover = pickAt(session, session.camera.rayThrough(session.pointer.x, session.pointer.y,
-                                                                         session.viewportWidth, session.viewportHeight));
+    // While a clip plays the meshes move every frame: the hover then looks for joints only (a mesh pick would
+    // refit every mesh's hierarchy each frame); a click still picks meshes.
+    const editor::Ray ray =
+        session.camera.rayThrough(session.pointer.x, session.pointer.y, session.viewportWidth, session.viewportHeight);
+    if (session.playback.playing) {
+      const editor::JointPick joint = session.viewport.pickJoint(ray);
+      session.highlights.hover = joint.hit() ? editor::Selection{joint.character, joint.joint} : editor::Selection{};
+    } else {
+      session.highlights.hover = pickAt(session, ray);
+    }
   } else {
     session.highlights.hover = {};
   }

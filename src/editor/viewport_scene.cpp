@@ -59,6 +59,8 @@ Status ViewportScene::update(const Document& document, float timeSeconds,
   const Selection weights = highlights.weightsOfSelection ? document.selection : Selection{};
   if (posedRevision_ != document.revision || !(posedWeights_ == weights)) {
     posers_.clear();
+    scene_ = Scene{};
+    drawn_.clear();
     for (const DocumentCharacter& each : document.characters) {
       CharacterSceneOptions options;
       options.clip = each.clip;
@@ -71,37 +73,47 @@ Status ViewportScene::update(const Document& document, float timeSeconds,
       Result<std::unique_ptr<CharacterPoser>> poser = CharacterPoser::create(each.character, options);
       CharacterPosers& entry = posers_.emplace_back();
       entry.id = each.id;
-      if (poser) {
-        entry.poser = std::move(*poser);
-      } else if (firstError) {
-        firstError = poser.error();
+      if (!poser) {
+        if (firstError) firstError = poser.error();
+        continue;
       }
+      entry.poser = std::move(*poser);
+      // Slots in the scene for the visible characters only (showing or hiding one is an edit: it comes here).
+      if (!each.visible) continue;
+      entry.meshStart = scene_.meshes.size();
+      entry.skeletonStart = scene_.skeletons.size();
+      scene_.meshes.resize(entry.meshStart + static_cast<size_t>(entry.poser->meshCount()));
+      scene_.skeletons.resize(entry.skeletonStart + static_cast<size_t>(entry.poser->skeletonCount()));
+      entry.drawn = true;
+      viewportDrawnMeshes(each, drawn_);
     }
     posedRevision_ = document.revision;
     posedWeights_ = weights;
   }
 
-  scene_ = Scene{};
   posed_.clear();
-  drawn_.clear();
+  scene_.markers.clear();
+  scene_.lines.clear();
   bvhStale_ = bvhStale_ || timeSeconds != posedTime_;
   posedTime_ = timeSeconds;
   for (const CharacterPosers& entry : posers_) {
     const DocumentCharacter* each = document.find(entry.id);
-    if (each == nullptr || !each->visible || !entry.poser) continue;
-    Scene part = entry.poser->pose(timeSeconds);
+    if (each == nullptr || !entry.drawn) continue;
+    const std::span<SceneMesh> meshes(scene_.meshes.data() + entry.meshStart,
+                                      static_cast<size_t>(entry.poser->meshCount()));
+    const std::span<SceneSkeleton> skeletons(scene_.skeletons.data() + entry.skeletonStart,
+                                             static_cast<size_t>(entry.poser->skeletonCount()));
+    entry.poser->poseInto(timeSeconds, meshes, skeletons);
     PosedCharacter& posed = posed_.emplace_back();
     posed.id = each->id;
-    viewportDrawnMeshes(*each, drawn_);
-    for (SceneMesh& mesh : part.meshes) {
+    for (SceneMesh& mesh : meshes) {
       for (Vec3& position : mesh.positions) {
         position += each->placement;
         posed.bounds.extend(position);
       }
-      scene_.meshes.push_back(std::move(mesh));
     }
-    for (size_t s = 0; s < part.skeletons.size(); ++s) {
-      SceneSkeleton& skeleton = part.skeletons[s];
+    for (size_t s = 0; s < skeletons.size(); ++s) {
+      SceneSkeleton& skeleton = skeletons[s];
       for (Vec3& joint : skeleton.jointPositions) {
         joint += each->placement;
         posed.bounds.extend(joint);
@@ -113,7 +125,6 @@ Status ViewportScene::update(const Document& document, float timeSeconds,
           skeleton.boneColor = kSelectedBoneColor;
         }
       }
-      scene_.skeletons.push_back(std::move(skeleton));
     }
     const bool primary = document.primary == each->id;
     if ((primary || document.secondary == each->id) && !posed.bounds.isEmpty()) {

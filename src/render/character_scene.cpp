@@ -157,49 +157,71 @@ Result<std::unique_ptr<CharacterPoser>> CharacterPoser::create(const Character& 
   return poser;
 }
 
-Scene CharacterPoser::pose(float timeSeconds) {
+int CharacterPoser::meshCount() const {
+  if (!options_.showMeshes) return 0;
   const Character& character = *character_;
-  std::vector<std::vector<Mat4>> model(character.skeletons.size());
+  size_t count = 0;
+  for (const MeshInstance& instance : character.instances) count += character.meshes[instance.mesh].primitives.size();
+  for (int mesh : unplacedMeshes_) count += character.meshes[mesh].primitives.size();
+  return static_cast<int>(count);
+}
+
+int CharacterPoser::skeletonCount() const {
+  return options_.showSkeletons ? static_cast<int>(character_->skeletons.size()) : 0;
+}
+
+Scene CharacterPoser::pose(float timeSeconds) {
+  Scene scene;
+  scene.meshes.resize(static_cast<size_t>(meshCount()));
+  scene.skeletons.resize(static_cast<size_t>(skeletonCount()));
+  poseInto(timeSeconds, scene.meshes, scene.skeletons);
+  return scene;
+}
+
+void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes, std::span<SceneSkeleton> skeletons) {
+  const Character& character = *character_;
+  model_.resize(character.skeletons.size());
   for (size_t s = 0; s < character.skeletons.size(); ++s) {
     const Skeleton& skeleton = character.skeletons[s];
     const bool animated =
         options_.clip >= 0 && character.clips[options_.clip].skeleton == static_cast<int>(s);
     const Pose pose =
         animated ? samplePose(skeleton, character.clips[options_.clip], timeSeconds) : Pose::rest(skeleton);
-    model[s] = computeModelMatrices(skeleton, pose);
+    model_[s] = computeModelMatrices(skeleton, pose);
   }
 
-  Scene scene;
-  if (options_.showSkeletons) {
-    for (size_t s = 0; s < character.skeletons.size(); ++s) {
-      SceneSkeleton& drawn = scene.skeletons.emplace_back();
-      drawn.parents = character.skeletons[s].parents;
-      drawn.hidden = hiddenJoints_[s];
-      drawn.boneColor = options_.boneColor;
-      drawn.thickness = options_.boneThickness > 0.0f ? options_.boneThickness
-                        : character.meshes.empty()    ? 1.0f
-                                                      : 0.4f;
-      for (const Mat4& matrix : model[s]) drawn.jointPositions.push_back(matrix.topRightCorner<3, 1>());
-    }
+  for (size_t s = 0; s < skeletons.size() && s < character.skeletons.size(); ++s) {
+    SceneSkeleton& drawn = skeletons[s];
+    drawn.parents = character.skeletons[s].parents;
+    drawn.hidden = hiddenJoints_[s];
+    drawn.boneColor = options_.boneColor;
+    drawn.thickness = options_.boneThickness > 0.0f ? options_.boneThickness
+                      : character.meshes.empty()    ? 1.0f
+                                                    : 0.4f;
+    drawn.jointPositions.resize(model_[s].size());
+    for (size_t j = 0; j < model_[s].size(); ++j) drawn.jointPositions[j] = model_[s][j].topRightCorner<3, 1>();
   }
-  if (!options_.showMeshes) return scene;
+  if (meshes.empty()) return;
 
+  size_t slot = 0;
   const auto addPrimitive = [&](const Primitive& primitive, const MeshInstance* instance,
                                 const std::vector<float>* weights) {
-    SceneMesh& drawn = scene.meshes.emplace_back();
+    SceneMesh& drawn = meshes[slot++];
+    // A mesh this poser filled before keeps its triangles and colours: only the vertices move.
+    const bool fresh = drawn.positions.size() != primitive.positions.size() || drawn.colors.size() != primitive.positions.size();
     drawn.positions.resize(primitive.positions.size());
     const bool hasNormals = primitive.normals.size() == primitive.positions.size();
     if (hasNormals) drawn.normals.resize(primitive.normals.size());
     bool skinned = false;
     if (instance != nullptr && instance->skin >= 0 && !primitive.influences.empty()) {
       const Skin& skin = character.skins[instance->skin];
-      std::vector<Mat4> skinMatrices(skin.joints.size());
-      computeSkinMatrices(skin, model[skin.skeleton], skinMatrices);
+      skinMatrices_.resize(skin.joints.size());
+      computeSkinMatrices(skin, model_[skin.skeleton], skinMatrices_);
       SkinningJob job;
       job.influencesPerVertex = primitive.influences.perVertex;
       job.joints = primitive.influences.joints;
       job.weights = primitive.influences.weights;
-      job.skinMatrices = skinMatrices;
+      job.skinMatrices = skinMatrices_;
       job.inPositions = primitive.positions;
       job.outPositions = drawn.positions;
       if (hasNormals) {
@@ -213,7 +235,7 @@ Scene CharacterPoser::pose(float timeSeconds) {
     }
     if (!skinned) {
       const bool hung = instance != nullptr && instance->node >= 0;
-      const Mat4 placement = hung ? model[instance->skeleton][instance->node] : Mat4::Identity();
+      const Mat4 placement = hung ? model_[instance->skeleton][instance->node] : Mat4::Identity();
       const Mat3 linear = placement.topLeftCorner<3, 3>();
       const Mat3 normalMatrix = linear.inverse().transpose();
       for (size_t v = 0; v < primitive.positions.size(); ++v) {
@@ -221,39 +243,41 @@ Scene CharacterPoser::pose(float timeSeconds) {
         if (hasNormals) drawn.normals[v] = (normalMatrix * primitive.normals[v]).normalized();
       }
     }
-    if (primitive.indices.empty()) {
-      for (std::uint32_t v = 0; v + 2 < drawn.positions.size(); ++v) drawn.indices.push_back(v);
-      drawn.indices.resize(drawn.indices.size() - drawn.indices.size() % 3);
-    } else {
-      drawn.indices = primitive.indices;
+    if (fresh) {
+      drawn.indices.clear();
+      if (primitive.indices.empty()) {
+        for (std::uint32_t v = 0; v + 2 < drawn.positions.size(); ++v) drawn.indices.push_back(v);
+        drawn.indices.resize(drawn.indices.size() - drawn.indices.size() % 3);
+      } else {
+        drawn.indices = primitive.indices;
+      }
+      drawn.colors.resize(drawn.positions.size());
+      if (weights != nullptr) {
+        for (size_t v = 0; v < drawn.colors.size(); ++v) drawn.colors[v] = heatColor((*weights)[v]);
+      } else {
+        const Vec4 base = primitive.material >= 0 ? character.materials[primitive.material].baseColorFactor
+                                                  : Vec4(0.8f, 0.8f, 0.8f, 1.0f);
+        std::fill(drawn.colors.begin(), drawn.colors.end(), toDisplay(base));
+      }
     }
     if (!hasNormals) drawn.normals = faceNormals(drawn.positions, drawn.indices);
-    drawn.colors.resize(drawn.positions.size());
-    if (weights != nullptr) {
-      for (size_t v = 0; v < drawn.colors.size(); ++v) drawn.colors[v] = heatColor((*weights)[v]);
-    } else {
-      const Vec4 base = primitive.material >= 0 ? character.materials[primitive.material].baseColorFactor
-                                                : Vec4(0.8f, 0.8f, 0.8f, 1.0f);
-      std::fill(drawn.colors.begin(), drawn.colors.end(), toDisplay(base));
-    }
   };
 
   const bool heat = !weightField_.empty();
-  for (size_t i = 0; i < character.instances.size(); ++i) {
+  for (size_t i = 0; i < character.instances.size() && slot < meshes.size(); ++i) {
     const MeshInstance& instance = character.instances[i];
     const Mesh& mesh = character.meshes[instance.mesh];
-    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+    for (size_t p = 0; p < mesh.primitives.size() && slot < meshes.size(); ++p) {
       addPrimitive(mesh.primitives[p], &instance, heat ? &weightField_[i][p] : nullptr);
     }
   }
-  for (size_t u = 0; u < unplacedMeshes_.size(); ++u) {
+  for (size_t u = 0; u < unplacedMeshes_.size() && slot < meshes.size(); ++u) {
     const Mesh& mesh = character.meshes[unplacedMeshes_[u]];
-    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+    for (size_t p = 0; p < mesh.primitives.size() && slot < meshes.size(); ++p) {
       addPrimitive(mesh.primitives[p], nullptr,
                    heat ? &weightField_[character.instances.size() + u][p] : nullptr);
     }
   }
-  return scene;
 }
 
 }  // namespace rigforge

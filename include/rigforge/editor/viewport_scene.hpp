@@ -59,7 +59,7 @@ struct ViewportHighlights {
 // (sampled, skinned and placed), the selection, the hover and the two roles drawn over it (the selected joint
 // as a bright ball, the primary character in a solid box, the secondary in a faint one), and the posed
 // joints for picking. It keeps one CharacterPoser per character and makes them again when the document's
-// revision changes, so an unchanged document is only re-posed.
+// revision changes, so an unchanged document is only re-posed, into the same buffers (no allocation per frame).
 class ViewportScene {
  public:
   // Poses every visible character at `timeSeconds` of its shown clip. Fails (naming the character) only on
@@ -79,9 +79,13 @@ class ViewportScene {
   MeshPick pickMesh(const Ray& ray);
 
  private:
+  // One character's poser and where in scene_ it draws.
   struct CharacterPosers {
     CharacterId id = kNoCharacter;
     std::unique_ptr<CharacterPoser> poser;
+    bool drawn = false;        // visible: it has slots in scene_
+    size_t meshStart = 0;      // its first mesh in scene_.meshes
+    size_t skeletonStart = 0;  // its first skeleton in scene_.skeletons
   };
   std::uint64_t posedRevision_ = ~std::uint64_t{0};
   Selection posedWeights_;  // the joint whose weights the posers colour, or empty

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ class CharacterPoser {
 
   // The scene at `timeSeconds` of the clip (clamped to its range; ignored for the rest pose).
   Scene pose(float timeSeconds);
+  // How many meshes (one per drawn primitive) and skeletons `poseInto` fills.
+  int meshCount() const;
+  int skeletonCount() const;
+  // Poses into caller-owned slots, `meshCount()` meshes and `skeletonCount()` skeletons (fewer are filled as
+  // far as they go), reusing their buffers: a mesh this poser filled before keeps its triangles and colours
+  // and only gets new vertices, so playing a clip allocates nothing per frame. Slots filled by another poser
+  // must be cleared first.
+  void poseInto(float timeSeconds, std::span<SceneMesh> meshes, std::span<SceneSkeleton> skeletons);
 
  private:
   CharacterPoser() = default;
@@ -45,6 +54,8 @@ class CharacterPoser {
   std::vector<std::vector<std::vector<float>>> weightField_;
   std::vector<int> unplacedMeshes_;                      // meshes that no instance places
   std::vector<std::vector<std::uint8_t>> hiddenJoints_;  // per skeleton, SceneSkeleton::hidden
+  std::vector<std::vector<Mat4>> model_;                 // scratch: per skeleton, model matrices of the pose
+  std::vector<Mat4> skinMatrices_;                       // scratch: one skin's matrices
 };
 
 }  // namespace rigforge
