@@ -14,6 +14,7 @@ enum class ErrorCode {
   kInvalidData,  // well-formed but inconsistent data (index out of range, NaN, broken hierarchy)
   kUnsupported,  // valid input that RigForge does not handle (an unknown format, a feature left out)
   kUsage,        // the caller asked for something impossible (unknown clip name, bad option value)
+  kCancelled,    // the caller cancelled the call through its progress callback (core/progress.hpp)
 };
 
 // A failure with enough context for a person to find and fix it: which file, where in it, and what was
