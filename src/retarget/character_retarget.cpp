@@ -18,6 +18,7 @@ Result<CharacterRetarget> retargetCharacter(const Character& source, int clipInd
                          std::to_string(clipIndex),
                      source.source.file);
   }
+  if (!reportProgress(options.progress, 0.0f, "preparing")) return cancelledError("preparing");
   const AnimationClip& clip = source.clips[static_cast<size_t>(clipIndex)];
   Result<RetargetSide> sourceSide =
       prepareRetargetSide(source, clip.skeleton, &clip, options.sourcePose, "source");
@@ -35,7 +36,9 @@ Result<CharacterRetarget> retargetCharacter(const Character& source, int clipInd
   Result<Retargeter> retargeter = Retargeter::create(sourceSide->reference, targetSide.reference,
                                                      std::move(map), options.retarget, targetSide.hull);
   if (!retargeter) return retargeter.error();
-  Result<RetargetResult> result = retargeter->run(clip, targetSide.skeleton);
+  if (!reportProgress(options.progress, 0.5f, "preparing")) return cancelledError("preparing");
+  Result<RetargetResult> result =
+      retargeter->run(clip, targetSide.skeleton, progressRange(options.progress, 0.5f, 1.0f));
   if (!result) return result.error();
   Character character = withRetargetedClip(target, std::move(result->clip), false);
   return CharacterRetarget{std::move(character), std::move(*retargeter), std::move(result->record)};

@@ -22,19 +22,24 @@ namespace rigforge {
 //   solveFrames        step 5: IK cleanup per frame, spine first;
 //   smoothCorrections  step 7: the IK corrections smoothed over time, planted feet put back on their pins;
 //   recordBakedPoses   positions, soles and effectors of what is baked; then step 8 bakes the clip.
-Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkeletonIndex) const {
+// Progress: imitation 0–0.3, contacts at 0.3, solving 0.33–0.62, baking 0.62–1 (the record's positions,
+// then the clip): each pass's share of the run's time on CMU 01_01 (2752 frames).
+Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkeletonIndex,
+                                       const ProgressCallback& progress) const {
   const auto started = std::chrono::steady_clock::now();
   RunContext context;
+  context.progress = &progress;
   RetargetResult result;
   RetargetRecord& record = result.record;
   if (Status status = startRun(clip, context, record); !status) return status.error();
-  imitateFrames(clip, context, record);
+  if (Status status = imitateFrames(clip, context, record); !status) return status.error();
+  if (!reportProgress(progress, 0.3f, "contacts")) return cancelledError("contacts");
   mapFloor(context, record);
   pinFeet(context, record);
   pinHands(context, record);
-  solveFrames(context, record);
+  if (Status status = solveFrames(context, record); !status) return status.error();
   smoothCorrections(context, record);
-  recordBakedPoses(context, record);
+  if (Status status = recordBakedPoses(context, record); !status) return status.error();
   for (const Transform& local : record.finalLocal) {
     if (!isFinite(local))
       return makeError(ErrorCode::kInvalidData, "expected finite retargeted poses, found NaN", clip.name);
@@ -43,6 +48,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
       bakeClip(bakeTarget_, record.finalLocal, context.times,
                options_.bake.clipName.empty() ? clip.name : options_.bake.clipName, targetSkeletonIndex);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!reportProgress(progress, 1.0f, "baking")) return cancelledError("baking");
   return result;
 }
 
@@ -112,12 +118,15 @@ Status Retargeter::startRun(const AnimationClip& clip, RunContext& context, Reta
   return {};
 }
 
-void Retargeter::imitateFrames(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const {
+Status Retargeter::imitateFrames(const AnimationClip& clip, RunContext& context,
+                                 RetargetRecord& record) const {
   ClipSampler sampler(source_, clip);
   for (size_t f = 0; f < context.frames; ++f) {
+    if (!context.reportFrame(f, 0.0f, 0.3f, "imitating")) return cancelledError("imitating");
     imitateFrame(f, sampler, context, record);
     measureExtremities(f, context, record);
   }
+  return {};
 }
 
 // Steps 1-4 for one frame: the imitated target pose (in record.imitatedLocal), the source limb vectors, the
@@ -197,10 +206,11 @@ void Retargeter::measureExtremities(size_t f, RunContext& context, RetargetRecor
 
 // Positions of what is baked, for the record: joints, the lowest hull point of the body and of each foot,
 // and the chain effectors.
-void Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record) const {
+Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record) const {
   const size_t nt = context.nt, nc = context.nc, nf = context.nf;
   const Vec3& up = context.targetUp;
   for (size_t f = 0; f < context.frames; ++f) {
+    if (!context.reportFrame(f, 0.62f, 0.88f, "baking")) return cancelledError("baking");
     const std::span<const Transform> local(record.finalLocal.data() + f * nt, nt);
     computeWorldTransforms(target_.parents, local, context.targetWorld);
     for (size_t j = 0; j < nt; ++j) record.finalPositions[f * nt + j] = context.targetWorld[j].translation;
@@ -218,6 +228,7 @@ void Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record) c
       record.effectors[f * nc + c] =
           context.targetWorld[static_cast<size_t>(chains_[c].targetJoints.back())].translation;
   }
+  return {};
 }
 
 // Moves the pelvis (its local transform `pelvis`) by `shift`, target model space.

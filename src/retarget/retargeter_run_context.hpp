@@ -1,9 +1,11 @@
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include "ik_cleanup.hpp"
 #include "joint_imitation.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 
 namespace rigforge {
@@ -41,6 +43,15 @@ struct Retargeter::RunContext {
   std::vector<Vec3> handPins;           // frames × hands: where a hand resting on the floor is held
   float sourceFloor = 0.0f;             // source floor height along the source's up, metres
   IkCleanup ik;
+  const ProgressCallback* progress = nullptr;  // the run's callback, never null once the run started
+
+  // Reports frame `f` of a pass that covers `begin`–`end` of the run, on every 64th frame only (the frame
+  // loops take 10–40 µs a frame); false when the caller cancelled.
+  bool reportFrame(size_t f, float begin, float end, std::string_view stage) const {
+    if (f % 64 != 0) return true;
+    return reportProgress(*progress,
+                          begin + (end - begin) * static_cast<float>(f) / static_cast<float>(frames), stage);
+  }
 };
 
 }  // namespace rigforge

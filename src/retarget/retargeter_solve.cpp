@@ -9,10 +9,11 @@
 namespace rigforge {
 
 // Step 5 for every frame, from its imitated pose into record.finalLocal.
-void Retargeter::solveFrames(RunContext& context, RetargetRecord& record) const {
+Status Retargeter::solveFrames(RunContext& context, RetargetRecord& record) const {
   const size_t nt = context.nt;
   context.ik.reset();
   for (size_t f = 0; f < context.frames; ++f) {
+    if (!context.reportFrame(f, 0.33f, 0.62f, "solving")) return cancelledError("solving");
     std::copy(record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>(f * nt),
               record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>((f + 1) * nt),
               context.targetPose.local.begin());
@@ -21,6 +22,7 @@ void Retargeter::solveFrames(RunContext& context, RetargetRecord& record) const 
     std::copy(context.targetPose.local.begin(), context.targetPose.local.end(),
               record.finalLocal.begin() + static_cast<std::ptrdiff_t>(f * nt));
   }
+  return {};
 }
 
 // IK cleanup of one frame, spine first (it moves the arms' roots): chains other than the spine and the feet

@@ -5,6 +5,7 @@
 
 #include "rigforge/armature/chain_map.hpp"
 #include "rigforge/core/character.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/retarget/reference_pose.hpp"
 #include "rigforge/retarget/retarget_options.hpp"
@@ -19,6 +20,8 @@ struct CharacterRetargetOptions {
   ReferencePoseChoice sourcePose;  // how the source's reference pose is chosen (auto by default)
   std::optional<ChainMap> map;     // a chain map as loaded (not yet resolved); nullopt matches the skeletons
   std::string mapName;             // the map's file, for its errors
+  ProgressCallback progress;       // "preparing" (the source's reference pose and analysis, the map) up to
+                                   // 0.5, then the run's stages (Retargeter::run); false cancels (kCancelled)
 };
 
 // A retargeted character: the target with the new clip as its only clip, the retargeter that made it (its

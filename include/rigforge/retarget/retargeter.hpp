@@ -5,6 +5,7 @@
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/armature/chain_map.hpp"
 #include "rigforge/core/animation.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/core/skeleton.hpp"
 #include "rigforge/ik/solver_kind.hpp"
@@ -107,8 +108,11 @@ class Retargeter {
                                    const RetargetOptions& options = {}, BodyHull targetHull = {});
 
   // Retargets `clip` (a clip of the source skeleton) onto the target; the clip gets skeleton index
-  // `targetSkeletonIndex` and the options' clip name (or the source clip's).
-  Result<RetargetResult> run(const AnimationClip& clip, int targetSkeletonIndex = 0) const;
+  // `targetSkeletonIndex` and the options' clip name (or the source clip's). `progress` hears "imitating",
+  // "solving" and "baking" every 64 frames of their passes and "contacts" once (core/progress.hpp); it is an
+  // argument rather than an option because one Retargeter serves many runs, possibly on several threads.
+  Result<RetargetResult> run(const AnimationClip& clip, int targetSkeletonIndex = 0,
+                             const ProgressCallback& progress = {}) const;
 
   const RetargetOptions& options() const { return options_; }
   const ChainMap& chainMap() const { return map_; }
@@ -133,13 +137,13 @@ class Retargeter {
 
   // The passes of `run`, in order, each over the whole clip (see the comments in retargeter_run.cpp).
   Status startRun(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const;
-  void imitateFrames(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const;
+  Status imitateFrames(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const;
   void mapFloor(RunContext& context, RetargetRecord& record) const;
   void pinFeet(RunContext& context, RetargetRecord& record) const;
   void pinHands(RunContext& context, RetargetRecord& record) const;
-  void solveFrames(RunContext& context, RetargetRecord& record) const;
+  Status solveFrames(RunContext& context, RetargetRecord& record) const;
   void smoothCorrections(RunContext& context, RetargetRecord& record) const;
-  void recordBakedPoses(RunContext& context, RetargetRecord& record) const;
+  Status recordBakedPoses(RunContext& context, RetargetRecord& record) const;
 
   // Helpers of the passes.
   void imitateFrame(size_t frame, ClipSampler& sampler, RunContext& context, RetargetRecord& record) const;
