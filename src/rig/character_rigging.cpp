@@ -40,6 +40,8 @@ void renameJoints(Skeleton& skeleton, const std::map<std::string, std::string>& 
 
 Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
                                   const CharacterRigOptions& options) {
+  if (!reportProgress(options.progress, 0.0f, "preparing the mesh"))
+    return cancelledError("preparing the mesh");
   const GatheredMesh gathered = gatherCharacterMesh(input);
   if (gathered.positions.empty()) {
     return makeError(ErrorCode::kInvalidData, "expected a character with at least one mesh, found none",
@@ -61,13 +63,16 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
   std::vector<Vec3> canonical;
   canonical.reserve(analysisSource.size());
   for (const Vec3& p : analysisSource) canonical.push_back(toCanonical.apply(p));
-  Result<RigResult> rig = rigger.rig(RigMesh{canonical, analysisIndices}, options.rig);
+  AutoRigOptions rigOptions = options.rig;
+  if (options.progress) rigOptions.progress = progressRange(options.progress, 0.1f, 0.95f);
+  Result<RigResult> rig = rigger.rig(RigMesh{canonical, analysisIndices}, rigOptions);
   if (!rig) {
     Error error = rig.error();
     if (error.file.empty()) error.file = input.source.file;
     return error;
   }
 
+  if (!reportProgress(options.progress, 0.95f, "writing the rig")) return cancelledError("writing the rig");
   // Back to every gathered vertex: analysis → welded → original.
   VertexInfluences welded = decimated ? remapped(rig->influences, prepared->analysis->sourceToDecimated)
                                       : std::move(rig->influences);
@@ -134,6 +139,7 @@ Result<CharacterRig> rigCharacter(const Character& input, AutoRigger& rigger,
   }
   out.source.conversions.push_back("rigged by \"" + result.report.rigger + "\"; " + placement.sentence());
   if (Status valid = out.validate(); !valid) return valid.error();
+  if (!reportProgress(options.progress, 1.0f, "writing the rig")) return cancelledError("writing the rig");
   return result;
 }
 

@@ -225,6 +225,8 @@ Result<RigResult> ExternalRigger::rig(const RigMesh& mesh, const AutoRigOptions&
   spec.timeoutSeconds = config_.timeoutSeconds;
   spec.stdoutPath = scratch->file("stdout.txt");
   spec.stderrPath = scratch->file("stderr.txt");
+  const std::string stage = "running rigger \"" + config_.name + "\"";
+  if (!reportProgress(options.progress, 0.0f, stage)) return cancelledError(stage);
   Result<SubprocessOutcome> outcome = runSubprocess(spec);
   if (!outcome) {
     Error error = outcome.error();
@@ -279,6 +281,7 @@ Result<RigResult> ExternalRigger::rig(const RigMesh& mesh, const AutoRigOptions&
         " vertices had no skin weights from the tool: bound to their nearest joint");
   }
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!reportProgress(options.progress, 1.0f, stage)) return cancelledError(stage);
   return result;
 }
 

@@ -24,17 +24,27 @@ struct HeatSources {
   std::vector<HeatSource> ofVertex;
   std::vector<int> bones;
   int sourceVertices = 0;
+  bool cancelled = false;  // the progress callback stopped the search
 };
 
+constexpr std::size_t kHeatVerticesPerReport = 4096;
+
+// The heat sources of every vertex; reports to `progress` every kHeatVerticesPerReport vertices, as 0–0.5.
 HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std::uint32_t> globalIds,
                             const BoneSet& bones, const TriangleBvh* bvh, const HeatOptions& options,
-                            float diagonal) {
+                            float diagonal, const ProgressCallback& progress) {
   const float epsilon = 1e-5f * diagonal;
   const double minDistance = std::max(static_cast<double>(options.minDistanceFraction) * diagonal, 1e-9);
   NearestBoneQuery query(bones, bvh, epsilon);
   HeatSources sources;
   sources.ofVertex.resize(positions.size());
   for (std::size_t v = 0; v < positions.size(); ++v) {
+    if (v % kHeatVerticesPerReport == 0 &&
+        !reportProgress(progress, 0.5f * static_cast<float>(v) / static_cast<float>(positions.size()),
+                        "heat weights")) {
+      sources.cancelled = true;
+      return sources;
+    }
     const std::uint32_t id = globalIds.empty() ? static_cast<std::uint32_t>(v) : globalIds[v];
     query.measure(positions[v]);
     const std::span<const int> order = query.order();
@@ -104,10 +114,14 @@ void solveHeatColumns(const HeatLdlt& solver, HeatColumns& columns) {
 HeatResult computeHeatWeights(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
                               std::span<const std::uint32_t> globalIds, const BoneSet& bones,
                               const TriangleBvh* bvh, const HeatOptions& options, float diagonal,
-                              WeightTable& table) {
+                              WeightTable& table, const ProgressCallback& progress) {
   HeatResult result;
   const int n = static_cast<int>(positions.size());
-  const HeatSources sources = findHeatSources(positions, globalIds, bones, bvh, options, diagonal);
+  const HeatSources sources = findHeatSources(positions, globalIds, bones, bvh, options, diagonal, progress);
+  if (sources.cancelled || !reportProgress(progress, 0.5f, "heat weights")) {
+    result.outcome = HeatOutcome::kCancelled;
+    return result;
+  }
   result.sourceVertices = sources.sourceVertices;
   if (sources.sourceVertices == 0) {
     result.outcome = HeatOutcome::kNoVisibleBone;
@@ -123,6 +137,10 @@ HeatResult computeHeatWeights(std::span<const Vec3> positions, std::span<const s
   if (solver.info() != Eigen::Success) {
     result.outcome = HeatOutcome::kFactorizationFailed;
     result.detail = "expected a positive definite heat system, found the LDLT factorization failing";
+    return result;
+  }
+  if (!reportProgress(progress, 0.8f, "heat weights")) {
+    result.outcome = HeatOutcome::kCancelled;
     return result;
   }
   // Right-hand sides of the bones that heat at least one vertex, side by side.
@@ -153,6 +171,10 @@ HeatResult computeHeatWeights(std::span<const Vec3> positions, std::span<const s
           "expected finite heat weights, found a failed solve for bone " + std::to_string(heatedBones[c]);
       return result;
     }
+  }
+  if (!reportProgress(progress, 1.0f, "heat weights")) {
+    result.outcome = HeatOutcome::kCancelled;
+    return result;
   }
   for (int v = 0; v < n; ++v) {
     float* row = table.row(v);

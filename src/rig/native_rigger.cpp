@@ -5,11 +5,20 @@
 #include "rigforge/rig/weights.hpp"
 
 namespace rigforge {
+namespace {
+
+// The share of fitting in a native rig's progress; the weights get the rest. The fit works on a grid of a
+// fixed resolution (about 0.5 s on a synthetic humanoid, 70 % of its rig), bone heat grows with the mesh.
+constexpr float kNativeRigFitShare = 0.5f;
+
+}  // namespace
 
 NativeHumanoidRigger::NativeHumanoidRigger(HumanoidFitOptions fitOptions) : fitOptions_(fitOptions) {}
 
 Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  if (!reportProgress(options.progress, 0.0f, "fitting the skeleton"))
+    return cancelledError("fitting the skeleton");
   Result<HumanoidFit> fit = fitHumanoid(mesh.positions, mesh.indices, fitOptions_);
   Result<HumanoidConfidence> humanoid = assessHumanoid(
       mesh.positions, mesh.indices, fit ? std::span<const Vec3>(fit->joints) : std::span<const Vec3>());
@@ -28,8 +37,12 @@ Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOp
   }
   Result<Skeleton> skeleton = humanoidSkeleton(fit->joints);
   if (!skeleton) return skeleton.error();
+  if (!reportProgress(options.progress, kNativeRigFitShare, "fitting the skeleton"))
+    return cancelledError("fitting the skeleton");
+  WeightsOptions weightsOptions = options.weights;
+  if (options.progress) weightsOptions.progress = progressRange(options.progress, kNativeRigFitShare, 1.0f);
   const WeightsMesh weightsMesh{mesh.positions, mesh.indices};
-  Result<SkinWeights> weights = computeSkinWeights(weightsMesh, *skeleton, options.weights);
+  Result<SkinWeights> weights = computeSkinWeights(weightsMesh, *skeleton, weightsOptions);
   if (!weights) return weights.error();
 
   RigResult result;

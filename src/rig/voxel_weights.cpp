@@ -105,7 +105,8 @@ void voxelGeodesicDistances(const VoxelGrid& grid, std::span<const std::pair<int
 
 Result<VoxelWeightsResult> computeVoxelWeights(std::span<const Vec3> positions,
                                                std::span<const std::uint32_t> indices, const BoneSet& bones,
-                                               const VoxelOptions& options, WeightTable& table) {
+                                               const VoxelOptions& options, WeightTable& table,
+                                               const ProgressCallback& progress) {
   if (!(options.alpha >= 0.0f && options.alpha <= 1.0f) || !(options.exponent > 0.0f)) {
     return makeError(ErrorCode::kUsage,
                      "voxel falloff: expected alpha in [0, 1] and exponent > 0, found alpha " +
@@ -124,6 +125,8 @@ Result<VoxelWeightsResult> computeVoxelWeights(std::span<const Vec3> positions,
   }
   std::vector<float> distance;
   for (int bone = 0; bone < bones.boneCount(); ++bone) {
+    const float done = 0.1f + 0.9f * static_cast<float>(bone) / static_cast<float>(bones.boneCount());
+    if (!reportProgress(progress, done, "voxel weights")) return cancelledError("voxel weights");
     bool outside = false;
     const std::vector<std::pair<int, float>> seeds = boneSeeds(grid, bones, bone, outside);
     if (outside) result.bonesOutside.push_back(bone);
@@ -142,6 +145,7 @@ Result<VoxelWeightsResult> computeVoxelWeights(std::span<const Vec3> positions,
   for (std::size_t v = 0; v < positions.size(); ++v) {
     if (!rowUsable(table.row(static_cast<int>(v)), table.boneCount)) ++result.unreachedVertices;
   }
+  if (!reportProgress(progress, 1.0f, "voxel weights")) return cancelledError("voxel weights");
   return result;
 }
 

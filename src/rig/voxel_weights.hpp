@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bone_segments.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/rig/weights_options.hpp"
 #include "voxel_grid.hpp"
@@ -21,11 +22,13 @@ struct VoxelWeightsResult {
 
 // Geodesic voxel binding (Dionne & de Lasa 2013): voxelizes the mesh, runs Dijkstra from every bone through
 // the solid voxels (26-neighbourhood, Euclidean steps), and writes weight = (1 / ((1 − α) d + α d²))^exponent
-// (d in voxels, at the vertex's cell) to `table` (#positions by #bones). Fails only when the mesh cannot be
-// voxelized (empty, or bad options).
+// (d in voxels, at the vertex's cell) to `table` (#positions by #bones). `progress` hears "voxel weights"
+// once the grid is built (0.1) and after each bone's shortest paths. Fails when the mesh cannot be voxelized
+// (empty, or bad options) and with kCancelled when `progress` returns false (rows partly written).
 Result<VoxelWeightsResult> computeVoxelWeights(std::span<const Vec3> positions,
                                                std::span<const std::uint32_t> indices, const BoneSet& bones,
-                                               const VoxelOptions& options, WeightTable& table);
+                                               const VoxelOptions& options, WeightTable& table,
+                                               const ProgressCallback& progress);
 
 // Geodesic distances (metres) from the cells in `seeds` (with their start distances) through solid cells;
 // unreachable cells get +infinity. `distance` is resized to the grid's cell count.

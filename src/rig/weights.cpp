@@ -129,17 +129,25 @@ void copyRows(const WeightTable& local, std::span<const std::uint32_t> globalIds
   }
 }
 
-// Bone heat per component, with the fallback for each component heat cannot solve.
-void runHeat(const std::vector<ComponentMesh>& parts, const BoneSet& bones, const TriangleBvh& bvh,
-             const WeightsOptions& options, float diagonal, float meshExtent, WeightTable& table,
-             WeightsReport& report) {
+// Bone heat per component, with the fallback for each component heat cannot solve. Each component is its
+// share of the vertices in `progress`; cancelled when `progress` returns false.
+Status runHeat(const std::vector<ComponentMesh>& parts, const BoneSet& bones, const TriangleBvh& bvh,
+               const WeightsOptions& options, float diagonal, float meshExtent, WeightTable& table,
+               WeightsReport& report, const ProgressCallback& progress) {
   const float epsilon = 1e-5f * diagonal;
+  const float vertexCount = static_cast<float>(table.vertexCount);
+  std::size_t done = 0;  // vertices of the components before this one
   for (std::size_t c = 0; c < parts.size(); ++c) {
     const ComponentMesh& part = parts[c];
     ComponentWeightsReport& entry = report.components[c];
+    const ProgressCallback partProgress =
+        progressRange(progress, static_cast<float>(done) / vertexCount,
+                      static_cast<float>(done + part.positions.size()) / vertexCount);
+    done += part.positions.size();
     WeightTable local(static_cast<int>(part.positions.size()), bones.boneCount());
     const HeatResult heat = computeHeatWeights(part.positions, part.indices, part.globalIds, bones, &bvh,
-                                               options.heat, diagonal, local);
+                                               options.heat, diagonal, local, partProgress);
+    if (heat.outcome == HeatOutcome::kCancelled) return cancelledError("heat weights");
     if (heat.outcome == HeatOutcome::kSolved) {
       copyRows(local, part.globalIds, table);
       if (heat.degenerateTriangles > 0) {
@@ -159,18 +167,21 @@ void runHeat(const std::vector<ComponentMesh>& parts, const BoneSet& bones, cons
           static_cast<int>(std::ceil(options.voxel.resolution * extent(part.positions) / meshExtent));
       voxelOptions.resolution =
           std::min(options.voxel.resolution, std::max(scaled, 8 + 4 * voxelOptions.closingRadius));
-      Result<VoxelWeightsResult> voxel =
-          computeVoxelWeights(part.positions, part.indices, bones, voxelOptions, local);
+      // The failed heat solve reported up to 0.8 of the component at most; the fallback gets the rest.
+      Result<VoxelWeightsResult> voxel = computeVoxelWeights(
+          part.positions, part.indices, bones, voxelOptions, local, progressRange(partProgress, 0.8f, 1.0f));
       if (voxel) {
         copyRows(local, part.globalIds, table);
         continue;
       }
+      if (voxel.error().code == ErrorCode::kCancelled) return voxel.error();
       entry.method = WeightsMethod::kNearest;
       entry.note += "; voxel binding failed too: " + voxel.error().message;
     }
     computeNearestWeights(part.positions, part.globalIds, bones, &bvh, options.nearest, epsilon, local);
     copyRows(local, part.globalIds, table);
   }
+  return {};
 }
 
 }  // namespace
@@ -178,6 +189,7 @@ void runHeat(const std::vector<ComponentMesh>& parts, const BoneSet& bones, cons
 Result<SkinWeights> computeSkinWeights(const WeightsMesh& mesh, const Skeleton& skeleton,
                                        const WeightsOptions& options) {
   if (Status status = validateInput(mesh, skeleton, options); !status) return status.error();
+  const std::string stage = std::string(toString(options.method)) + " weights";
   Result<BoneSet> boneSet = buildBoneSet(skeleton, options.joints, options.leafLengthFraction);
   if (!boneSet) return boneSet.error();
   const BoneSet& bones = *boneSet;
@@ -206,14 +218,22 @@ Result<SkinWeights> computeSkinWeights(const WeightsMesh& mesh, const Skeleton& 
     report.components.push_back(entry);
   }
 
+  // Progress: the method's own 0.05–0.9 (bone heat per component, voxel paths per bone; nearest bone in one
+  // step), the rest setting up and finishing.
+  if (!reportProgress(options.progress, 0.0f, stage)) return cancelledError(stage);
   WeightTable table(static_cast<int>(mesh.positions.size()), bones.boneCount());
   std::unique_ptr<TriangleBvh> bvh;
   if (options.method == WeightsMethod::kHeat || options.nearest.visibility) {
     bvh = std::make_unique<TriangleBvh>(mesh.positions, mesh.indices);
   }
+  if (!reportProgress(options.progress, 0.05f, stage)) return cancelledError(stage);
+  const ProgressCallback methodProgress = progressRange(options.progress, 0.05f, 0.9f);
   switch (options.method) {
     case WeightsMethod::kHeat:
-      runHeat(parts, bones, *bvh, options, diagonal, std::max(extent(mesh.positions), 1e-6f), table, report);
+      if (Status status = runHeat(parts, bones, *bvh, options, diagonal,
+                                  std::max(extent(mesh.positions), 1e-6f), table, report, methodProgress);
+          !status)
+        return status.error();
       break;
     case WeightsMethod::kNearest: {
       const int blind =
@@ -227,7 +247,7 @@ Result<SkinWeights> computeSkinWeights(const WeightsMesh& mesh, const Skeleton& 
     }
     case WeightsMethod::kVoxel: {
       Result<VoxelWeightsResult> voxel =
-          computeVoxelWeights(mesh.positions, mesh.indices, bones, options.voxel, table);
+          computeVoxelWeights(mesh.positions, mesh.indices, bones, options.voxel, table, methodProgress);
       if (!voxel) return voxel.error();
       for (int bone : voxel->bonesOutside) {
         report.warnings.push_back(
@@ -238,6 +258,8 @@ Result<SkinWeights> computeSkinWeights(const WeightsMesh& mesh, const Skeleton& 
     }
   }
 
+  if (!reportProgress(options.progress, 0.9f, "finishing weights"))
+    return cancelledError("finishing weights");
   std::vector<std::uint32_t> unusable;
   for (int v = 0; v < table.vertexCount; ++v) {
     if (!rowUsable(table.row(v), table.boneCount)) unusable.push_back(static_cast<std::uint32_t>(v));
@@ -255,6 +277,8 @@ Result<SkinWeights> computeSkinWeights(const WeightsMesh& mesh, const Skeleton& 
   }
   smoothWeightTable(table, mesh.indices, options.smoothIterations, options.smoothStrength);
   out.influences = toInfluences(table, bones.joints, options.influences, options.pruneBelow);
+  if (!reportProgress(options.progress, 1.0f, "finishing weights"))
+    return cancelledError("finishing weights");
   return out;
 }
 

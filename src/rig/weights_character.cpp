@@ -196,8 +196,12 @@ Result<CharacterWeightsReport> recomputeCharacterWeights(Character& character,
     }
   }
   CharacterWeightsReport report;
+  CharacterWeightsOptions skeletonOptions = options;  // its weights' progress: one share per skeleton
+  const float skeletons = static_cast<float>(work.skeletons.size());
   for (int s = 0; s < static_cast<int>(work.skeletons.size()); ++s) {
-    if (Status status = weighSkeleton(work, s, options, report); !status) return status.error();
+    skeletonOptions.weights.progress = progressRange(
+        options.weights.progress, static_cast<float>(s) / skeletons, static_cast<float>(s + 1) / skeletons);
+    if (Status status = weighSkeleton(work, s, skeletonOptions, report); !status) return status.error();
   }
   if (report.skeletons.empty()) {
     return makeError(ErrorCode::kUsage, "expected a skeleton with a mesh placed on it, found none",

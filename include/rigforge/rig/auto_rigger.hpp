@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rigforge/core/mesh.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/core/skeleton.hpp"
 #include "rigforge/rig/humanoid_check.hpp"
@@ -27,6 +28,8 @@ struct RigMesh {
 struct AutoRigOptions {
   WeightsOptions weights;  // how skin weights are computed when the rigger does not supply them
   bool force = false;  // rig a mesh the humanoid check refuses (confidence below kHumanoidThreshold), warning
+  ProgressCallback progress;  // the rigger's stages ("fitting the skeleton", then the weights'); when set it
+                              // also drives the weights, in place of weights.progress
 };
 
 // What a rigger detected, assumed and warned about, in sentences a person reads, plus what an external tool

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "rigforge/core/character.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/rig/auto_rigger.hpp"
 #include "rigforge/rig/mesh_prepare.hpp"
 #include "rigforge/rig/rig_placement.hpp"
@@ -21,6 +22,9 @@ struct CharacterRigOptions {
   // (they live in armature, above it): a caller that wants a profile's names passes
   // profileRenaming(*findNameProfile("mixamo"), *findNameProfile("vrm")) (armature/name_profile.hpp).
   std::map<std::string, std::string> jointNames;
+  // "preparing the mesh" up to 0.1, the rigger's stages up to 0.95 (in place of rig.progress), then
+  // "writing the rig"; returning false cancels with kCancelled.
+  ProgressCallback progress;
 };
 
 // A rigged character and how it came to be: the preparation's sentences, then the rigger's report.

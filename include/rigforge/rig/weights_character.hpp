@@ -15,7 +15,8 @@ enum class WeightsJointSource {
 };
 
 // Options of recomputeCharacterWeights: the weights options (their `joints` are ignored: the deforming
-// joints are those of the existing skins, or every joint when a skeleton has none) and the joint source.
+// joints are those of the existing skins, or every joint when a skeleton has none; their `progress` hears
+// each skeleton's weights as its share of the whole) and the joint source.
 struct CharacterWeightsOptions {
   WeightsOptions weights;
   WeightsJointSource jointSource = WeightsJointSource::kRest;

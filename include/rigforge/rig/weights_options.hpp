@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "rigforge/core/progress.hpp"
 #include "rigforge/rig/laplacian.hpp"
 
 namespace rigforge {
@@ -59,6 +60,10 @@ struct WeightsOptions {
   NearestOptions nearest;
   HeatOptions heat;
   VoxelOptions voxel;
+  // "heat weights" (per connected component: every 4096 vertices' heat sources, the factorization, the
+  // solve of all bones), "voxel weights" (per bone) or "nearest weights" (start and end only), then
+  // "finishing weights"; returning false cancels with kCancelled.
+  ProgressCallback progress;
 };
 
 // What happened to one connected component of the mesh.
