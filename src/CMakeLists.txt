@@ -23,7 +23,7 @@ rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge
                    rigforge::retarget rigforge::rig
                    PRIVATE_DEPS rigforge::io orocos_kdl_peer)
 rigforge_embed_files(rigforge_eval NAME evalProfiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/eval/*.json)
-# The editor's document, commands, file actions, viewport scene and mathematics, without window code (the studio
-# app draws it).
+# The editor's document, commands, file actions, viewport scene, background jobs and mathematics, without
+# window code (the studio app draws it).
 rigforge_add_layer(editor PUBLIC_DEPS rigforge::core rigforge::io rigforge::render
-                   PRIVATE_DEPS rigforge::kinematics rigforge::document)
+                   PRIVATE_DEPS rigforge::kinematics rigforge::document Threads::Threads)
