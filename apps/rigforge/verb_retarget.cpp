@@ -5,11 +5,13 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "cli.hpp"
 #include "import_flags.hpp"
+#include "progress_line.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/armature/chain_map_file.hpp"
 #include "rigforge/eval/retarget_metrics.hpp"
@@ -154,8 +156,16 @@ SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOption
     characterOptions.map = std::move(loaded->map);
     characterOptions.mapName = options.map;
   }
-  Result<CharacterRetarget> retargeted =
-      retargetCharacter(*source, clipIndex, target.character, target.side, characterOptions);
+  Result<CharacterRetarget> retargeted = [&] {
+    // A line for a single source only: sources retargeted in parallel would overwrite each other's.
+    std::optional<ProgressLine> progress;
+    CharacterRetargetOptions shown = characterOptions;  // with a callback that refers to `progress`
+    if (options.sources.size() == 1) {
+      progress.emplace("retargeting " + outcome.source);
+      shown.progress = progress->callback();
+    }
+    return retargetCharacter(*source, clipIndex, target.character, target.side, shown);
+  }();
   if (!retargeted) return fail(retargeted.error());
   outcome.sourceReference = retargeted->retargeter.sourceReference();
   outcome.targetReference = retargeted->retargeter.targetReference();

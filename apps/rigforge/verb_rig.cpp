@@ -120,7 +120,9 @@ Status runRig(const RigOptions& options) {
   if (!loaded) return loaded.error();
   Result<CharacterRig> rigged = [&] {
     ProgressLine progress("rigging " + options.input + " with " + (*rigger)->name());
-    return rigCharacter(*loaded, **rigger, rigOptions);
+    CharacterRigOptions shown = rigOptions;  // with a callback that refers to `progress`
+    shown.progress = progress.callback();
+    return rigCharacter(*loaded, **rigger, shown);
   }();
   if (!rigged) return rigged.error();
   {

@@ -77,7 +77,9 @@ Status runWeights(const WeightsVerbOptions& options) {
   Character& character = *loaded;
   Result<CharacterWeightsReport> report = [&] {
     ProgressLine progress("computing " + options.method + " weights");
-    return recomputeCharacterWeights(character, weightsOptions);
+    CharacterWeightsOptions shown = weightsOptions;  // with a callback that refers to `progress`
+    shown.weights.progress = progress.callback();
+    return recomputeCharacterWeights(character, shown);
   }();
   if (!report) {
     Error error = report.error();
