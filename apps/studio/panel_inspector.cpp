@@ -28,7 +28,8 @@ void inspectorJoint(StudioSession& session, const editor::DocumentCharacter& eac
   }
   if (!each.character.skins.empty()) {
     ImGui::Checkbox("Show its skin weights", &session.highlights.weightsOfSelection);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Colour the meshes by this joint's weights (blue 0, red 1)");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Colour the meshes by this joint's weights (blue 0, red 1)");
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Rest pose (parent space)");
@@ -134,6 +135,10 @@ void drawInspector(StudioSession& session, const PanelRect& rect) {
     }
     if (ImGui::BeginTabItem("IK", nullptr, bringForward(PropertiesTab::kIk))) {
       drawIkTab(session);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Rig", nullptr, bringForward(PropertiesTab::kRig))) {
+      drawRigTab(session);
       ImGui::EndTabItem();
     }
     session.bringTabForward = PropertiesTab::kNone;

@@ -50,6 +50,16 @@ void drawMenuBar(StudioSession& session) {
     if (ImGui::MenuItem("Frame All", "Home")) frameAll(session);
     ImGui::EndMenu();
   }
+  if (session.job) {
+    // The job in progress at the bar's right end, with its stage and a way to stop it.
+    const std::string text = session.job->label() + "  " + session.job->stage();
+    const float width = ImGui::CalcTextSize(text.c_str()).x + 260.0f;
+    ImGui::SetCursorPosX(ImGui::GetWindowWidth() - width);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::SetNextItemWidth(160.0f);
+    ImGui::ProgressBar(session.job->fraction(), ImVec2(160.0f, 0.0f));
+    if (ImGui::SmallButton(session.job->cancelRequested() ? "Cancelling" : "Cancel")) session.job->cancel();
+  }
   ImGui::EndMainMenuBar();
 }
 

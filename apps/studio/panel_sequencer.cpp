@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "panels.hpp"
@@ -94,7 +94,8 @@ void sequencerKeyButtons(StudioSession& session) {
     const Pose pose = editor::shownPose(*character, session.playback.time);
     submit(session, std::make_unique<editor::SetPoseKeys>(
                         character->id, session.playback.time,
-                        std::vector<editor::JointKey>{{selection.joint, pose.local[static_cast<size_t>(selection.joint)]}},
+                        std::vector<editor::JointKey>{
+                            {selection.joint, pose.local[static_cast<size_t>(selection.joint)]}},
                         "Set key"));
   }
   ImGui::SameLine();

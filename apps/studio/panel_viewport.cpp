@@ -135,11 +135,12 @@ void drawViewport(StudioSession& session, ViewportTarget& gpu, const PanelRect& 
     viewportHandleMouse(session);
     // While a clip plays the meshes move every frame: the hover then looks for joints only (a mesh pick would
     // refit every mesh's hierarchy each frame); a click still picks meshes.
-    const editor::Ray ray =
-        session.camera.rayThrough(session.pointer.x, session.pointer.y, session.viewportWidth, session.viewportHeight);
+    const editor::Ray ray = session.camera.rayThrough(session.pointer.x, session.pointer.y,
+                                                      session.viewportWidth, session.viewportHeight);
     if (session.playback.playing) {
       const editor::JointPick joint = session.viewport.pickJoint(ray);
-      session.highlights.hover = joint.hit() ? editor::Selection{joint.character, joint.joint} : editor::Selection{};
+      session.highlights.hover =
+          joint.hit() ? editor::Selection{joint.character, joint.joint} : editor::Selection{};
     } else {
       session.highlights.hover = pickAt(session, ray);
     }

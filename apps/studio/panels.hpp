@@ -37,10 +37,11 @@ struct ViewportTarget {
 void drawMenuBar(StudioSession& session);
 void drawOutliner(StudioSession& session, const PanelRect& rect);
 void drawViewport(StudioSession& session, ViewportTarget& gpu, const PanelRect& rect);
-// The right column: the inspector, the retarget panel and the IK panel as tabs.
+// The right column: the inspector, the retarget, IK and rig panels as tabs.
 void drawInspector(StudioSession& session, const PanelRect& rect);
 void drawRetargetTab(StudioSession& session);
 void drawIkTab(StudioSession& session);
+void drawRigTab(StudioSession& session);
 void drawSequencer(StudioSession& session, const PanelRect& rect);
 void drawLog(StudioSession& session, const PanelRect& rect);
 // The modal prompts: open a file, export, and the question on quit with unsaved changes.

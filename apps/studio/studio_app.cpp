@@ -15,6 +15,7 @@
 #include "rigforge/document/atomic_file.hpp"
 #include "rigforge/render/image.hpp"
 #include "studio_actions.hpp"
+#include "studio_jobs.hpp"
 #include "studio_script.hpp"
 
 namespace rigforge::studio {
@@ -160,8 +161,8 @@ int runStudio(const StudioOptions& options) {
   int shotDelay = 0;
   double lastTime = glfwGetTime();
   while (true) {
-    const bool busy =
-        script.has_value() || session.playback.playing || framesToDraw > 0 || !pendingShot.empty();
+    const bool busy = script.has_value() || session.playback.playing || framesToDraw > 0 ||
+                      !pendingShot.empty() || jobRunning(session);
     if (busy) {
       glfwPollEvents();
     } else {
@@ -176,12 +177,18 @@ int runStudio(const StudioOptions& options) {
       session.playback.advance(static_cast<float>(now - lastTime), range.start, range.end);
     lastTime = now;
 
+    pollJob(session);
     for (const std::string& file : session.droppedFiles) (void)openFile(session, file);
     session.droppedFiles.clear();
     if (script && pendingShot.empty()) {
-      if (script->finished()) {
+      if (script->finished() && !jobRunning(session)) {
         if (!script->status()) {
           std::fprintf(stderr, "rigforge-studio: %s\n", script->status().error().toString().c_str());
+          exitCode = 1;
+        } else if (session.jobFailed) {
+          std::fprintf(stderr,
+                       "rigforge-studio: %s: the background job of the last action failed (see the log)\n",
+                       options.scriptPath.c_str());
           exitCode = 1;
         }
         pendingShot = options.screenshotPath.empty() ? "-" : options.screenshotPath;

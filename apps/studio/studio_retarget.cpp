@@ -7,6 +7,7 @@
 #include "rigforge/editor/document_commands.hpp"
 #include "rigforge/editor/retarget_actions.hpp"
 #include "rigforge/editor/retarget_commands.hpp"
+#include "studio_jobs.hpp"
 
 namespace rigforge::studio {
 namespace {
@@ -140,15 +141,18 @@ Status saveChainMapFile(StudioSession& session, const std::string& path) {
 
 Status retargetNow(StudioSession& session) {
   if (Status status = ensurePairing(session); !status) return retargetLogged(session, status);
-  Result<editor::DocumentCharacter> result = editor::runRetarget(session.document, *session.pairing);
-  if (!result) return retargetLogged(session, result.error());
-  const RetargetMetrics& metrics = result->retargeted->metrics;
-  session.log.info("retargeted " + std::to_string(metrics.frames) + " frames in " +
-                   std::to_string(result->retargeted->seconds).substr(0, 5) +
-                   " s: " + result->retargeted->label);
-  return retargetLogged(
-      session,
-      session.history.execute(session.document, std::make_unique<editor::AddCharacter>(std::move(*result))));
+  Result<editor::RetargetRunInput> input = editor::retargetRunInput(session.document, *session.pairing);
+  if (!input) return retargetLogged(session, input.error());
+  const std::string label =
+      "Retargeting " + input->source.character.name + " onto " + input->target.character.name;
+  return startJob(
+      session, label,
+      [input =
+           std::move(*input)](const ProgressCallback& progress) -> Result<std::unique_ptr<editor::Command>> {
+        Result<editor::DocumentCharacter> result = editor::runRetarget(input, progress);
+        if (!result) return result.error();
+        return std::unique_ptr<editor::Command>(std::make_unique<editor::AddCharacter>(std::move(*result)));
+      });
 }
 
 }  // namespace rigforge::studio

@@ -10,6 +10,7 @@
 #include "rigforge/editor/pose_keys.hpp"
 #include "rigforge/editor/retarget_commands.hpp"
 #include "studio_actions.hpp"
+#include "studio_jobs.hpp"
 #include "studio_retarget.hpp"
 #include "studio_viewport_tools.hpp"
 
@@ -128,6 +129,17 @@ Result<StudioScript> StudioScript::load(const std::string& path) {
 ScriptEffect StudioScript::step(StudioSession& session) {
   ScriptEffect effect;
   if (finished()) return effect;
+  // A job (retarget, rig, weights) ends before the next action; the script stops if it failed.
+  const bool cancelNext = next_ < actions_.size() && actions_[next_].value("do", "") == "cancel-job";
+  if (jobRunning(session) && !cancelNext) return effect;
+  if (session.jobFailed) {
+    session.jobFailed = false;
+    status_ =
+        makeError(ErrorCode::kInvalidData,
+                  "expected the background job of the action before to succeed, it failed (see the log)",
+                  path_, "/actions/" + std::to_string(next_ - 1));
+    return effect;
+  }
   if (waitFrames_ > 0) {
     --waitFrames_;
     return effect;
@@ -255,14 +267,17 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
   } else if (verb == "tab") {
     const std::string name = reader.require<std::string>("name");
     if (!reader.status()) return reader.status();
-    if (name != "inspector" && name != "retarget" && name != "ik") {
+    const PropertiesTab tab = name == "inspector"  ? PropertiesTab::kInspector
+                              : name == "retarget" ? PropertiesTab::kRetarget
+                              : name == "ik"       ? PropertiesTab::kIk
+                              : name == "rig"      ? PropertiesTab::kRig
+                                                   : PropertiesTab::kNone;
+    if (tab == PropertiesTab::kNone) {
       return makeError(ErrorCode::kUsage,
-                       "expected \"inspector\", \"retarget\" or \"ik\", found \"" + name + "\"", path_,
-                       place + "/name");
+                       "expected \"inspector\", \"retarget\", \"ik\" or \"rig\", found \"" + name + "\"",
+                       path_, place + "/name");
     }
-    session.bringTabForward = name == "retarget" ? PropertiesTab::kRetarget
-                              : name == "ik"     ? PropertiesTab::kIk
-                                                 : PropertiesTab::kInspector;
+    session.bringTabForward = tab;
   } else if (verb == "retarget") {
     status = retargetNow(session);
   } else if (verb == "retarget-options") {
@@ -381,8 +396,23 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
           scriptRunCommand(session, std::make_unique<editor::DeleteKeys>(selected->id, session.playback.time,
                                                                          std::vector<int>{selection.joint}));
     }
-  } else if (verb == "weights") {
+  } else if (verb == "show-weights") {
     session.highlights.weightsOfSelection = reader.get<bool>("on", true);
+  } else if (verb == "rig" || verb == "recompute-weights") {
+    const editor::CharacterId id = character();
+    const std::string method = reader.get<std::string>("weights", "heat");
+    const std::string profile = reader.get<std::string>("profile", "mixamo");
+    const std::string rigger = reader.get<std::string>("rigger", "native");
+    if (!reader.status()) return reader.status();
+    const std::optional<WeightsMethod> weights = parseWeightsMethod(method);
+    if (!weights) {
+      return makeError(ErrorCode::kUsage, "expected heat, voxel or nearest, found \"" + method + "\"", path_,
+                       place + "/weights");
+    }
+    status = verb == "rig" ? startRig(session, id, rigger, profile, *weights)
+                           : startWeights(session, id, *weights);
+  } else if (verb == "cancel-job") {
+    if (session.job) session.job->cancel();
   } else if (verb == "export") {
     const std::string file = reader.require<std::string>("path");
     if (!reader.status()) return reader.status();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rigforge/editor/background_job.hpp"
 #include "rigforge/editor/command.hpp"
 #include "rigforge/editor/document.hpp"
 #include "rigforge/editor/gizmo.hpp"
@@ -16,6 +17,7 @@
 #include "rigforge/editor/preferences.hpp"
 #include "rigforge/editor/retarget_actions.hpp"
 #include "rigforge/editor/viewport_scene.hpp"
+#include "rigforge/rig/weights_options.hpp"
 
 namespace rigforge::studio {
 
@@ -57,8 +59,15 @@ struct ViewportTools {
   bool dragged = false;                 // a tool drag ran since the press (the release then selects nothing)
 };
 
+// What the rig panel will do when asked: which rigger, joint names and weights.
+struct RigPanelChoices {
+  std::string rigger = "native";  // "native" or a rigger of the preferences' riggers config
+  std::string profile = "mixamo";
+  WeightsMethod weights = WeightsMethod::kHeat;
+};
+
 // The tabs of the right column.
-enum class PropertiesTab { kNone, kInspector, kRetarget, kIk };
+enum class PropertiesTab { kNone, kInspector, kRetarget, kIk, kRig };
 
 // Everything one studio window works on: the document and its history, the log, the transport, the camera,
 // the viewport's posed scene, the preferences, and what the panels show (sizes, prompts, the quit question).
@@ -82,9 +91,15 @@ struct StudioSession {
   std::optional<editor::RetargetPairing> pairing;
   std::string pairingError;  // why there is no pairing, for the panel
 
+  // The long call running in the background (a retarget, a rig, a weights pass), at most one; its result is a
+  // command, run when it finishes.
+  std::unique_ptr<editor::BackgroundJob<std::unique_ptr<editor::Command>>> job;
+  bool jobFailed = false;  // the last job ended in an error or was cancelled (scripts stop on it)
+
   StudioLayout layout;
   PathPrompt openPrompt;
   PathPrompt exportPrompt;
+  RigPanelChoices rigChoices;
   PropertiesTab bringTabForward = PropertiesTab::kNone;  // a tab to show at the next frame (menus, scripts)
   PathPrompt loadMapPrompt;
   PathPrompt saveMapPrompt;

@@ -1,8 +1,8 @@
 // The editor's CPU work per frame and when opening a file, on synthetic characters made in code: two skinned
-// humanoids of about 50k vertices playing a clip side by side (sampling, skinning, the scene, the highlights),
-// a joint pick and a mesh pick per frame (the hover), and opening a 50k-vertex GLB up to its first posed scene.
-// The GPU's part (uploading and drawing the scene, ImGui) is not in these figures: docs/PERFORMANCE.md gives the
-// studio's own frame times under Xvfb beside them.
+// humanoids of about 50k vertices playing a clip side by side (sampling, skinning, the scene, the
+// highlights), a joint pick and a mesh pick per frame (the hover), and opening a 50k-vertex GLB up to its
+// first posed scene. The GPU's part (uploading and drawing the scene, ImGui) is not in these figures:
+// docs/PERFORMANCE.md gives the studio's own frame times under Xvfb beside them.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -23,7 +23,7 @@ namespace rigforge {
 namespace {
 
 constexpr float kBenchVoxel = 0.007f;  // marching-cubes spacing that gives about 50k vertices
-constexpr int kBenchFrames = 240;       // two seconds at 120 fps
+constexpr int kBenchFrames = 240;      // two seconds at 120 fps
 
 // A synthetic A-pose humanoid of about 50k vertices, skinned by nearest-bone weights, with a two-second clip
 // swinging its arms and legs.

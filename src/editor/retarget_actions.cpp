@@ -92,35 +92,44 @@ const ChainMap& effectiveChainMap(const Document& document, const RetargetPairin
   return document.retarget.map ? *document.retarget.map : pairing.automatic;
 }
 
-Result<DocumentCharacter> runRetarget(const Document& document, const RetargetPairing& pairing) {
+Result<RetargetRunInput> retargetRunInput(const Document& document, const RetargetPairing& pairing) {
   if (!pairing.matches(document)) {
     return makeError(ErrorCode::kUsage, "expected the retarget pairing of the current source and target");
   }
-  const DocumentCharacter& source = *document.find(pairing.source);
-  const DocumentCharacter& target = *document.find(pairing.target);
+  RetargetRunInput input;
+  input.source = *document.find(pairing.source);
+  input.target = *document.find(pairing.target);
+  input.pairing = pairing;
+  input.setup = document.retarget;
+  input.run = document.retargetRuns + 1;
+  input.placement = placementBeside(document, input.target.character);
+  return input;
+}
+
+Result<DocumentCharacter> runRetarget(const RetargetRunInput& input, const ProgressCallback& progress) {
   CharacterRetargetOptions options;
-  options.retarget = document.retarget.options();
-  if (document.retarget.map) {
-    options.map = *document.retarget.map;
-    options.mapName = document.retarget.mapOrigin;
+  options.retarget = input.setup.options();
+  options.progress = progress;
+  if (input.setup.map) {
+    options.map = *input.setup.map;
+    options.mapName = input.setup.mapOrigin;
   }
   const auto started = std::chrono::steady_clock::now();
-  Result<CharacterRetarget> retargeted =
-      retargetCharacter(source.character, source.clip, target.character, pairing.targetSide, options);
+  Result<CharacterRetarget> retargeted = retargetCharacter(
+      input.source.character, input.source.clip, input.target.character, input.pairing.targetSide, options);
   if (!retargeted) return retargeted.error();
   RetargetProvenance provenance;
-  provenance.source = source.id;
-  provenance.target = target.id;
-  provenance.label = document.retarget.describe();
+  provenance.source = input.source.id;
+  provenance.target = input.target.id;
+  provenance.label = input.setup.describe();
   provenance.metrics = computeRetargetMetrics(retargeted->retargeter, retargeted->record);
   provenance.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   DocumentCharacter result;
   result.character = std::move(retargeted->character);
-  result.character.name = target.character.name + " <- " + source.character.name + " #" +
-                          std::to_string(document.retargetRuns + 1);
-  result.path = "";
+  result.character.name =
+      input.target.character.name + " <- " + input.source.character.name + " #" + std::to_string(input.run);
   result.clip = result.character.clips.empty() ? -1 : 0;
-  result.placement = placementBeside(document, result.character);
+  result.placement = input.placement;
   result.retargeted = std::move(provenance);
   return result;
 }

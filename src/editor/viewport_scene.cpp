@@ -45,7 +45,8 @@ void viewportDrawnMeshes(const DocumentCharacter& character, std::vector<SceneMe
   }
   for (size_t m = 0; m < c.meshes.size(); ++m) {
     if (placed[m]) continue;
-    for (const Primitive& primitive : c.meshes[m].primitives) drawn.push_back({character.id, &primitive, nullptr, -1});
+    for (const Primitive& primitive : c.meshes[m].primitives)
+      drawn.push_back({character.id, &primitive, nullptr, -1});
   }
 }
 

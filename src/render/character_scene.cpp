@@ -161,7 +161,8 @@ int CharacterPoser::meshCount() const {
   if (!options_.showMeshes) return 0;
   const Character& character = *character_;
   size_t count = 0;
-  for (const MeshInstance& instance : character.instances) count += character.meshes[instance.mesh].primitives.size();
+  for (const MeshInstance& instance : character.instances)
+    count += character.meshes[instance.mesh].primitives.size();
   for (int mesh : unplacedMeshes_) count += character.meshes[mesh].primitives.size();
   return static_cast<int>(count);
 }
@@ -178,7 +179,8 @@ Scene CharacterPoser::pose(float timeSeconds) {
   return scene;
 }
 
-void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes, std::span<SceneSkeleton> skeletons) {
+void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes,
+                              std::span<SceneSkeleton> skeletons) {
   const Character& character = *character_;
   model_.resize(character.skeletons.size());
   for (size_t s = 0; s < character.skeletons.size(); ++s) {
@@ -199,7 +201,8 @@ void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes, st
                       : character.meshes.empty()    ? 1.0f
                                                     : 0.4f;
     drawn.jointPositions.resize(model_[s].size());
-    for (size_t j = 0; j < model_[s].size(); ++j) drawn.jointPositions[j] = model_[s][j].topRightCorner<3, 1>();
+    for (size_t j = 0; j < model_[s].size(); ++j)
+      drawn.jointPositions[j] = model_[s][j].topRightCorner<3, 1>();
   }
   if (meshes.empty()) return;
 
@@ -208,7 +211,8 @@ void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes, st
                                 const std::vector<float>* weights) {
     SceneMesh& drawn = meshes[slot++];
     // A mesh this poser filled before keeps its triangles and colours: only the vertices move.
-    const bool fresh = drawn.positions.size() != primitive.positions.size() || drawn.colors.size() != primitive.positions.size();
+    const bool fresh = drawn.positions.size() != primitive.positions.size() ||
+                       drawn.colors.size() != primitive.positions.size();
     drawn.positions.resize(primitive.positions.size());
     const bool hasNormals = primitive.normals.size() == primitive.positions.size();
     if (hasNormals) drawn.normals.resize(primitive.normals.size());

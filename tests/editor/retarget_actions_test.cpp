@@ -70,7 +70,7 @@ TEST(RetargetActions, ARunGivesTheTargetWithTheNewClipAndItsFigures) {
   RetargetFixture fixture;
   Result<RetargetPairing> pairing = prepareRetargetPairing(fixture.document);
   ASSERT_TRUE(pairing) << pairing.error().toString();
-  Result<DocumentCharacter> result = runRetarget(fixture.document, *pairing);
+  Result<DocumentCharacter> result = runRetarget(retargetRunInput(fixture.document, *pairing).value());
   ASSERT_TRUE(result) << result.error().toString();
   ASSERT_TRUE(result->retargeted.has_value());
   const DocumentCharacter& target = *fixture.document.find(fixture.document.secondary);
@@ -101,7 +101,7 @@ TEST(RetargetActions, ADroppedChainKeepsItsRestPoseInTheResult) {
   setup.mapOrigin = "edited";
   ASSERT_TRUE(
       fixture.history.execute(fixture.document, std::make_unique<SetRetargetSetup>(setup, "Drop arm.L")));
-  Result<DocumentCharacter> result = runRetarget(fixture.document, *pairing);
+  Result<DocumentCharacter> result = runRetarget(retargetRunInput(fixture.document, *pairing).value());
   ASSERT_TRUE(result) << result.error().toString();
   EXPECT_EQ(result->retargeted->label.rfind("edited map", 0), 0u) << result->retargeted->label;
   const Skeleton& skeleton = result->character.skeletons[0];
@@ -121,7 +121,7 @@ TEST(RetargetActions, ADroppedChainKeepsItsRestPoseInTheResult) {
   // The undriven arm stays at rest; driven by the automatic map, the same joint swings.
   EXPECT_LT(largestTurn(result->character), 1e-4f);
   ASSERT_TRUE(fixture.history.undo(fixture.document));
-  Result<DocumentCharacter> automatic = runRetarget(fixture.document, *pairing);
+  Result<DocumentCharacter> automatic = runRetarget(retargetRunInput(fixture.document, *pairing).value());
   ASSERT_TRUE(automatic) << automatic.error().toString();
   EXPECT_GT(largestTurn(automatic->character), 0.05f);
 }

@@ -115,7 +115,6 @@ TEST(ViewportScene, AnEditIsSeenAtTheNextUpdate) {
 }  // namespace
 }  // namespace rigforge::editor
 
-
 namespace rigforge::editor {
 namespace {
 
@@ -123,7 +122,8 @@ TEST(ViewportScene, AClickOnTheSkinPicksTheJointMovingItMost) {
   Document document;
   History history;
   MessageLog log;
-  Result<CharacterId> bcn = openCharacterFile(document, history, log, rigforge::testing::modelPath("X/BCN_Epileptic.X"));
+  Result<CharacterId> bcn =
+      openCharacterFile(document, history, log, rigforge::testing::modelPath("X/BCN_Epileptic.X"));
   ASSERT_TRUE(bcn) << bcn.error().toString();
   ViewportScene viewport;
   ASSERT_TRUE(viewport.update(document, 0.0f, {}));
@@ -143,16 +143,19 @@ TEST(ViewportScene, AClickOnTheSkinPicksTheJointMovingItMost) {
   // Empty space misses; a second pick after the pose changes refits and still hits.
   EXPECT_FALSE(viewport.pickMesh(Ray{Vec3(0.0f, 10.0f, 2.0f), -Vec3::UnitZ()}).hit());
   ASSERT_TRUE(viewport.update(document, 0.5f, {}));
-  EXPECT_TRUE(viewport.pickMesh(Ray{viewport.find(*bcn)->joints[skeleton.findJoint("B_Spine2")] + Vec3(0.0f, 0.0f, 2.0f),
-                                    -Vec3::UnitZ()})
-                  .hit());
+  EXPECT_TRUE(
+      viewport
+          .pickMesh(Ray{viewport.find(*bcn)->joints[skeleton.findJoint("B_Spine2")] + Vec3(0.0f, 0.0f, 2.0f),
+                        -Vec3::UnitZ()})
+          .hit());
 }
 
 TEST(ViewportScene, TheSelectedJointsWeightsColourItsMeshes) {
   Document document;
   History history;
   MessageLog log;
-  Result<CharacterId> bcn = openCharacterFile(document, history, log, rigforge::testing::modelPath("X/BCN_Epileptic.X"));
+  Result<CharacterId> bcn =
+      openCharacterFile(document, history, log, rigforge::testing::modelPath("X/BCN_Epileptic.X"));
   ASSERT_TRUE(bcn);
   const int knee = document.find(*bcn)->character.skeletons[0].findJoint("B_Knee_Left");
   ASSERT_TRUE(history.execute(document, std::make_unique<Select>(Selection{*bcn, knee})));

@@ -82,3 +82,70 @@ TEST(StudioWorkflow, RetargetFixAChainDragAFootUndoExportForBlender) {
 
 }  // namespace
 }  // namespace rigforge::testing
+
+namespace rigforge::testing {
+namespace {
+
+TEST(StudioRig, RigsAMeshInTheBackgroundWeightsItAgainAndUndoes) {
+  const std::string folder = outputDir("StudioRig.RigAndWeights");
+  const std::string script = writeStudioScript(folder, "rig.json", R"([
+    {"do": "open", "path": ")" + modelPath("BLEND/HUMAN.blend") + R"("},
+    {"do": "tab", "name": "rig"},
+    {"do": "rig", "character": 1, "profile": "vrm", "weights": "nearest"},
+    {"do": "select", "character": 2, "joint": "leftUpperLeg"},
+    {"do": "show-weights", "on": true},
+    {"do": "recompute-weights", "character": 2, "weights": "heat"},
+    {"do": "frame-all"}])");
+  const StudioRun run = runStudio(folder, {"--script", script});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  ASSERT_EQ(run.state["characters"].size(), 2u);
+  EXPECT_EQ(run.state["characters"][1]["name"], "HUMAN (rigged)");
+  EXPECT_GE(run.state["characters"][1]["joints"].get<int>(), 20);
+  EXPECT_EQ(run.state["selection"]["jointName"], "leftUpperLeg");  // VRM's names
+  EXPECT_EQ(run.state["history"]["undoLabel"], "heat weights");
+  // Placed beside the mesh it was made from.
+  EXPECT_GT(run.state["characters"][1]["placement"][0].get<float>(), 0.3f);
+
+  const std::string undo = writeStudioScript(folder, "undo.json", R"([
+    {"do": "open", "path": ")" + modelPath("BLEND/HUMAN.blend") + R"("},
+    {"do": "rig", "character": 1, "weights": "nearest"},
+    {"do": "undo"}])");
+  const StudioRun undone = runStudio(folder, {"--script", undo}, false);
+  ASSERT_EQ(undone.exitCode, 0) << undone.err;
+  EXPECT_EQ(undone.state["characters"].size(), 1u);
+}
+
+TEST(StudioRig, ACancelledJobChangesNothing) {
+  const std::string folder = outputDir("StudioRig.Cancel");
+  const std::string script = writeStudioScript(folder, "cancel.json", R"([
+    {"do": "open", "path": ")" + modelPath("BLEND/HUMAN.blend") + R"("},
+    {"do": "rig", "character": 1},
+    {"do": "cancel-job"}])");
+  const StudioRun run = runStudio(folder, {"--script", script}, false);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(run.state["characters"].size(), 1u);
+  bool cancelled = false;
+  for (const nlohmann::json& message : run.state["log"]) {
+    cancelled = cancelled || message["text"].get<std::string>().find("cancelled") != std::string::npos;
+  }
+  EXPECT_TRUE(cancelled) << run.state["log"].dump(2);
+}
+
+TEST(StudioRig, AMeshThatIsNoHumanIsRefusedWithTheReason) {
+  const std::string folder = outputDir("StudioRig.NotHuman");
+  const std::string script = writeStudioScript(folder, "spider.json", R"([
+    {"do": "open", "path": ")" + modelPath("OBJ/spider.obj") + R"("},
+    {"do": "rig", "character": 1}])");
+  const StudioRun run = runStudio(folder, {"--script", script}, false);
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_EQ(run.state["characters"].size(), 1u);
+  bool refused = false;
+  for (const nlohmann::json& message : run.state["log"]) {
+    refused = refused || (message["level"] == "error" &&
+                          message["text"].get<std::string>().find("humanoid") != std::string::npos);
+  }
+  EXPECT_TRUE(refused) << run.state["log"].dump(2);
+}
+
+}  // namespace
+}  // namespace rigforge::testing

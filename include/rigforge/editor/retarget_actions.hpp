@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "rigforge/armature/chain_map.hpp"
+#include "rigforge/core/progress.hpp"
 #include "rigforge/core/result.hpp"
 #include "rigforge/editor/document.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
@@ -45,10 +46,26 @@ float pairScore(const RetargetPairing& pairing, const ChainEnds& sourceEnds, con
 // The map the next run uses: the document's edited map, else the automatic one.
 const ChainMap& effectiveChainMap(const Document& document, const RetargetPairing& pairing);
 
-// Retargets the primary's shown clip onto the secondary with the document's setup (retargetCharacter), and
-// returns the result as a character to open (AddCharacter): the target with the new clip, named
-// "<target> ← <source> #n", placed beside the others, with its provenance and metrics. Fails with the
-// library's error (an unresolvable edited map names the chain).
-Result<DocumentCharacter> runRetarget(const Document& document, const RetargetPairing& pairing);
+// Everything a retarget run reads, copied out of the document when it starts, so that the run can go on in
+// a background job while the user keeps editing.
+struct RetargetRunInput {
+  DocumentCharacter source;  // the primary as it was, showing the clip to retarget
+  DocumentCharacter target;  // the secondary as it was
+  RetargetPairing pairing;
+  RetargetSetup setup;
+  int run = 0;                    // the number the result will carry when opened
+  Vec3 placement = Vec3::Zero();  // world metres: where the result will stand, beside what is open
+};
+
+// The input of a run of the document's current source, target and setup; fails when `pairing` no longer
+// describes them.
+Result<RetargetRunInput> retargetRunInput(const Document& document, const RetargetPairing& pairing);
+
+// Retargets the source's shown clip onto the target with the setup (retargetCharacter, reporting to
+// `progress`, which may cancel), and returns the result as a character to open (AddCharacter): the target
+// with the new clip, named "<target> <- <source> #n", at the input's placement, with its provenance and
+// metrics. Fails with the library's error (an unresolvable edited map names the chain; a cancel is
+// kCancelled).
+Result<DocumentCharacter> runRetarget(const RetargetRunInput& input, const ProgressCallback& progress = {});
 
 }  // namespace rigforge::editor

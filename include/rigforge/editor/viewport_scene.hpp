@@ -51,7 +51,7 @@ struct MeshPick {
 // What the viewport draws over the characters besides the selection: the joint under the mouse, and whether
 // the selected joint's skin weights colour its character's meshes as a heat map.
 struct ViewportHighlights {
-  Selection hover;             // the character or joint under the mouse, or empty
+  Selection hover;  // the character or joint under the mouse, or empty
   bool weightsOfSelection = false;
 };
 
@@ -59,7 +59,8 @@ struct ViewportHighlights {
 // (sampled, skinned and placed), the selection, the hover and the two roles drawn over it (the selected joint
 // as a bright ball, the primary character in a solid box, the secondary in a faint one), and the posed
 // joints for picking. It keeps one CharacterPoser per character and makes them again when the document's
-// revision changes, so an unchanged document is only re-posed, into the same buffers (no allocation per frame).
+// revision changes, so an unchanged document is only re-posed, into the same buffers (no allocation per
+// frame).
 class ViewportScene {
  public:
   // Poses every visible character at `timeSeconds` of its shown clip. Fails (naming the character) only on
@@ -93,8 +94,8 @@ class ViewportScene {
   std::vector<SceneMeshSource> drawn_;  // one per scene_.meshes entry
   std::vector<TriangleBvh> meshBvhs_;   // one per scene_.meshes entry once picked; empty before
   std::uint64_t bvhRevision_ = ~std::uint64_t{0};
-  bool bvhStale_ = true;                // the meshes moved since the hierarchies were fitted
-  float posedTime_ = -1.0f;             // seconds: the time scene_ was posed at
+  bool bvhStale_ = true;     // the meshes moved since the hierarchies were fitted
+  float posedTime_ = -1.0f;  // seconds: the time scene_ was posed at
   std::vector<PosedCharacter> posed_;
   Scene scene_;
 };
