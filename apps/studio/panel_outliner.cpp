@@ -95,6 +95,20 @@ void outlinerCharacter(StudioSession& session, const editor::DocumentCharacter& 
       }
       ImGui::PopID();
     }
+    if (!each.ik.chains.empty() && ImGui::TreeNode("ik", "IK chains (%zu)", each.ik.chains.size())) {
+      for (const ArmatureChain& entry : each.ik.chains) {
+        const editor::Selection target{each.id, entry.chain.joints.back()};
+        if (ImGui::Selectable(entry.chain.name.c_str(), session.document.selection == target)) {
+          submit(session, std::make_unique<editor::Select>(target));
+        }
+        if (ImGui::IsItemHovered()) {
+          ImGui::SetTooltip("%s, %zu joints, %zu limits: click to select its effector",
+                            toString(entry.chain.solver), entry.chain.joints.size(),
+                            entry.chain.constraints.size());
+        }
+      }
+      ImGui::TreePop();
+    }
     if (!each.character.meshes.empty() &&
         ImGui::TreeNode("meshes", "Meshes (%zu)", each.character.meshes.size())) {
       for (const Mesh& mesh : each.character.meshes) {

@@ -122,12 +122,12 @@ void retargetResults(StudioSession& session) {
   if (!ImGui::BeginTable("results", 8, flags)) return;
   ImGui::TableSetupColumn("show");
   ImGui::TableSetupColumn("#");
-  ImGui::TableSetupColumn("setup");
   ImGui::TableSetupColumn("effector mm");
   ImGui::TableSetupColumn("sliding cm");
   ImGui::TableSetupColumn("source cm");
   ImGui::TableSetupColumn("below floor cm");
   ImGui::TableSetupColumn("us/frame");
+  ImGui::TableSetupColumn("setup");
   ImGui::TableHeadersRow();
   for (const editor::DocumentCharacter& each : session.document.characters) {
     if (!each.retargeted) continue;
@@ -145,8 +145,6 @@ void retargetResults(StudioSession& session) {
       submit(session, std::make_unique<editor::Select>(editor::Selection{each.id, -1}));
     }
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(run.label.c_str());
-    ImGui::TableNextColumn();
     ImGui::Text("%.1f", 1000.0 * m.effectorErrorMean);
     ImGui::TableNextColumn();
     ImGui::Text("%.2f", m.footSlidingAfterCm);
@@ -156,6 +154,8 @@ void retargetResults(StudioSession& session) {
     ImGui::Text("%.2f", 100.0 * m.floorPenetrationMax);
     ImGui::TableNextColumn();
     ImGui::Text("%.1f", 1e6 * m.secondsPerFrame);
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(run.label.c_str());
     ImGui::PopID();
   }
   ImGui::EndTable();

@@ -354,6 +354,38 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
                               .translation;
     status = scriptDrag(session, scriptPixel(session, effector),
                         scriptPixel(session, effector + Vec3(by[0], by[1], by[2])), steps);
+  } else if (verb == "ik-limit") {
+    // A limit on a joint of chain `chain` of the selected character: a cone (`angle`), a hinge (`min`, `max`
+    // about the joint's rest X) or a twist (`min`, `max`), angles in degrees.
+    const int chain = reader.require<int>("chain");
+    const std::string joint = reader.require<std::string>("joint");
+    const std::string kind = reader.require<std::string>("kind");
+    const float angle = reader.get<float>("angle", 45.0f);
+    const float low = reader.get<float>("min", -90.0f);
+    const float high = reader.get<float>("max", 90.0f);
+    if (!reader.status()) return reader.status();
+    const editor::DocumentCharacter* selected = session.document.find(session.document.selection.character);
+    if (selected == nullptr || chain < 0 || chain >= static_cast<int>(selected->ik.chains.size())) {
+      return makeError(ErrorCode::kUsage, "expected a chain of the selected character", path_,
+                       place + "/chain");
+    }
+    if (kind != "cone" && kind != "hinge" && kind != "twist") {
+      return makeError(ErrorCode::kUsage, "expected cone, hinge or twist, found \"" + kind + "\"", path_,
+                       place + "/kind");
+    }
+    IkChain edited = selected->ik.chains[static_cast<size_t>(chain)].chain;
+    JointConstraint limit;
+    limit.joint = selected->character.skeletons[0].findJoint(joint);
+    limit.kind = kind == "cone"    ? ConstraintKind::kBallSocket
+                 : kind == "hinge" ? ConstraintKind::kHinge
+                                   : ConstraintKind::kTwist;
+    if (kind == "hinge") limit.axis = Vec3::UnitX();
+    limit.coneAngle = angle * kScriptDegrees;
+    limit.minAngle = low * kScriptDegrees;
+    limit.maxAngle = high * kScriptDegrees;
+    edited.constraints.push_back(limit);
+    status = scriptRunCommand(
+        session, std::make_unique<editor::SetIkChain>(selected->id, chain, edited, "Joint limit"));
   } else if (verb == "gizmo") {
     const std::string mode = reader.get<std::string>("mode", "translate");
     const std::string space = reader.get<std::string>("space", "world");

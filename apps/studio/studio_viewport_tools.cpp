@@ -1,5 +1,6 @@
 #include "studio_viewport_tools.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -143,6 +144,71 @@ void toolsDrawGizmo(const StudioSession& session, const editor::Gizmo& gizmo, Im
   }
 }
 
+// The limits of one chain drawn where they act: a cone as its rim and four lines from the joint, a hinge and
+// a twist as the arc of the allowed angles, all in the joint's rest frame under its posed parent.
+void toolsDrawLimits(const StudioSession& session, const editor::DocumentCharacter& character,
+                     const IkChain& chain, ImDrawList& draw, const ImVec2& origin) {
+  const Skeleton& skeleton = character.character.skeletons[0];
+  const auto at = [&](const Vec3& point) { return toolsScreen(origin, toolsProject(session, point)); };
+  const ImU32 color = IM_COL32(120, 230, 230, 200);
+  for (const JointConstraint& limit : chain.constraints) {
+    const int joint = limit.joint;
+    const int parent = skeleton.parents[static_cast<size_t>(joint)];
+    const Transform world = editor::shownJointWorld(character, joint, session.playback.time);
+    Quat restFrame = skeleton.restPose[static_cast<size_t>(joint)].rotation;
+    if (parent != kNoParent) {
+      restFrame = editor::shownJointWorld(character, parent, session.playback.time).rotation * restFrame;
+    }
+    // The bone: towards the chain's next joint, +Y for the effector.
+    Vec3 bone = Vec3::UnitY();
+    float length = 0.1f;
+    const auto next = std::find(chain.joints.begin(), chain.joints.end(), joint);
+    if (next != chain.joints.end() && next + 1 != chain.joints.end()) {
+      const Vec3 local = skeleton.restPose[static_cast<size_t>(*(next + 1))].translation;
+      if (local.norm() > 1e-6f) {
+        bone = local.normalized();
+        length = local.norm() * world.scale.x();
+      }
+    }
+    const Vec3 boneWorld = (restFrame * bone).normalized();
+    const auto arc = [&](const Vec3& axis, const Vec3& from, float radius, float a0, float a1) {
+      std::array<ImVec2, 33> points;
+      for (int k = 0; k <= 32; ++k) {
+        const float angle = a0 + (a1 - a0) * static_cast<float>(k) / 32.0f;
+        points[static_cast<size_t>(k)] =
+            at(world.translation + Eigen::AngleAxisf(angle, axis) * from * radius);
+      }
+      draw.AddPolyline(points.data(), 33, color, ImDrawFlags_None, 1.5f);
+      draw.AddLine(at(world.translation), points.front(), color, 1.0f);
+      draw.AddLine(at(world.translation), points.back(), color, 1.0f);
+    };
+    switch (limit.kind) {
+      case ConstraintKind::kBallSocket: {
+        const Vec3 axis =
+            (restFrame * (limit.axis.norm() > 1e-6f ? limit.axis.normalized() : bone)).normalized();
+        const Vec3 rim = Eigen::AngleAxisf(limit.coneAngle, axis.unitOrthogonal()) * axis;
+        std::array<ImVec2, 32> circle;
+        for (int k = 0; k < 32; ++k) {
+          const Vec3 point = Eigen::AngleAxisf(6.2831853f * static_cast<float>(k) / 32.0f, axis) * rim;
+          circle[static_cast<size_t>(k)] = at(world.translation + point * length * 0.6f);
+          if (k % 8 == 0) draw.AddLine(at(world.translation), circle[static_cast<size_t>(k)], color, 1.0f);
+        }
+        draw.AddPolyline(circle.data(), 32, color, ImDrawFlags_Closed, 1.5f);
+        break;
+      }
+      case ConstraintKind::kHinge: {
+        const Vec3 axis = (restFrame * limit.axis.normalized()).normalized();
+        const Vec3 from = (boneWorld - axis * boneWorld.dot(axis)).normalized();
+        arc(axis, from, length * 0.6f, limit.minAngle, limit.maxAngle);
+        break;
+      }
+      case ConstraintKind::kTwist:
+        arc(boneWorld, boneWorld.unitOrthogonal(), length * 0.3f, limit.minAngle, limit.maxAngle);
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 bool pressTool(StudioSession& session, const Vec2& pixel) {
@@ -236,6 +302,7 @@ void drawViewportTools(const StudioSession& session, ImDrawList& draw, const ImV
     }
     draw.AddPolyline(line.data(), static_cast<int>(line.size()), kIkColor & 0xA0FFFFFFu, ImDrawFlags_None,
                      2.0f);
+    toolsDrawLimits(session, *character, character->ik.chains[c].chain, draw, origin);
     const bool lit =
         session.tools.ikHover == static_cast<int>(c) || session.tools.ikDragChain == static_cast<int>(c);
     draw.AddCircle(line.back(), kIkHandlePixels, lit ? kHoverColor : kIkColor, 0, 2.5f);
