@@ -13,27 +13,47 @@ namespace rigforge {
 
 namespace {
 
-// The joint that carries root motion: the joint both legs hang from (a root above the hips, as Maya
-// files have, only places the body), else the first joint of the lowest spine limb, else of the first limb.
+bool isAncestorOrSelf(const Skeleton& skeleton, int ancestor, int joint) {
+  for (int j = joint; j != kNoParent; j = skeleton.parents[static_cast<size_t>(j)]) {
+    if (j == ancestor) return true;
+  }
+  return false;
+}
+
+// `joint`, or its lowest ancestor that `other` hangs from too; kNoParent when they are in different trees.
+int commonAncestor(const Skeleton& skeleton, int joint, int other) {
+  while (joint != kNoParent && !isAncestorOrSelf(skeleton, joint, other))
+    joint = skeleton.parents[static_cast<size_t>(joint)];
+  return joint;
+}
+
+// The joint that carries root motion: the lowest joint both legs and the upper body (every spine, neck and
+// arm limb that does not carry the legs) hang from, so that moving it moves the whole body. Usually that is
+// the joint both legs hang from (a root above the hips, as Maya files have, only places the body); a split
+// pelvis hangs the legs from one child and the spine from another (3ds Max's Biped: B_Root_Pelvis_L over
+// B_LowerPelvis with the legs and B_Root_Pelvis_T with the spine), and then it is the joint above both.
+// Without two legs: the first joint of the lowest spine limb, else of the first limb.
 int pelvisJoint(const Skeleton& skeleton, const LimbSet& limbs) {
   const int legL = limbs.find(LimbLabel::kLegL);
   const int legR = limbs.find(LimbLabel::kLegR);
   if (legL >= 0 && legR >= 0) {
     const int parentL = skeleton.parents[static_cast<size_t>(limbs.limbs[static_cast<size_t>(legL)].root())];
     const int parentR = skeleton.parents[static_cast<size_t>(limbs.limbs[static_cast<size_t>(legR)].root())];
-    if (parentL == parentR && parentL != kNoParent) return parentL;
+    int pelvis =
+        parentL == kNoParent || parentR == kNoParent ? kNoParent : commonAncestor(skeleton, parentL, parentR);
+    for (const Limb& limb : limbs.limbs) {
+      const LimbKind kind = kindOf(limb.label);
+      if (pelvis == kNoParent || limb.joints.empty() || isAncestorOrSelf(skeleton, limb.root(), pelvis) ||
+          (kind != LimbKind::kSpine && kind != LimbKind::kNeck && kind != LimbKind::kArm))
+        continue;
+      if (const int above = commonAncestor(skeleton, pelvis, limb.root()); above != kNoParent) pelvis = above;
+    }
+    if (pelvis != kNoParent) return pelvis;
   }
   for (const Limb& limb : limbs.limbs) {
     if (limb.label == LimbLabel::kSpine && !limb.joints.empty()) return limb.root();
   }
   return limbs.limbs.empty() || limbs.limbs.front().joints.empty() ? 0 : limbs.limbs.front().root();
-}
-
-bool isAncestorOrSelf(const Skeleton& skeleton, int ancestor, int joint) {
-  for (int j = joint; j != kNoParent; j = skeleton.parents[static_cast<size_t>(j)]) {
-    if (j == ancestor) return true;
-  }
-  return false;
 }
 
 float pathLength(std::span<const Vec3> positions, std::span<const int> joints) {

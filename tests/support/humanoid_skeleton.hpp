@@ -10,9 +10,9 @@
 // The one synthetic humanoid skeleton of the tests and benchmarks: Mixamo-style joints in a T-pose (+Y up,
 // facing +Z, left +X, toes about 2 cm above y = 0), bone lengths jittered per seed (the same for both
 // sides), with options for the variations matching and retargeting must survive: spine joint count, forearm
-// twist joints, hip-offset joints, a missing arm, a tail, fingers, end sites, longer legs, another up axis or
-// facing, a mirror image, swapped or meaningless names. (Meshes with ground truth come from the rig layer's
-// generateHumanoid.)
+// twist joints, hip-offset joints, a split pelvis, a missing arm, a tail, fingers, end sites, longer legs,
+// another up axis or facing, a mirror image, swapped or meaningless names. (Meshes with ground truth come
+// from the rig layer's generateHumanoid.)
 namespace rigforge::testing {
 
 enum class Naming {
@@ -27,6 +27,9 @@ struct HumanoidSpec {
   int spineJoints = 3;     // joints between the hips and the neck
   int armTwistJoints = 0;  // joints between the forearm and the hand ("LeftForeArmTwist1", …)
   bool hipJoints = false;  // a hip-offset joint above each upper leg ("LeftHipJoint", as CMU files have)
+  // The hips split as 3ds Max's Biped splits them (BCN_Epileptic): the legs hang from "LowerPelvis", about 7
+  // cm below the hips, and the spine from "UpperPelvis", at the hips; every other joint stays where it was.
+  bool splitPelvis = false;
   bool leftArm = true;
   bool rightArm = true;
   bool fingers = true;                  // five three-joint fingers per hand
@@ -54,6 +57,11 @@ class HumanoidBuilder {
     const int hips =
         skeleton_.addJoint(nameOf("Hips"), kNoParent, Transform{hipsPosition, spec_.orientation});
     int spine = hips;
+    int legs = hips;
+    if (spec_.splitPelvis) {
+      legs = add("LowerPelvis", hips, Vec3(0.0f, -0.07f, 0.0f), 0);
+      spine = add("UpperPelvis", hips, Vec3::Zero(), 0);
+    }
     for (int s = 0; s < spec_.spineJoints; ++s) {
       const std::string name = s == 0 ? "Spine" : "Spine" + std::to_string(s);
       spine = add(name, spine, Vec3(0.0f, (s == 0 ? 0.1f : 0.0f) + 0.4f / spec_.spineJoints, -0.005f), 0);
@@ -65,7 +73,7 @@ class HumanoidBuilder {
       const float x = side[0] == 'L' ? 1.0f : -1.0f;
       if ((x > 0 && spec_.leftArm) || (x < 0 && spec_.rightArm)) addArm(side, x, spine);
     }
-    for (const char* side : {"Left", "Right"}) addLeg(side, side[0] == 'L' ? 1.0f : -1.0f, hips);
+    for (const char* side : {"Left", "Right"}) addLeg(side, side[0] == 'L' ? 1.0f : -1.0f, hips, legs);
     if (spec_.tail) {
       int tail = add("Tail", hips, Vec3(0.0f, 0.0f, -0.1f), 4);
       for (int t = 1; t < 5; ++t) tail = add("Tail" + std::to_string(t), tail, Vec3(0.0f, -0.04f, -0.12f), 4);
@@ -94,25 +102,29 @@ class HumanoidBuilder {
     }
   }
 
-  void addLeg(const std::string& side, float x, int hips) {
-    int top = hips;
+  // A leg hanging from `legs`, placed as if it hung from `hips` (they differ for a split pelvis).
+  void addLeg(const std::string& side, float x, int hips, int legs) {
+    const Vec3 below =
+        legs == hips ? Vec3::Zero() : skeleton_.restPose[static_cast<size_t>(legs)].translation;
+    int top = legs;
     Vec3 toUpLeg(0.09f * x, -0.05f, 0.0f);
     if (spec_.hipJoints) {
-      top = add(side + "HipJoint", hips, Vec3(0.02f * x, -0.02f, 0.0f), 10);
+      top = add(side + "HipJoint", legs, Vec3(0.02f * x, -0.02f, 0.0f), 10, below);
       toUpLeg = Vec3(0.07f * x, -0.03f, 0.0f);
     }
-    const int upLeg = add(side + "UpLeg", top, toUpLeg, 10);
+    const int upLeg = add(side + "UpLeg", top, toUpLeg, 10, top == legs ? below : Vec3::Zero());
     const int leg = add(side + "Leg", upLeg, Vec3(0.0f, -0.45f * spec_.legLength, 0.0f), 11);
     const int foot = add(side + "Foot", leg, Vec3(0.0f, -0.42f * spec_.legLength, 0.0f), 12);
     const int toe = add(side + "ToeBase", foot, Vec3(0.0f, -0.06f, 0.12f), 13);
     if (spec_.endSites) add(side + "Toe_End", toe, Vec3(0.0f, 0.0f, 0.06f), 14);
   }
 
-  // Adds a joint with a jittered offset (`bone` selects the jitter, shared by both sides).
-  int add(const std::string& name, int parent, Vec3 offset, int bone) {
+  // Adds a joint with a jittered offset (`bone` selects the jitter, shared by both sides), less `shift` (an
+  // offset already jittered, scaled and mirrored).
+  int add(const std::string& name, int parent, Vec3 offset, int bone, const Vec3& shift = Vec3::Zero()) {
     offset *= jitter_[static_cast<size_t>(bone)] * spec_.scale;
     if (spec_.mirrored) offset.x() = -offset.x();
-    return skeleton_.addJoint(nameOf(name), parent, Transform{offset});
+    return skeleton_.addJoint(nameOf(name), parent, Transform{Vec3(offset - shift)});
   }
 
   std::string nameOf(std::string name) const {

@@ -119,9 +119,9 @@ class Retargeter {
   const BodyHull& targetHull() const { return hull_; }
   const Skeleton& source() const { return source_; }
   const Skeleton& target() const { return target_; }
-  Quat alignment() const { return alignment_; }   // source model → target model
-  float rootScale() const { return rootScale_; }  // factor on root translations
-  int targetPelvis() const { return targetPelvis_; }
+  Quat alignment() const { return alignment_; }       // source model → target model
+  float rootScale() const { return rootScale_; }      // factor on root translations
+  int targetPelvis() const { return targetPelvis_; }  // the joint carrying root motion
   const ReferencePoseInfo& sourceReference() const { return sourceReference_; }
   const ReferencePoseInfo& targetReference() const { return targetReference_; }
 
