@@ -134,8 +134,9 @@ TEST(RetargetFloor, PlantedFeetStandOnTheTargetsFloor) {
   const FloorRun onBcn = retargetOnto(walk, bcn);
   const std::vector<float> bcnGaps = plantedFootGaps(bcn, onBcn);
   ASSERT_GT(bcnGaps.size(), 100u);
-  // Measured: median 0.0, 90 % within 1.2 cm, worst 3.8 cm (the artist's blend of shin and foot weights
-  // lifts the sole's lowest vertex where the hull's 52 points per joint do not see it).
+  // Measured: median 0.0, 90 % within 0.9 cm, worst 1.5 cm (the artist's blend of shin and foot weights
+  // lifts the sole's lowest vertex where the hull's 52 points per joint do not see it); 1.2 and 3.8 cm before
+  // the pelvis carried the upper body.
   EXPECT_LT(std::abs(quantile(bcnGaps, 0.5)), 0.01f);
   EXPECT_LT(quantile(bcnGaps, 0.9), 0.015f);
   EXPECT_GT(bcnGaps.front(), -0.01f) << "no planted foot under the floor";

@@ -108,8 +108,9 @@ TEST(RetargetRealData, CmuWalkOntoBcnEpileptic) {
   EXPECT_EQ(ends.at("RightHand"), "B_Hand_Right");
   EXPECT_EQ(ends.at("LeftFoot"), "B_Ankle_Left");
   EXPECT_EQ(ends.at("RightFoot"), "B_Ankle_Right");
-  // Counted over every joint (not only the feet) of the bare skeleton, without its skin: measured 6.9 cm, a
-  // knee the IK bends below the floor (the floor tests measure the skinned character).
+  // Counted over every joint (not only the feet) of the bare skeleton, without its skin: measured 7.4 cm (6.9
+  // before the pelvis carried the upper body), a knee the IK bends below the floor (the floor tests measure
+  // the skinned character).
   expectCleanRetarget(run, free, 0.5, 0.08);
 
   const std::string path = testing::outputDir("retarget_bcn") + "/01_01_on_bcn.glb";
@@ -143,8 +144,9 @@ TEST(RetargetRealData, CmuWalkOntoTestwuson) {
   const std::map<std::string, std::string> ends = chainEnds(run);
   EXPECT_EQ(ends.at("LeftFoot"), "HindLeg_L_03");
   EXPECT_EQ(ends.at("RightFoot"), "HindLeg_R_03");
-  // A creature: measured 0.041 cm sliding against 0.026 before contacts, and 42 cm whole-body penetration
-  // (its body hangs below the hind legs' floor); only the feet's figures are asserted tightly.
+  // A creature: measured 0.060 cm sliding against 0.31 before contacts, and 9.2 cm whole-body penetration
+  // (before the root carried the forelegs too: 0.041 against 0.026, and 42 cm, its front half left at rest
+  // while the hind legs walked); only the feet's figures are asserted tightly.
   expectCleanRetarget(run, free, 2.0, 0.45);
   const std::string path = testing::outputDir("retarget_wuson") + "/01_01_on_wuson.glb";
   ASSERT_TRUE(saveCharacter(withRetargetedClip(target.character, run.result.clip, false), path).ok());
