@@ -16,20 +16,22 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-10}
 bash "$root/scripts/setup.sh"
 
-echo "== release build (warnings are errors) =="
+echo "== release build (warnings are errors) ($(date +%T)) =="
 bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON -DRIGFORGE_BUILD_BENCH=OFF
+echo "-- release tests ($(date +%T))"
 ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)" --timeout 600
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) =="
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) ($(date +%T)) =="
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
   -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_BENCH=OFF \
   -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_STUDIO=OFF
+echo "-- sanitizer tests ($(date +%T))"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200 \
   --exclude-regex "^BlenderImport\\.|$(bash "$root/scripts/sanitizer-long-tests.sh")"
 
-echo "== fuzz smoke runs (${fuzz_seconds} s each, $(nproc) at a time) =="
+echo "== fuzz smoke runs (${fuzz_seconds} s each, $(nproc) at a time) ($(date +%T)) =="
 # One fuzzer for RIGFORGE_FUZZ_SECONDS from a copy of its seed corpus, its last lines into $2.
 fuzz_one() {
   local fuzzer=$1 log=$2
@@ -61,4 +63,4 @@ if [[ $failed -ne 0 ]]; then
   echo "a fuzz smoke run failed (see its exit status above)" >&2
   exit 1
 fi
-echo "all test stages passed"
+echo "all test stages passed ($(date +%T))"

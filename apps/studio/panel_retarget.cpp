@@ -1,5 +1,6 @@
 #include <imgui.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -19,16 +20,29 @@ void retargetSubmitSetup(StudioSession& session, const editor::RetargetSetup& se
   submit(session, std::make_unique<editor::SetRetargetSetup>(setup, what));
 }
 
+// The limb scale of the chains labelled `label` (the setup's own limb scale until changed), dragged from 0
+// (the source's positions) to 1 (scaled to the target's limbs).
+void retargetChainScale(StudioSession& session, LimbLabel label) {
+  editor::RetargetSetup setup = session.document.retarget;
+  float scale = setup.options().limbScaleOf(label);
+  ImGui::SetNextItemWidth(-1.0f);
+  if (!ImGui::DragFloat("##scale", &scale, 0.01f, 0.0f, 1.0f, "%.2f")) return;
+  std::erase_if(setup.chainLimbScales, [label](const auto& entry) { return entry.first == label; });
+  setup.chainLimbScales.emplace_back(label, std::clamp(scale, 0.0f, 1.0f));
+  retargetSubmitSetup(session, setup, (std::string("Limb scale ") + toString(label)).c_str());
+}
+
 void retargetMapTable(StudioSession& session, const editor::RetargetPairing& pairing) {
   const ChainMap& map = editor::effectiveChainMap(session.document, pairing);
   ImGui::Text("Chain map: %s",
               session.document.retarget.map ? session.document.retarget.mapOrigin.c_str() : "automatic");
   const ImGuiTableFlags flags =
       ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
-  if (!ImGui::BeginTable("chain-map", 4, flags)) return;
+  if (!ImGui::BeginTable("chain-map", 5, flags)) return;
   ImGui::TableSetupColumn("target chain", ImGuiTableColumnFlags_WidthStretch, 1.2f);
   ImGui::TableSetupColumn("driven by (source)", ImGuiTableColumnFlags_WidthStretch, 1.2f);
   ImGui::TableSetupColumn("score", ImGuiTableColumnFlags_WidthFixed, 44.0f);
+  ImGui::TableSetupColumn("limb scale", ImGuiTableColumnFlags_WidthFixed, 54.0f);
   ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 22.0f);
   ImGui::TableHeadersRow();
   int row = 0;
@@ -53,6 +67,8 @@ void retargetMapTable(StudioSession& session, const editor::RetargetPairing& pai
     ImGui::TableNextColumn();
     if (pair.score >= 0.0f) ImGui::Text("%.2f", pair.score);
     ImGui::TableNextColumn();
+    retargetChainScale(session, pair.label);
+    ImGui::TableNextColumn();
     if (ImGui::SmallButton("x")) (void)dropChainPair(session, target);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Drop: the target chain keeps its rest pose");
     ImGui::PopID();
@@ -64,6 +80,7 @@ void retargetMapTable(StudioSession& session, const editor::RetargetPairing& pai
     ImGui::TextDisabled("%s", retargetEndsText(target).c_str());
     ImGui::TableNextColumn();
     sourceCombo(target, "(unmatched: add)");
+    ImGui::TableNextColumn();
     ImGui::TableNextColumn();
     ImGui::TableNextColumn();
     ImGui::PopID();

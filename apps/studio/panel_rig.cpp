@@ -1,4 +1,5 @@
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <string>
 
@@ -50,8 +51,12 @@ void drawRigTab(StudioSession& session) {
     }
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("External riggers come from the riggers config in the preferences");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("External riggers come from the riggers config below");
+  ImGui::InputText("Riggers config", &session.preferences.riggersConfig);
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "A rigforge config JSON listing external riggers (RigNet, ...); kept in the preferences");
+  }
   if (ImGui::BeginCombo("Joint names", choices.profile.c_str())) {
     for (const char* profile : kRigProfiles) {
       if (ImGui::Selectable(profile, choices.profile == profile)) choices.profile = profile;

@@ -289,7 +289,22 @@ Status StudioScript::run(StudioSession& session, const nlohmann::json& action, c
     setup.ik = reader.get<bool>("ik", setup.ik);
     setup.smoothing = reader.get<bool>("smoothing", setup.smoothing);
     const std::string solver = reader.get<std::string>("solver", "");
+    const nlohmann::json chainScales = reader.get<nlohmann::json>("chainLimbScale", nlohmann::json::object());
     if (!reader.status()) return reader.status();
+    if (!chainScales.is_object()) {
+      return makeError(ErrorCode::kUsage, "expected an object of limb labels and scales", path_,
+                       place + "/chainLimbScale");
+    }
+    for (const auto& [name, value] : chainScales.items()) {
+      const std::optional<LimbLabel> label = parseLimbLabel(name);
+      if (!label || !value.is_number()) {
+        return makeError(ErrorCode::kUsage,
+                         "expected a limb label (arm.L, leg.R, …) and a number, found \"" + name + "\"",
+                         path_, place + "/chainLimbScale/" + name);
+      }
+      std::erase_if(setup.chainLimbScales, [&](const auto& entry) { return entry.first == *label; });
+      setup.chainLimbScales.emplace_back(*label, value.get<float>());
+    }
     if (solver == "default") {
       setup.solver.reset();
     } else if (!solver.empty()) {

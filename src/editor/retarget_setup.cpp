@@ -5,6 +5,7 @@ namespace rigforge::editor {
 RetargetOptions RetargetSetup::options() const {
   RetargetOptions options;
   options.limbScale = limbScale;
+  options.limbScaleByLabel = chainLimbScales;
   options.root.rootScale = rootScale;
   options.root.inPlace = inPlace;
   options.contacts.enabled = contacts;
@@ -25,6 +26,9 @@ std::string RetargetSetup::describe() const {
   if (inPlace) text += ", in place";
   if (smoothing) text += ", smoothed";
   if (limbScale != 1.0f) text += ", limb scale " + std::to_string(limbScale).substr(0, 4);
+  for (const auto& [label, scale] : chainLimbScales) {
+    text += std::string(", ") + toString(label) + " scale " + std::to_string(scale).substr(0, 4);
+  }
   if (rootScale != 1.0f) text += ", root scale " + std::to_string(rootScale).substr(0, 4);
   return text;
 }

@@ -96,6 +96,27 @@ std::vector<std::uint8_t> jointsAboveTheSkin(const Character& character, int ske
   return hidden;
 }
 
+// Per material, its base-colour texture decoded (shared by the materials that use the same texture), or null
+// for a material without one or whose image does not decode (it then shows its colour factor).
+std::vector<std::shared_ptr<const RgbaImage>> decodeBaseColorTextures(const Character& character) {
+  std::vector<std::shared_ptr<const RgbaImage>> byTexture(character.textures.size());
+  std::vector<std::shared_ptr<const RgbaImage>> byMaterial(character.materials.size());
+  for (size_t m = 0; m < character.materials.size(); ++m) {
+    const TextureRef& ref = character.materials[m].baseColorTexture;
+    if (!ref.present() || ref.texture >= static_cast<int>(character.textures.size())) continue;
+    std::shared_ptr<const RgbaImage>& decoded = byTexture[static_cast<size_t>(ref.texture)];
+    const int image = character.textures[static_cast<size_t>(ref.texture)].image;
+    if (!decoded && image >= 0 && image < static_cast<int>(character.images.size())) {
+      const Image& encoded = character.images[static_cast<size_t>(image)];
+      if (Result<RgbaImage> pixels = decodeImage(encoded.bytes, encoded.name); pixels && !pixels->empty()) {
+        decoded = std::make_shared<const RgbaImage>(std::move(*pixels));
+      }
+    }
+    byMaterial[m] = decoded;
+  }
+  return byMaterial;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<CharacterPoser>> CharacterPoser::create(const Character& character,
@@ -122,6 +143,7 @@ Result<std::unique_ptr<CharacterPoser>> CharacterPoser::create(const Character& 
   for (int s = 0; s < static_cast<int>(character.skeletons.size()); ++s) {
     poser->hiddenJoints_.push_back(jointsAboveTheSkin(character, s));
   }
+  poser->materialTextures_ = decodeBaseColorTextures(character);
   if (options.weightsJoint.empty()) return poser;
 
   int skeletonIndex = -1;
@@ -256,6 +278,25 @@ void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes,
         drawn.indices = primitive.indices;
       }
       drawn.colors.resize(drawn.positions.size());
+      // A textured material's texture, unless the heat map replaces the colours.
+      const std::shared_ptr<const RgbaImage>* texture =
+          weights == nullptr && primitive.material >= 0 &&
+                  primitive.material < static_cast<int>(materialTextures_.size()) &&
+                  materialTextures_[static_cast<size_t>(primitive.material)]
+              ? &materialTextures_[static_cast<size_t>(primitive.material)]
+              : nullptr;
+      const std::vector<Vec2>& uvs =
+          texture != nullptr &&
+                  character.materials[static_cast<size_t>(primitive.material)].baseColorTexture.texCoord == 1
+              ? primitive.texcoords1
+              : primitive.texcoords0;
+      if (texture != nullptr && uvs.size() == primitive.positions.size()) {
+        drawn.texcoords = uvs;
+        drawn.baseColorTexture = *texture;
+      } else {
+        drawn.texcoords.clear();
+        drawn.baseColorTexture.reset();
+      }
       if (weights != nullptr) {
         for (size_t v = 0; v < drawn.colors.size(); ++v) drawn.colors[v] = heatColor((*weights)[v]);
       } else {

@@ -49,15 +49,20 @@ Status savePng(const RgbaImage& image, const std::string& path) {
 Result<RgbaImage> loadPng(const std::string& path) {
   Result<std::vector<std::uint8_t>> bytes = readFileBytes(path);
   if (!bytes) return bytes.error();
+  return decodeImage(*bytes, path);
+}
+
+Result<RgbaImage> decodeImage(std::span<const std::uint8_t> bytes, const std::string& nameForErrors) {
   int width = 0;
   int height = 0;
   int channels = 0;
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
-      stbi_load_from_memory(bytes->data(), static_cast<int>(bytes->size()), &width, &height, &channels, 4),
+      stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4),
       stbi_image_free);
   if (!pixels) {
     return makeError(ErrorCode::kParse,
-                     std::string("expected a PNG picture, found: ") + stbi_failure_reason(), path);
+                     std::string("expected a PNG or JPEG picture, found: ") + stbi_failure_reason(),
+                     nameForErrors);
   }
   RgbaImage image;
   image.width = width;

@@ -93,9 +93,9 @@ void appendBone(const Vec3& from, const Vec3& to, float radius, const Vec4& colo
 
 }  // namespace
 
-void TriangleBatch::addVertex(const Vec3& position, const Vec3& normal, const Vec4& color) {
+void TriangleBatch::addVertex(const Vec3& position, const Vec3& normal, const Vec4& color, const Vec2& uv) {
   vertices.insert(vertices.end(), {position.x(), position.y(), position.z(), normal.x(), normal.y(),
-                                   normal.z(), color.x(), color.y(), color.z(), color.w()});
+                                   normal.z(), color.x(), color.y(), color.z(), color.w(), uv.x(), uv.y()});
 }
 
 void appendMesh(const SceneMesh& mesh, TriangleBatch& batch) {
@@ -103,10 +103,12 @@ void appendMesh(const SceneMesh& mesh, TriangleBatch& batch) {
   const size_t count = mesh.positions.size();
   const bool hasNormals = mesh.normals.size() == count;
   const bool hasColors = mesh.colors.size() == count;
+  const bool hasUvs = mesh.texcoords.size() == count;
   batch.vertices.reserve(batch.vertices.size() + count * TriangleBatch::kFloatsPerVertex);
   for (size_t v = 0; v < count; ++v) {
     batch.addVertex(mesh.positions[v], hasNormals ? mesh.normals[v] : Vec3::Zero(),
-                    hasColors ? mesh.colors[v] : kDefaultMeshColor);
+                    hasColors ? mesh.colors[v] : kDefaultMeshColor,
+                    hasUvs ? mesh.texcoords[v] : Vec2::Zero());
   }
   batch.indices.reserve(batch.indices.size() + mesh.indices.size());
   for (std::uint32_t index : mesh.indices) {

@@ -8,9 +8,9 @@
 namespace rigforge::render_detail {
 
 // Triangles in the renderer's vertex layout: per vertex a model-space position (metres), a normal (zero for
-// flat shading from the face) and a display RGBA colour, ten floats in all.
+// flat shading from the face), a display RGBA colour and a texture coordinate, twelve floats in all.
 struct TriangleBatch {
-  static constexpr int kFloatsPerVertex = 10;
+  static constexpr int kFloatsPerVertex = 12;
   std::vector<float> vertices;
   std::vector<std::uint32_t> indices;
 
@@ -19,11 +19,11 @@ struct TriangleBatch {
     indices.clear();
   }
   std::uint32_t vertexCount() const { return static_cast<std::uint32_t>(vertices.size() / kFloatsPerVertex); }
-  void addVertex(const Vec3& position, const Vec3& normal, const Vec4& color);
+  void addVertex(const Vec3& position, const Vec3& normal, const Vec4& color, const Vec2& uv = Vec2::Zero());
 };
 
-// Appends a mesh: its normals when it has them (flat shading otherwise) and its colours (grey if it has
-// none).
+// Appends a mesh: its normals when it has them (flat shading otherwise), its colours (grey if it has none)
+// and its texture coordinates (zero if it has none).
 void appendMesh(const SceneMesh& mesh, TriangleBatch& batch);
 
 // Appends an octahedral bone from each joint's parent to the joint and a ball on each joint.

@@ -1,5 +1,8 @@
 #include "rigforge/render/renderer.hpp"
 
+#include <memory>
+#include <vector>
+
 #include "gl.hpp"
 #include "gl_program.hpp"
 #include "overlay_geometry.hpp"
@@ -12,30 +15,38 @@ constexpr const char* kSurfaceVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec4 color;
+layout(location = 3) in vec2 uv;
 uniform mat4 viewProjection;
 out vec3 vPosition;
 out vec3 vNormal;
 out vec4 vColor;
+out vec2 vUv;
 void main() {
   vPosition = position;
   vNormal = normal;
   vColor = color;
+  vUv = uv;
   gl_Position = viewProjection * vec4(position, 1.0);
 }
 )";
 
-// Two-sided Lambert from a light at the eye, a little above; a zero normal means "flat: use the face's".
+// Two-sided Lambert from a light at the eye, a little above; a zero normal means "flat: use the face's". A
+// textured mesh multiplies its colour by the base-colour texture.
 constexpr const char* kSurfaceFragment = R"(#version 330 core
 in vec3 vPosition;
 in vec3 vNormal;
 in vec4 vColor;
+in vec2 vUv;
 uniform vec3 lightDirection;
+uniform sampler2D baseColorTexture;
+uniform int textured;
 out vec4 fragColor;
 void main() {
   vec3 n = dot(vNormal, vNormal) > 1e-8 ? vNormal : cross(dFdx(vPosition), dFdy(vPosition));
   float len = length(n);
   float diffuse = len > 0.0 ? abs(dot(n / len, lightDirection)) : 1.0;
-  fragColor = vec4(vColor.rgb * (0.35 + 0.65 * diffuse), vColor.a);
+  vec4 base = textured != 0 ? vColor * texture(baseColorTexture, vUv) : vColor;
+  fragColor = vec4(base.rgb * (0.35 + 0.65 * diffuse), base.a);
 }
 )";
 
@@ -102,8 +113,17 @@ struct Renderer::Impl {
   render_detail::LineBatch gridLines;
   render_detail::LineBatch axisLines;
   render_detail::LineBatch sceneLines;
+  // The base-colour textures uploaded so far, each kept while a draw uses its image (holding the image keeps
+  // its address from being reused by another).
+  struct UploadedTexture {
+    std::shared_ptr<const RgbaImage> image;
+    GLuint name = 0;
+    bool used = false;
+  };
+  std::vector<UploadedTexture> textures;
 
   ~Impl() {
+    for (const UploadedTexture& texture : textures) glDeleteTextures(1, &texture.name);
     glDeleteBuffers(1, &surfaceVertices);
     glDeleteBuffers(1, &surfaceIndices);
     glDeleteBuffers(1, &lineVertices);
@@ -123,6 +143,39 @@ struct Renderer::Impl {
                  static_cast<GLsizeiptr>(batch.indices.size() * sizeof(std::uint32_t)), batch.indices.data(),
                  GL_STREAM_DRAW);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(batch.indices.size()), GL_UNSIGNED_INT, nullptr);
+  }
+
+  // The texture of `image`, uploaded at its first use (RGBA8, mipmapped, repeating).
+  GLuint textureOf(const std::shared_ptr<const RgbaImage>& image) {
+    for (UploadedTexture& texture : textures) {
+      if (texture.image == image) {
+        texture.used = true;
+        return texture.name;
+      }
+    }
+    UploadedTexture& added = textures.emplace_back();
+    added.image = image;
+    added.used = true;
+    glGenTextures(1, &added.name);
+    glBindTexture(GL_TEXTURE_2D, added.name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image->width, image->height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image->pixels.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return added.name;
+  }
+
+  // Deletes the textures the last draw did not use and clears the marks for the next.
+  void dropUnusedTextures() {
+    std::erase_if(textures, [](const UploadedTexture& texture) {
+      if (!texture.used) glDeleteTextures(1, &texture.name);
+      return !texture.used;
+    });
+    for (UploadedTexture& texture : textures) texture.used = false;
   }
 
   void drawLines(const render_detail::LineBatch& lines, float width) {
@@ -158,6 +211,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kSurfaceStride, reinterpret_cast<void*>(3 * sizeof(float)));
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, kSurfaceStride, reinterpret_cast<void*>(6 * sizeof(float)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, kSurfaceStride,
+                        reinterpret_cast<void*>(10 * sizeof(float)));
 
   constexpr GLsizei kLineStride = render_detail::LineBatch::kFloatsPerVertex * sizeof(float);
   glGenVertexArrays(1, &impl->lineArray);
@@ -212,11 +268,21 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
   glUniformMatrix4fv(glGetUniformLocation(impl.surfaceProgram, "viewProjection"), 1, GL_FALSE,
                      viewProjection.data());
   glUniform3f(glGetUniformLocation(impl.surfaceProgram, "lightDirection"), light.x(), light.y(), light.z());
+  glUniform1i(glGetUniformLocation(impl.surfaceProgram, "baseColorTexture"), 0);
+  const GLint textured = glGetUniformLocation(impl.surfaceProgram, "textured");
+  glActiveTexture(GL_TEXTURE0);
   for (const SceneMesh& mesh : scene.meshes) {
+    const bool hasTexture = mesh.baseColorTexture && !mesh.baseColorTexture->empty() &&
+                            mesh.texcoords.size() == mesh.positions.size();
+    glUniform1i(textured, hasTexture ? 1 : 0);
+    if (hasTexture) glBindTexture(GL_TEXTURE_2D, impl.textureOf(mesh.baseColorTexture));
     impl.batch.clear();
     render_detail::appendMesh(mesh, impl.batch);
     impl.drawBatch();
   }
+  glUniform1i(textured, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  impl.dropUnusedTextures();
 
   if (!scene.lines.empty()) {
     glUseProgram(impl.lineProgram);

@@ -164,7 +164,7 @@ void Retargeter::imitateFrame(size_t f, ClipSampler& sampler, RunContext& contex
     const Vec3& chainRoot = context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation;
     context.chainRoots[f * nc + c] = chainRoot;
     record.freeTargets[f * nc + c] =
-        rescaleEffectorTarget(chainRoot, vector, chain.sourceLength, chain.targetLength, options_.limbScale);
+        rescaleEffectorTarget(chainRoot, vector, chain.sourceLength, chain.targetLength, options_.limbScaleOf(chain.label));
   }
 }
 

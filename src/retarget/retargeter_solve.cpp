@@ -37,7 +37,7 @@ void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& recor
     if (!spine && chain.foot < 0) {
       Vec3 goal = rescaleEffectorTarget(
           context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation,
-          context.sourceVectors[f * nc + c], chain.sourceLength, chain.targetLength, options_.limbScale);
+          context.sourceVectors[f * nc + c], chain.sourceLength, chain.targetLength, options_.limbScaleOf(chain.label));
       if (chain.hand >= 0) {
         const size_t k = static_cast<size_t>(chain.hand);
         if (options_.contacts.enabled)

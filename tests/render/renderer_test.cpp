@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
 #include "gl_test_support.hpp"
 #include "rigforge/render/character_scene.hpp"
 #include "rigforge/render/offscreen_target.hpp"
@@ -158,6 +162,62 @@ TEST_F(RendererTest, MeshWithoutNormalsIsShadedFlatAndNotBlack) {
       pixelAt(render(scene, camera), static_cast<int>(centre.x()), static_cast<int>(centre.y()));
   EXPECT_GT(pixel.g, 200);
   EXPECT_LT(pixel.r, 30);
+}
+
+}  // namespace
+}  // namespace rigforge
+
+namespace rigforge {
+namespace {
+
+// A quad facing the front camera, with UVs spanning a 2 × 2 texture: red, green on top; blue, white below.
+Character texturedQuadCharacter() {
+  Character character;
+  Mesh& mesh = character.meshes.emplace_back();
+  Primitive& quad = mesh.primitives.emplace_back();
+  quad.positions = {Vec3(-0.8f, 0.1f, 0.0f), Vec3(0.8f, 0.1f, 0.0f), Vec3(0.8f, 1.7f, 0.0f),
+                    Vec3(-0.8f, 1.7f, 0.0f)};
+  quad.texcoords0 = {Vec2(0.0f, 1.0f), Vec2(1.0f, 1.0f), Vec2(1.0f, 0.0f), Vec2(0.0f, 0.0f)};
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  quad.material = 0;
+  RgbaImage pixels;
+  pixels.width = 2;
+  pixels.height = 2;
+  pixels.pixels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  Image& image = character.images.emplace_back();
+  image.name = "checker.png";
+  image.mimeType = "image/png";
+  const std::string path = testing::outputDir("render_texture") + "/checker.png";
+  EXPECT_TRUE(savePng(pixels, path).ok());
+  std::ifstream file(path, std::ios::binary);
+  image.bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  character.textures.push_back(Texture{"checker", 0, -1});
+  Material& material = character.materials.emplace_back();
+  material.baseColorTexture.texture = 0;
+  return character;
+}
+
+TEST_F(RendererTest, ABaseColourTextureIsDrawnWhereItsUvsPutIt) {
+  const Character quad = texturedQuadCharacter();
+  Result<std::unique_ptr<CharacterPoser>> poser = CharacterPoser::create(quad, {});
+  ASSERT_TRUE(poser.ok()) << poser.error().toString();
+  Scene scene = (*poser)->pose(0.0f);
+  scene.grid.visible = false;
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  ASSERT_TRUE(scene.meshes[0].baseColorTexture);
+  const Camera camera = frontCamera();
+  const RgbaImage image = render(scene, camera);
+  ASSERT_TRUE(savePng(image, testing::outputDir("render_texture") + "/quad.png").ok());
+  const auto at = [&](float x, float y) {
+    const Vec2 pixel = pixelOf(camera, Vec3(x, y, 0.0f));
+    return pixelAt(image, static_cast<int>(pixel.x()), static_cast<int>(pixel.y()));
+  };
+  // The image's top row is at the top of the quad: red on the left, green on the right.
+  EXPECT_TRUE(testing::isReddish(at(-0.5f, 1.5f)));
+  EXPECT_TRUE(testing::isGreenish(at(0.5f, 1.5f)));
+  EXPECT_TRUE(testing::isBluish(at(-0.5f, 0.3f)));
+  const testing::Rgb white = at(0.5f, 0.3f);
+  EXPECT_GT(std::min({white.r, white.g, white.b}), 150);
 }
 
 }  // namespace

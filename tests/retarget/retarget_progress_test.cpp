@@ -57,7 +57,8 @@ TEST(RetargetProgress, RisesThroughEveryStageToOne) {
 TEST(RetargetProgress, ACallbackReturningFalseCancelsAtOnce) {
   int fullRun = 0;
   ASSERT_TRUE(retargetWalk([&](float, std::string_view) { return ++fullRun > 0; }).ok());
-  for (const auto& [threshold, stage] : {std::pair{0.3f, "preparing"}, std::pair{0.7f, "solving"}}) {
+  for (const auto& [cut, stage] : {std::pair{0.3f, "preparing"}, std::pair{0.7f, "solving"}}) {
+    const float threshold = cut;  // a plain variable: clang 14 cannot capture a structured binding
     int calls = 0;
     int callsWhenCancelled = 0;
     std::string cancelledStage;

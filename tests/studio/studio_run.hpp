@@ -67,6 +67,18 @@ class VirtualDisplay {
   std::string display_;
 };
 
+// Whether the session's log (in a --state dump) has a message of `level` ("info", "warning", "error", or ""
+// for any) containing `text`.
+inline bool studioLogHas(const nlohmann::json& state, const std::string& level, const std::string& text) {
+  for (const nlohmann::json& message : state["log"]) {
+    if ((level.empty() || message["level"] == level) &&
+        message["text"].get<std::string>().find(text) != std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // Writes a studio script (the "actions" array given as JSON text) into `folder` and returns its path.
 inline std::string writeStudioScript(const std::string& folder, const std::string& name,
                                      const std::string& actions) {

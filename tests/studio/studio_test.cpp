@@ -139,12 +139,7 @@ TEST(StudioApp, AFileThatFailsToLoadIsLoggedAndChangesNothing) {
   EXPECT_EQ(run.exitCode, 1);
   EXPECT_NE(run.err.find("broken.bvh"), std::string::npos) << run.err;
   ASSERT_EQ(run.state["characters"].size(), 1u);
-  bool logged = false;
-  for (const nlohmann::json& message : run.state["log"]) {
-    logged = logged || (message["level"] == "error" &&
-                        message["text"].get<std::string>().find("broken.bvh") != std::string::npos);
-  }
-  EXPECT_TRUE(logged);
+  EXPECT_TRUE(studioLogHas(run.state, "error", "broken.bvh")) << run.state["log"].dump(2);
 }
 
 TEST(StudioApp, AnUnknownScriptActionIsAnErrorNamingIt) {
@@ -266,7 +261,7 @@ TEST(StudioRetarget, RetargetsFixesAChainComparesAndExports) {
     {"do": "tab", "name": "retarget"},
     {"do": "retarget"},
     {"do": "map-drop", "target": "arm.L"},
-    {"do": "retarget-options", "solver": "fabrik"},
+    {"do": "retarget-options", "solver": "fabrik", "chainLimbScale": {"arm.R": 0.0}},
     {"do": "retarget"},
     {"do": "map-save", "path": ")" + map + R"("},
     {"do": "select", "character": 4},
@@ -279,7 +274,7 @@ TEST(StudioRetarget, RetargetsFixesAChainComparesAndExports) {
   const nlohmann::json& retarget = run.state["retarget"];
   ASSERT_EQ(retarget["results"].size(), 2u);
   EXPECT_EQ(retarget["results"][0]["label"], "auto map, two-bone+fabrik, contacts");
-  EXPECT_EQ(retarget["results"][1]["label"], "edited map, fabrik, contacts");
+  EXPECT_EQ(retarget["results"][1]["label"], "edited map, fabrik, contacts, arm.R scale 0.00");
   EXPECT_EQ(retarget["results"][1]["metrics"]["frames"], 2752);
   for (const nlohmann::json& pair : retarget["pairs"]) EXPECT_NE(pair["label"], "arm.L");
   EXPECT_GE(retarget["pairs"].size(), 6u);  // spine, neck, arm.R, legs, and BCN's fingers

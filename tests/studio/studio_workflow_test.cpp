@@ -124,11 +124,7 @@ TEST(StudioRig, ACancelledJobChangesNothing) {
   const StudioRun run = runStudio(folder, {"--script", script}, false);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_EQ(run.state["characters"].size(), 1u);
-  bool cancelled = false;
-  for (const nlohmann::json& message : run.state["log"]) {
-    cancelled = cancelled || message["text"].get<std::string>().find("cancelled") != std::string::npos;
-  }
-  EXPECT_TRUE(cancelled) << run.state["log"].dump(2);
+  EXPECT_TRUE(studioLogHas(run.state, "warning", "cancelled")) << run.state["log"].dump(2);
 }
 
 TEST(StudioRig, AMeshThatIsNoHumanIsRefusedWithTheReason) {
@@ -139,12 +135,7 @@ TEST(StudioRig, AMeshThatIsNoHumanIsRefusedWithTheReason) {
   const StudioRun run = runStudio(folder, {"--script", script}, false);
   EXPECT_EQ(run.exitCode, 1);
   EXPECT_EQ(run.state["characters"].size(), 1u);
-  bool refused = false;
-  for (const nlohmann::json& message : run.state["log"]) {
-    refused = refused || (message["level"] == "error" &&
-                          message["text"].get<std::string>().find("humanoid") != std::string::npos);
-  }
-  EXPECT_TRUE(refused) << run.state["log"].dump(2);
+  EXPECT_TRUE(studioLogHas(run.state, "error", "humanoid")) << run.state["log"].dump(2);
 }
 
 }  // namespace

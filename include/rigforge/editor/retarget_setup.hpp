@@ -2,6 +2,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rigforge/armature/chain_map.hpp"
 #include "rigforge/eval/retarget_metrics.hpp"
@@ -17,6 +19,7 @@ struct RetargetSetup {
   std::optional<ChainMap> map;  // the edited chain map (names; joints resolved at the run); nullopt: match
   std::string mapOrigin;   // where `map` came from: "automatic", "edited", or the file it was loaded from
   float limbScale = 1.0f;  // RetargetOptions::limbScale, 0 (source positions) … 1 (target proportions)
+  std::vector<std::pair<LimbLabel, float>> chainLimbScales;  // RetargetOptions::limbScaleByLabel
   float rootScale = 1.0f;  // RootMotionOptions::rootScale
   bool inPlace = false;    // RootMotionOptions::inPlace
   bool contacts = true;    // ContactOptions::enabled: pin planted feet

@@ -23,7 +23,8 @@ struct CharacterSceneOptions {
 
 // Turns a Character at any time of one of its clips into a Scene: samples the clip, runs forward kinematics,
 // skins every skinned mesh instance on the CPU (rigid instances follow their joint), and colours vertices by
-// their material's base colour or, with `weightsJoint`, by that joint's weight (heatColor). Meshes no
+// their material's base colour (and its base-colour texture, decoded once) or, with `weightsJoint`, by that
+// joint's weight (heatColor). Meshes no
 // instance places are drawn at the origin. Joints above a skin's joints that no skin uses (Assimp's
 // "$dummy_root", an armature node) are hidden. It keeps a pointer to the character, which must outlive it.
 class CharacterPoser {
@@ -56,6 +57,8 @@ class CharacterPoser {
   std::vector<std::vector<std::uint8_t>> hiddenJoints_;  // per skeleton, SceneSkeleton::hidden
   std::vector<std::vector<Mat4>> model_;                 // scratch: per skeleton, model matrices of the pose
   std::vector<Mat4> skinMatrices_;                       // scratch: one skin's matrices
+  std::vector<std::shared_ptr<const RgbaImage>>
+      materialTextures_;  // per material: decoded base colour, or null
 };
 
 }  // namespace rigforge

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,8 @@ Status savePng(const RgbaImage& image, const std::string& path);
 
 // Reads a PNG (or any format stb_image decodes) as RGBA.
 Result<RgbaImage> loadPng(const std::string& path);
+// Decodes an encoded image (PNG, JPEG, BMP, TGA: what a glTF or Assimp file embeds) into RGBA8; the error
+// names `nameForErrors`.
+Result<RgbaImage> decodeImage(std::span<const std::uint8_t> bytes, const std::string& nameForErrors);
 
 }  // namespace rigforge

@@ -1,20 +1,25 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "rigforge/core/math.hpp"
+#include "rigforge/render/image.hpp"
 
 namespace rigforge {
 
-// One triangle mesh ready to draw: positions already posed (skinned on the CPU) in model space and one
-// display colour per vertex (the material's colour, or a heat-map colour). Normals may be empty: the renderer
+// One triangle mesh ready to draw: positions already posed (skinned on the CPU) in model space, one display
+// colour per vertex (the material's colour, or a heat-map colour) and, for a textured material, its decoded
+// base-colour texture with the UVs to read it at. Normals may be empty: the renderer
 // then shades each triangle flat from its face normal.
 struct SceneMesh {
   std::vector<Vec3> positions;         // #V model space, metres
   std::vector<Vec3> normals;           // #V unit vectors in model space, or empty
   std::vector<Vec4> colors;            // #V display RGBA in [0, 1]
   std::vector<std::uint32_t> indices;  // 3 × #triangles, counter-clockwise front faces
+  std::vector<Vec2> texcoords;  // #V UV of `baseColorTexture` (glTF's: (0, 0) the image's top left), or empty
+  std::shared_ptr<const RgbaImage> baseColorTexture;  // multiplies `colors`, or null
 };
 
 // A posed skeleton to draw over the meshes: one octahedral bone from each joint's parent to the joint,

@@ -3,7 +3,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
+#include "rigforge/armature/limb_label.hpp"
 #include "rigforge/ik/solve_types.hpp"
 #include "rigforge/ik/solver_kind.hpp"
 #include "rigforge/ik/solver_settings.hpp"
@@ -83,10 +86,15 @@ struct RetargetOptions {
   bool keyJointAnchors = true;  // step 2: map hip/knee/ankle and shoulder/elbow/wrist onto each other
   RootMotionOptions root;       // step 3
   float limbScale = 1.0f;       // step 4: effector scale lerp(1, target/source chain length, limbScale)
-  IkCleanupOptions ik;          // step 5
-  ContactOptions contacts;      // step 6
-  SmoothingOptions smoothing;   // step 7
-  BakeOptions bake;             // step 8
+  // Step 4 per chain: the limbScale of the target chains with a label ({arm.L, 0.5}), over `limbScale`.
+  std::vector<std::pair<LimbLabel, float>> limbScaleByLabel;
+  IkCleanupOptions ik;         // step 5
+  ContactOptions contacts;     // step 6
+  SmoothingOptions smoothing;  // step 7
+  BakeOptions bake;            // step 8
+
+  // The limb scale of a target chain labelled `label`: its entry in limbScaleByLabel, else limbScale.
+  float limbScaleOf(LimbLabel label) const;
 };
 
 }  // namespace rigforge
