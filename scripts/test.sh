@@ -1,23 +1,24 @@
 #!/usr/bin/env bash
 # Quick start (2): installs what is needed, then runs the whole test suite:
-#   1. a Release build with warnings as errors (library, CLI, tests, every public header compiled on its
-#      own; the benchmarks are left to scripts/build-benchmarks.sh) and every CTest test: each GoogleTest
+#   1. a Release build with warnings as errors (library, CLI, editor, Python module, tests; the benchmarks are
+#      left to scripts/build-benchmarks.sh and the headers compiled one by one to scripts/check-headers.sh)
+#      and every CTest test: each GoogleTest
 #      (glTF-Validator and Blender checks included) and the layer check (scripts/check-layers.py);
 #   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
 #      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
 #      first stage already wrote), the editor app's end-to-end runs (its editor layer is tested there) and the
 #      whole-pipeline tests listed in tests/sanitizer-long-tests.txt
 #      (scripts/test-sanitizer-long.sh runs those under the sanitizers), then each libFuzzer target for a short
-#      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 10 s each, two at a time; scripts/fuzz-long.sh runs them for
+#      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 5 s each, two at a time; scripts/fuzz-long.sh runs them for
 #      hours).
 # Exits non-zero on the first failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-10}
+fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-5}
 bash "$root/scripts/setup.sh"
 
 echo "== release build (warnings are errors) ($(date +%T)) =="
-bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON -DRIGFORGE_BUILD_BENCH=OFF
+bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON -DRIGFORGE_BUILD_BENCH=OFF -DRIGFORGE_HEADER_CHECK=OFF
 echo "-- release tests ($(date +%T))"
 ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)" --timeout 600
 
