@@ -20,12 +20,18 @@ option(RIGFORGE_BUILD_STUDIO "Build the editor, rigforge-studio (needs the apps,
 option(RIGFORGE_BUILD_TESTS "Build the GoogleTest suite (needs the apps)" ON)
 option(RIGFORGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RIGFORGE_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RIGFORGE_BUILD_PYTHON "Build the Python module rigforge (pybind11) and the Blender add-on" ON)
 option(RIGFORGE_HEADER_CHECK "Compile every public header on its own (target rigforge_header_check)" ON)
 option(RIGFORGE_UNITY_BUILD "Compile each target's sources in batches of 8 (full builds about 2x faster)" ON)
 
 if(RIGFORGE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
+# The Python module links the static layer libraries into a shared object.
+if(RIGFORGE_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -50,6 +56,9 @@ if(RIGFORGE_HEADER_CHECK)
 endif()
 if(RIGFORGE_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(RIGFORGE_BUILD_PYTHON)
+  add_subdirectory(bindings)
 endif()
 set(RIGFORGE_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "Debian assimp-testmodels folder")
 if(RIGFORGE_BUILD_TESTS)

@@ -25,7 +25,7 @@ ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)"
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) ($(date +%T)) =="
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
   -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_BENCH=OFF \
-  -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_STUDIO=OFF
+  -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_STUDIO=OFF -DRIGFORGE_BUILD_PYTHON=OFF
 echo "-- sanitizer tests ($(date +%T))"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

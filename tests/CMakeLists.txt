@@ -94,6 +94,18 @@ if(TARGET rigforge-studio)
   add_dependencies(test_studio rigforge-studio rigforge)
 endif()
 
+# The Python module with pytest: one CTest test per tests/python/test_*.py, importing rigforge from the build
+# tree (tests/python/conftest.py has the shared fixtures).
+if(TARGET rigforge_python)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file IN LISTS python_tests)
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME Python.${stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    set_tests_properties(Python.${stem} PROPERTIES LABELS python ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RIGFORGE_CLI=$<TARGET_FILE:rigforge>;RIGFORGE_MODELS_DIR=${RIGFORGE_MODELS_DIR};RIGFORGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};RIGFORGE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output/python")
+  endforeach()
+endif()
+
 # The layers' includes follow the link graph of src/CMakeLists.txt (docs/ARCHITECTURE.md, "Checks").
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME LayerIncludes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers.py
