@@ -10,16 +10,29 @@ import sys
 MODULE = "rigforge._rigforge"
 
 
+def without_array_details(text):
+    """numpy.ndarray[numpy.float32[3, 1]] and the like as plain numpy.ndarray (shapes are in the docstrings)."""
+    out, at = "", 0
+    while (found := text.find("numpy.ndarray[", at)) >= 0:
+        out += text[at:found] + "numpy.ndarray"
+        depth, at = 0, found + len("numpy.ndarray")
+        while at < len(text):
+            depth += {"[": 1, "]": -1}.get(text[at], 0)
+            at += 1
+            if depth == 0:
+                break
+    return out + text[at:]
+
+
 def python_type(text):
-    """A pybind11 type name as a stub's annotation."""
-    text = text.replace(MODULE + ".", "").replace("rigforge.", "")
-    text = re.sub(r"numpy\.ndarray\[[^\]]*(\[[^\]]*\])?[^\]]*\]", "numpy.ndarray", text)
-    text = re.sub(r"\bList\[", "list[", text)
-    text = re.sub(r"\bDict\[", "dict[", text)
-    text = re.sub(r"\bTuple\[", "tuple[", text)
+    """A pybind11 type name as a stub's annotation: a C++ name (a type the module does not bind) as Any."""
+    text = without_array_details(text.replace(MODULE + ".", "").replace("rigforge.", ""))
+    text = re.sub(r"\b[A-Za-z_][\w:]*::[\w:<>, ]*", "typing.Any", text)
+    for generic in ("List", "Dict", "Tuple"):
+        text = re.sub(rf"\b{generic}\[", generic.lower() + "[", text)
+    text = re.sub(r"\b(Union|Callable|Iterator|Sequence)\[", r"typing.\1[", text)
     text = re.sub(r"Optional\[([^\[\]]*(\[[^\[\]]*\])?)\]", r"\1 | None", text)
-    text = text.replace("Callable", "typing.Callable").replace("typing.typing.", "typing.")
-    return text.replace("object", "typing.Any")
+    return re.sub(r"\bobject\b", "typing.Any", text)
 
 
 def split_arguments(text):
@@ -97,7 +110,7 @@ def property_stub(name, prop, indent):
     match = re.search(r"\) -> (.+)$", head[0]) if head else None
     if match:
         returned = python_type(match.group(1))
-    doc = "\n".join(line for line in (prop.__doc__ or "").splitlines() if not line.strip().startswith("(")).strip()
+    doc = "\n".join(line for line in (prop.__doc__ or "").splitlines() if not re.match(r"^\(.*\) -> ", line.strip())).strip()
     out = f"{indent}@property\n{indent}def {name}(self) -> {returned}:\n"
     out += docstring(doc, indent + "    ") + f"{indent}    ...\n"
     if prop.fset is not None:
@@ -114,6 +127,8 @@ def class_stub(name, cls):
         if member_name.startswith("_") and member_name not in ("__init__", "__len__", "__getitem__", "__setitem__",
                                                                 "__mul__", "_repr_png_"):
             continue
+        if member_name == "__init__" and "Initialize self" in (member.__doc__ or ""):
+            continue  # no constructor bound: made by the module's functions only
         if isinstance(member, property):
             out += property_stub(member_name, member, "    ")
         elif isinstance(member, staticmethod):
