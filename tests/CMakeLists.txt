@@ -100,10 +100,15 @@ if(TARGET rigforge_python)
   file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(file IN LISTS python_tests)
     get_filename_component(stem ${file} NAME_WE)
-    add_test(NAME Python.${stem} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
+    add_test(NAME Python.${stem} COMMAND ${RIGFORGE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file})
     set_tests_properties(Python.${stem} PROPERTIES LABELS python ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RIGFORGE_CLI=$<TARGET_FILE:rigforge>;RIGFORGE_MODELS_DIR=${RIGFORGE_MODELS_DIR};RIGFORGE_SOURCE_DIR=${PROJECT_SOURCE_DIR};RIGFORGE_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output/python")
   endforeach()
+  # The documented install command puts a package that imports on its own.
+  set(install_prefix ${CMAKE_BINARY_DIR}/test-output/python-install)
+  add_test(NAME Python.install COMMAND bash -c
+    "rm -rf '${install_prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --component python --prefix '${install_prefix}' >/dev/null && cd / && PYTHONPATH='${install_prefix}/${RIGFORGE_PYTHON_INSTALL_DIR}' '${RIGFORGE_PYTHON_EXECUTABLE}' -c 'import rigforge; assert rigforge.__file__.startswith(\"${install_prefix}\"); rigforge.load(\"${RIGFORGE_MODELS_DIR}/BVH/01_03.bvh\")'")
+  set_tests_properties(Python.install PROPERTIES LABELS python)
 endif()
 
 # The layers' includes follow the link graph of src/CMakeLists.txt (docs/ARCHITECTURE.md, "Checks").

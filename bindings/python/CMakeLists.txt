@@ -8,6 +8,8 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
+# The interpreter the module is for, which its tests run (tests/CMakeLists.txt).
+set(RIGFORGE_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
 
 set(RIGFORGE_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/rigforge CACHE INTERNAL "")
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
