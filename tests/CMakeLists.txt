@@ -27,8 +27,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 # orocos KDL is built without AddressSanitizer: under ASan, Eigen aligns heap memory by hand and KDL's own
 # destructors free it with plain free(), so tests that run KDL skip themselves in that build.
+# Test sources of the sanitizer build are compiled without optimization (-O0 after the build's -O1): they are
+# 40 % of that build's compile time and little of its run time, which the instrumented libraries spend.
 if(RIGFORGE_SANITIZE)
   target_compile_definitions(rigforge_test_options INTERFACE RIGFORGE_SANITIZER_BUILD=1)
+  target_compile_options(rigforge_test_options INTERFACE -O0)
 endif()
 add_library(rigforge_test_pch OBJECT support/test_pch.cpp)
 target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock rigforge_options
