@@ -211,10 +211,10 @@ void bindAnalysis(py::module_& module) {
       .def_readonly("origin", &BodyFrame::origin, "(3,) float32, metres: the pelvis")
       .def_readonly("height", &BodyFrame::height, "float, metres: extent of the rest joints along up")
       .def_property_readonly(
-          "legs", [](const BodyFrame& f) { return py::make_tuple(f.legs[0], f.legs[1]); },
+          "legs", [](const BodyFrame& f) { return std::pair<int, int>(f.legs[0], f.legs[1]); },
           "(left, right) limb indices of the leg pair, -1 when none")
       .def_property_readonly(
-          "arms", [](const BodyFrame& f) { return py::make_tuple(f.arms[0], f.arms[1]); },
+          "arms", [](const BodyFrame& f) { return std::pair<int, int>(f.arms[0], f.arms[1]); },
           "(left, right) limb indices of the arm pair, -1 when none")
       .def_readonly("up_detected", &BodyFrame::upDetected,
                     "bool: up came from the geometry (False: +Y assumed)")
@@ -667,7 +667,7 @@ void bindChainMaps(py::module_& module) {
       "    pair = chain_map['arm.L']; pair.target_root = 'B_Clavicle_Left'; chain_map['arm.L'] = pair\n"
       "Copyable; == compares every field.");
   map.def(py::init([](std::string source, std::string target, const std::vector<ChainPair>& pairs,
-                      py::handle unmatchedSource, py::handle unmatchedTarget) {
+                      const py::object& unmatchedSource, const py::object& unmatchedTarget) {
             ChainMap m;
             m.source = std::move(source);
             m.target = std::move(target);
@@ -689,11 +689,15 @@ void bindChainMaps(py::module_& module) {
                      "list[ChainPair] in target limb order (a copy; assign a list to change)")
       .def_property(
           "unmatched_source", [](const ChainMap& m) { return m.unmatchedSource; },
-          [](ChainMap& m, py::handle values) { m.unmatchedSource = endsListOf(values, "unmatched_source"); },
+          [](ChainMap& m, const py::object& values) {
+            m.unmatchedSource = endsListOf(values, "unmatched_source");
+          },
           "list[ChainEnds]: source limbs left without a partner (a copy)")
       .def_property(
           "unmatched_target", [](const ChainMap& m) { return m.unmatchedTarget; },
-          [](ChainMap& m, py::handle values) { m.unmatchedTarget = endsListOf(values, "unmatched_target"); },
+          [](ChainMap& m, const py::object& values) {
+            m.unmatchedTarget = endsListOf(values, "unmatched_target");
+          },
           "list[ChainEnds]: target limbs left without a partner, which keep their rest pose (a copy)")
       .def_property_readonly(
           "labels",
@@ -712,16 +716,16 @@ void bindChainMaps(py::module_& module) {
           },
           py::arg("label"), "A copy of the pair labelled label ('arm.L', …), or None.")
       .def(
-          "__getitem__", [](const ChainMap& m, py::handle key) { return m.pairs[pairIndex(m, key)]; },
+          "__getitem__", [](const ChainMap& m, const py::object& key) { return m.pairs[pairIndex(m, key)]; },
           py::arg("key"),
           "A copy of pair key: an index (negative from the end) or a label (the first pair with it).")
       .def(
           "__setitem__",
-          [](ChainMap& m, py::handle key, const ChainPair& p) { m.pairs[pairIndex(m, key)] = p; },
+          [](ChainMap& m, const py::object& key, const ChainPair& p) { m.pairs[pairIndex(m, key)] = p; },
           py::arg("key"), py::arg("pair"), "Replaces pair key (an index or a label) by pair (a copy).")
       .def(
           "__delitem__",
-          [](ChainMap& m, py::handle key) {
+          [](ChainMap& m, const py::object& key) {
             m.pairs.erase(m.pairs.begin() + static_cast<std::ptrdiff_t>(pairIndex(m, key)));
           },
           py::arg("key"),
@@ -783,7 +787,7 @@ void bindChainMaps(py::module_& module) {
       "errors carry .file and the JSON path in .location ('/chains/2/target/root').");
   module.def(
       "resolve_chain_map",
-      [](const ChainMap& m, py::handle source, py::handle target, const std::string& name) {
+      [](const ChainMap& m, const py::object& source, const py::object& target, const std::string& name) {
         const ArmatureOptions options;
         const ArmatureAnalysis sourceAnalysis = analysisOf(source, std::nullopt, options, "source");
         const ArmatureAnalysis targetAnalysis = analysisOf(target, std::nullopt, options, "target");
@@ -880,7 +884,7 @@ void bindProfiles(py::module_& module) {
       ".profile is None below threshold).");
   module.def(
       "profile_renaming",
-      [](py::handle from, py::handle to) {
+      [](const py::object& from, const py::object& to) {
         return profileRenaming(profileOf(from, "from"), profileOf(to, "to"));
       },
       py::arg("from_profile"), py::arg("to_profile"),
@@ -912,8 +916,8 @@ void bindArmature(py::module_& module) {
       "skeletons.");
   module.def(
       "analyze",
-      [](py::handle source, const std::optional<int>& skeleton, const std::optional<ArmatureOptions>& options,
-         const std::optional<bool>& useNames) {
+      [](const py::object& source, const std::optional<int>& skeleton,
+         const std::optional<ArmatureOptions>& options, const std::optional<bool>& useNames) {
         if (py::isinstance<ArmatureAnalysis>(source))
           throwUsage(
               "source: expected a Character or Skeleton, found an ArmatureAnalysis (already analysed)");
@@ -929,7 +933,7 @@ void bindArmature(py::module_& module) {
       "(False = geometry only, the CLI's --geometry-only). Returns an ArmatureAnalysis.");
   module.def(
       "match",
-      [](py::handle source, py::handle target, const std::optional<MatchOptions>& options,
+      [](const py::object& source, const py::object& target, const std::optional<MatchOptions>& options,
          const std::optional<float>& threshold, const std::optional<ArmatureOptions>& armatureOptions,
          const std::optional<bool>& useNames) {
         MatchOptions chosen = options.value_or(MatchOptions{});

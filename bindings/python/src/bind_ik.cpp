@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -278,7 +279,7 @@ void bindSolverSettings(py::module_& module) {
            "damping=0.2, hybridFirst='ccd') set as by set().")
       .def(
           "set",
-          [](SolverSettings& s, const std::string& name, py::handle value) {
+          [](SolverSettings& s, const std::string& name, const py::object& value) {
             setSetting(s, settingField(name), value);
           },
           py::arg("name"), py::arg("value"),
@@ -360,7 +361,7 @@ void bindSolverSettings(py::module_& module) {
     const SettingField* f = &field;
     settings.def_property(
         field.attribute, [f](const SolverSettings& s) { return settingValue(s, *f); },
-        [f](SolverSettings& s, py::handle value) { setSetting(s, *f, value); }, keep(doc));
+        [f](SolverSettings& s, const py::object& value) { setSetting(s, *f, value); }, keep(doc));
   }
 }
 
@@ -700,7 +701,7 @@ void bindConstraints(py::module_& module) {
       [](const Eigen::Vector4d& rotation, const Eigen::Vector3d& axis) {
         Eigen::Quaterniond swing, twist;
         swingTwistDecompose(quatdOf(rotation, "rotation"), unitOf(axis, "axis"), swing, twist);
-        return py::make_tuple(xyzwOfd(swing), xyzwOfd(twist));
+        return std::pair<Eigen::Vector4d, Eigen::Vector4d>(xyzwOfd(swing), xyzwOfd(twist));
       },
       py::arg("rotation"), py::arg("axis"),
       "Splits rotation ((4,) x, y, z, w) into swing·twist, twist turning about axis ((3,), normalized) and "
@@ -744,7 +745,7 @@ void bindChains(py::module_& module) {
       "joints. Solvers rotate the chain's joints only. Copyable; joints and constraints are copies (assign a "
       "list to change them); settings refers into the chain (chain.settings.damping = 0.2 changes it).")
       .def(py::init<>(), "An empty chain (set joints before solving).")
-      .def(py::init([](const Skeleton& skeleton, py::handle root, py::handle effector,
+      .def(py::init([](const Skeleton& skeleton, const py::object& root, const py::object& effector,
                        const std::string& solver, const std::optional<SolverSettings>& settings,
                        const std::optional<std::string>& name, float weight,
                        const std::vector<JointConstraint>& constraints) {
@@ -872,8 +873,8 @@ struct BoundChainSolver {
     check(solver->bind(skeleton, chain));
   }
 
-  py::tuple solve(const Pose& pose, py::handle targetValue,
-                  const std::optional<SolveParameters>& parameters) {
+  std::tuple<SolveResult, Pose> solve(const Pose& pose, const py::object& targetValue,
+                                      const std::optional<SolveParameters>& parameters) {
     requirePose(skeleton, pose, "pose");
     const IkTarget target = targetOf(targetValue, "target");
     const SolveParameters rules = parameters.value_or(SolveParameters{});
@@ -882,11 +883,12 @@ struct BoundChainSolver {
       std::lock_guard<std::mutex> lock(mutex);
       return solver->solve(solved, target, rules);
     });
-    return py::make_tuple(unwrap(std::move(result)), std::move(solved));
+    return {unwrap(std::move(result)), std::move(solved)};
   }
 
-  py::tuple solveFrames(py::handle poses, py::handle targetValues,
-                        const std::optional<SolveParameters>& parameters, py::object progressCallable) {
+  std::tuple<std::vector<SolveResult>, std::vector<Pose>> solveFrames(
+      const py::object& poses, const py::object& targetValues,
+      const std::optional<SolveParameters>& parameters, py::object progressCallable) {
     const std::vector<IkTarget> targets = targetsOf(targetValues, "targets");
     std::vector<Pose> solved = posesOf(skeleton, poses, targets.size());
     const SolveParameters rules = parameters.value_or(SolveParameters{});
@@ -911,7 +913,7 @@ struct BoundChainSolver {
     });
     progress.rethrowIfRaised();
     check(status);
-    return py::make_tuple(std::move(results), std::move(solved));
+    return {std::move(results), std::move(solved)};
   }
 };
 
@@ -965,8 +967,8 @@ struct BoundArmatureSolver {
     return targets;
   }
 
-  py::tuple solve(const Pose& pose, py::handle targetValues,
-                  const std::optional<SolveParameters>& parameters) {
+  std::tuple<ArmatureOutcome, Pose> solve(const Pose& pose, const py::object& targetValues,
+                                          const std::optional<SolveParameters>& parameters) {
     requirePose(skeleton, pose, "pose");
     const std::vector<IkTarget> targets = targetsFor(targetValues, "targets");
     const SolveParameters rules = parameters.value_or(SolveParameters{});
@@ -978,11 +980,12 @@ struct BoundArmatureSolver {
       return solver.solve(solved, targets, rules, outcome.chains);
     });
     outcome.summary = unwrap(std::move(summary));
-    return py::make_tuple(std::move(outcome), std::move(solved));
+    return {std::move(outcome), std::move(solved)};
   }
 
-  py::tuple solveFrames(py::handle poses, py::handle targetValues,
-                        const std::optional<SolveParameters>& parameters, py::object progressCallable) {
+  std::tuple<std::vector<ArmatureOutcome>, std::vector<Pose>> solveFrames(
+      const py::object& poses, const py::object& targetValues,
+      const std::optional<SolveParameters>& parameters, py::object progressCallable) {
     if (py::isinstance<py::str>(targetValues) || py::isinstance<py::dict>(targetValues) ||
         !py::isinstance<py::iterable>(targetValues))
       throwUsage("targets: expected one entry per frame, each one target per chain, found " +
@@ -1015,7 +1018,7 @@ struct BoundArmatureSolver {
     });
     progress.rethrowIfRaised();
     check(status);
-    return py::make_tuple(std::move(outcomes), std::move(solved));
+    return {std::move(outcomes), std::move(solved)};
   }
 };
 
@@ -1065,7 +1068,7 @@ void bindSolvers(py::module_& module) {
 
   module.def(
       "solve_chain",
-      [](const Skeleton& skeleton, const IkChain& chain, const Pose& pose, py::handle target,
+      [](const Skeleton& skeleton, const IkChain& chain, const Pose& pose, const py::object& target,
          const std::optional<SolveParameters>& parameters, const std::optional<std::string>& solver,
          const std::optional<SolverSettings>& settings) {
         BoundChainSolver bound(skeleton, chain, solver, settings);
@@ -1169,7 +1172,7 @@ void bindArmatures(py::module_& module) {
                          "declaration order). chains and order are copies: change one and assign the list "
                          "back, or use add_chain. "
                          "Files: load_armature, save_armature.")
-      .def(py::init([](const std::string& name, py::handle chains, const std::string& mode,
+      .def(py::init([](const std::string& name, const py::object& chains, const std::string& mode,
                        const std::vector<int>& order, const std::optional<ArmatureSettings>& settings) {
              IkArmature armature;
              armature.name = name;
@@ -1185,7 +1188,7 @@ void bindArmatures(py::module_& module) {
       .def_readwrite("name", &IkArmature::name, "str")
       .def_property(
           "chains", [](const IkArmature& a) { return a.chains; },
-          [](IkArmature& a, py::handle chains) { a.chains = chainsOf(chains); },
+          [](IkArmature& a, const py::object& chains) { a.chains = chainsOf(chains); },
           "list[ArmatureChain] (copies; assign a list of ArmatureChain or IkChain to change)")
       .def_readwrite("order", &IkArmature::order,
                      "list[int]: chain indices in the solve order, each once; [] = declaration order")
@@ -1336,7 +1339,7 @@ void bindArmatures(py::module_& module) {
 
   module.def(
       "solve_armature",
-      [](const Skeleton& skeleton, const IkArmature& armature, const Pose& pose, py::handle targets,
+      [](const Skeleton& skeleton, const IkArmature& armature, const Pose& pose, const py::object& targets,
          const std::optional<SolveParameters>& parameters, const std::optional<Pose>& reference) {
         requirePose(skeleton, pose, "pose");
         BoundArmatureSolver bound(skeleton, armature, reference);
