@@ -11,9 +11,10 @@
 
 namespace rigforge::python {
 
-// A numpy view of `rows` × `columns` values of `Scalar` starting at `data`, consecutive rows `rowBytes` apart,
-// that keeps `owner` alive and shares its memory (no copy). Read-only unless `writable`: views of data whose
-// invariants writing could break (weights, indices, records) are read-only. `columns` 0 makes a 1-D view.
+// A numpy view of `rows` × `columns` values of `Scalar` starting at `data`, consecutive rows `rowBytes`
+// apart, that keeps `owner` alive and shares its memory (no copy). Read-only unless `writable`: views of data
+// whose invariants writing could break (weights, indices, records) are read-only. `columns` 0 makes a 1-D
+// view.
 template <typename Scalar>
 pybind11::array viewOf(const Scalar* data, std::size_t rows, std::size_t columns, std::size_t rowBytes,
                        pybind11::handle owner, bool writable) {
@@ -23,7 +24,8 @@ pybind11::array viewOf(const Scalar* data, std::size_t rows, std::size_t columns
     shape.push_back(static_cast<pybind11::ssize_t>(columns));
     strides.push_back(static_cast<pybind11::ssize_t>(sizeof(Scalar)));
   }
-  // A null pointer (an empty vector) would make numpy allocate; any address of the owner's will do for 0 rows.
+  // A null pointer (an empty vector) would make numpy allocate; any address of the owner's will do for 0
+  // rows.
   static const Scalar kNoData{};
   pybind11::array view(pybind11::dtype::of<Scalar>(), shape, strides, rows == 0 ? &kNoData : data, owner);
   if (!writable) view.attr("setflags")(pybind11::arg("write") = false);
@@ -34,7 +36,8 @@ pybind11::array viewOf(const Scalar* data, std::size_t rows, std::size_t columns
 template <typename EigenVector>
 pybind11::array viewOfVectors(const std::vector<EigenVector>& values, pybind11::handle owner, bool writable) {
   return viewOf(values.empty() ? nullptr : values.front().data(), values.size(),
-                static_cast<std::size_t>(EigenVector::RowsAtCompileTime), sizeof(EigenVector), owner, writable);
+                static_cast<std::size_t>(EigenVector::RowsAtCompileTime), sizeof(EigenVector), owner,
+                writable);
 }
 
 // Copies `array` (any numeric dtype, converted) into `values` without reallocating them, so views taken
@@ -43,7 +46,8 @@ template <typename EigenVector>
 void assignVectors(std::vector<EigenVector>& values, const pybind11::array& array, const std::string& what) {
   constexpr int kColumns = EigenVector::RowsAtCompileTime;
   using Scalar = typename EigenVector::Scalar;
-  auto input = pybind11::array_t<Scalar, pybind11::array::c_style | pybind11::array::forcecast>::ensure(array);
+  auto input =
+      pybind11::array_t<Scalar, pybind11::array::c_style | pybind11::array::forcecast>::ensure(array);
   if (!input || input.ndim() != 2 || input.shape(0) != static_cast<pybind11::ssize_t>(values.size()) ||
       input.shape(1) != kColumns) {
     throwUsage(what + ": expected an array of shape (" + std::to_string(values.size()) + ", " +
@@ -73,7 +77,8 @@ pybind11::array_t<typename EigenVector::Scalar> copyOfVectors(const std::vector<
   leading.push_back(EigenVector::RowsAtCompileTime);
   pybind11::array_t<typename EigenVector::Scalar> out(leading);
   auto* target = out.mutable_data();
-  for (const EigenVector& value : values) target = std::copy(value.data(), value.data() + value.size(), target);
+  for (const EigenVector& value : values)
+    target = std::copy(value.data(), value.data() + value.size(), target);
   return out;
 }
 

@@ -27,7 +27,8 @@ Array shaped(const py::object& object, std::vector<py::ssize_t> trailing, const 
              const std::string& expected) {
   Array array = Array::ensure(object);
   bool ok = array && array.ndim() == static_cast<py::ssize_t>(trailing.size()) + 1;
-  for (size_t d = 0; ok && d < trailing.size(); ++d) ok = trailing[d] < 0 || array.shape(static_cast<py::ssize_t>(d + 1)) == trailing[d];
+  for (size_t d = 0; ok && d < trailing.size(); ++d)
+    ok = trailing[d] < 0 || array.shape(static_cast<py::ssize_t>(d + 1)) == trailing[d];
   if (!ok) throwUsage(what + ": expected an array of shape " + expected);
   return array;
 }
@@ -59,7 +60,8 @@ Primitive primitiveOf(const py::object& positions, const py::object& triangles, 
   }
   if (!normals.is_none()) {
     primitive.normals = vec3sOf(normals, "normals");
-    if (primitive.normals.size() != primitive.positions.size()) throwUsage("normals: expected one per vertex");
+    if (primitive.normals.size() != primitive.positions.size())
+      throwUsage("normals: expected one per vertex");
   }
   if (joints.is_none() != weights.is_none()) throwUsage("joints and weights: expected both or neither");
   if (!joints.is_none()) {
@@ -80,9 +82,9 @@ Primitive primitiveOf(const py::object& positions, const py::object& triangles, 
         const std::int64_t joint = jointArray.at(v, k);
         const float weight = weightArray.at(v, k);
         if (joint < 0 || joint >= jointCount || !std::isfinite(weight) || weight < 0.0f)
-          throwUsage("joints and weights: vertex " + std::to_string(v) + " has joint " + std::to_string(joint) +
-                     " (expected below " + std::to_string(jointCount) + ") or weight " + std::to_string(weight) +
-                     " (expected finite, >= 0)");
+          throwUsage("joints and weights: vertex " + std::to_string(v) + " has joint " +
+                     std::to_string(joint) + " (expected below " + std::to_string(jointCount) +
+                     ") or weight " + std::to_string(weight) + " (expected finite, >= 0)");
         influences.joints[static_cast<size_t>(v * slots + k)] = static_cast<std::uint16_t>(joint);
         influences.weights[static_cast<size_t>(v * slots + k)] = weight;
       }
@@ -143,19 +145,23 @@ AnimationClip clipFromPoses(const Skeleton& skeleton, const py::object& timesObj
   const py::ssize_t joints = skeleton.jointCount();
   const std::string shape3 = "(" + std::to_string(frames) + ", " + std::to_string(joints) + ", 3)";
   const FloatArray translations = shaped<FloatArray>(translationsObject, {joints, 3}, "translations", shape3);
-  const FloatArray rotations = shaped<FloatArray>(
-      rotationsObject, {joints, 4}, "rotations", "(" + std::to_string(frames) + ", " + std::to_string(joints) + ", 4)");
+  const FloatArray rotations =
+      shaped<FloatArray>(rotationsObject, {joints, 4}, "rotations",
+                         "(" + std::to_string(frames) + ", " + std::to_string(joints) + ", 4)");
   std::optional<FloatArray> scales;
   if (!scalesObject.is_none()) scales = shaped<FloatArray>(scalesObject, {joints, 3}, "scales", shape3);
-  if (translations.shape(0) != frames || rotations.shape(0) != frames || (scales && scales->shape(0) != frames))
-    throwUsage("translations, rotations and scales: expected one row per time (" + std::to_string(frames) + ")");
+  if (translations.shape(0) != frames || rotations.shape(0) != frames ||
+      (scales && scales->shape(0) != frames))
+    throwUsage("translations, rotations and scales: expected one row per time (" + std::to_string(frames) +
+               ")");
   AnimationClip clip;
   clip.name = name;
   for (py::ssize_t j = 0; j < joints; ++j) {
     JointTracks& tracks = clip.tracksFor(static_cast<int>(j));
     for (py::ssize_t f = 0; f < frames; ++f) {
       tracks.translation.times.push_back(times.at(f));
-      tracks.translation.values.emplace_back(translations.at(f, j, 0), translations.at(f, j, 1), translations.at(f, j, 2));
+      tracks.translation.values.emplace_back(translations.at(f, j, 0), translations.at(f, j, 1),
+                                             translations.at(f, j, 2));
       tracks.rotation.times.push_back(times.at(f));
       tracks.rotation.values.push_back(quatFromXyzw(
           Vec4(rotations.at(f, j, 0), rotations.at(f, j, 1), rotations.at(f, j, 2), rotations.at(f, j, 3)),
@@ -173,20 +179,22 @@ AnimationClip clipFromPoses(const Skeleton& skeleton, const py::object& timesObj
 }  // namespace
 
 void bindBuilders(py::module_& module) {
-  module.def("make_character", &characterFromParts, py::kw_only(), py::arg("skeleton") = py::none(),
-             py::arg("positions") = py::none(), py::arg("triangles") = py::none(), py::arg("normals") = py::none(),
-             py::arg("joints") = py::none(), py::arg("weights") = py::none(),
-             py::arg("clips") = std::vector<AnimationClip>{}, py::arg("name") = "",
-             "A Character built from numpy data: an optional Skeleton, an optional mesh (positions (V, 3) metres "
-             "in model space, triangles (T, 3) vertex indices counter-clockwise, normals (V, 3)), skinned to the "
-             "skeleton at its rest pose when joints (V, K) skeleton joint indices and weights (V, K) are given "
-             "(K up to 8; each row is sorted and normalized), rigid at the origin otherwise; and clips of that "
-             "skeleton (from clip_from_poses). Raises UsageError for shapes or values that do not fit.");
-  module.def("clip_from_poses", &clipFromPoses, py::arg("skeleton"), py::arg("times"), py::arg("translations"),
-             py::arg("rotations"), py::arg("scales") = py::none(), py::arg("name") = "",
-             "An AnimationClip of linear keys from per-frame local poses: times (F,) seconds, strictly "
-             "increasing; translations (F, J, 3) metres in each parent's space; rotations (F, J, 4) x, y, z, w "
-             "(normalized); scales (F, J, 3) or None for no scale track.");
+  module.def(
+      "make_character", &characterFromParts, py::kw_only(), py::arg("skeleton") = py::none(),
+      py::arg("positions") = py::none(), py::arg("triangles") = py::none(), py::arg("normals") = py::none(),
+      py::arg("joints") = py::none(), py::arg("weights") = py::none(),
+      py::arg("clips") = std::vector<AnimationClip>{}, py::arg("name") = "",
+      "A Character built from numpy data: an optional Skeleton, an optional mesh (positions (V, 3) metres "
+      "in model space, triangles (T, 3) vertex indices counter-clockwise, normals (V, 3)), skinned to the "
+      "skeleton at its rest pose when joints (V, K) skeleton joint indices and weights (V, K) are given "
+      "(K up to 8; each row is sorted and normalized), rigid at the origin otherwise; and clips of that "
+      "skeleton (from clip_from_poses). Raises UsageError for shapes or values that do not fit.");
+  module.def(
+      "clip_from_poses", &clipFromPoses, py::arg("skeleton"), py::arg("times"), py::arg("translations"),
+      py::arg("rotations"), py::arg("scales") = py::none(), py::arg("name") = "",
+      "An AnimationClip of linear keys from per-frame local poses: times (F,) seconds, strictly "
+      "increasing; translations (F, J, 3) metres in each parent's space; rotations (F, J, 4) x, y, z, w "
+      "(normalized); scales (F, J, 3) or None for no scale track.");
 }
 
 }  // namespace rigforge::python

@@ -22,8 +22,8 @@ std::optional<float> metresPerUnitOf(const std::optional<std::variant<float, std
   if (const std::string* name = std::get_if<std::string>(&*unit)) {
     const LengthUnit* named = findLengthUnit(*name);
     if (named == nullptr)
-      throwUsage("unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" + *name +
-                 "'");
+      throwUsage("unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" +
+                 *name + "'");
     return named->metres;
   }
   const float value = std::get<float>(*unit);
@@ -34,10 +34,14 @@ std::optional<float> metresPerUnitOf(const std::optional<std::variant<float, std
 
 const char* formatName(FileFormat format) {
   switch (format) {
-    case FileFormat::kGltf: return "gltf";
-    case FileFormat::kGlb: return "glb";
-    case FileFormat::kBvh: return "bvh";
-    case FileFormat::kAssimp: return "assimp";
+    case FileFormat::kGltf:
+      return "gltf";
+    case FileFormat::kGlb:
+      return "glb";
+    case FileFormat::kBvh:
+      return "bvh";
+    case FileFormat::kAssimp:
+      return "assimp";
   }
   return "assimp";
 }
@@ -63,7 +67,8 @@ void bindIo(py::module_& module) {
       },
       py::arg("path"), py::kw_only(), py::arg("unit") = py::none(), py::arg("up") = py::none(),
       py::arg("convert") = true,
-      "Loads any character or motion file RigForge reads (glTF, GLB, BVH, FBX, DAE, OBJ, blend, … by content).\n"
+      "Loads any character or motion file RigForge reads (glTF, GLB, BVH, FBX, DAE, OBJ, blend, … by "
+      "content).\n"
       "unit: the file's length unit, a name ('cm', 'inch', …) or metres per unit; detected when None.\n"
       "up: the file's up axis ('y', 'z', '-z', 'x'); detected when None.\n"
       "convert: False keeps the file's own units and axes.\n"
@@ -71,8 +76,8 @@ void bindIo(py::module_& module) {
 
   module.def(
       "save",
-      [](const Character& character, const std::string& path, int skeleton, int clip, const std::string& rotationOrder,
-         float fps, float unitsPerMetre) {
+      [](const Character& character, const std::string& path, int skeleton, int clip,
+         const std::string& rotationOrder, float fps, float unitsPerMetre) {
         SaveOptions options;
         options.bvh.skeleton = skeleton;
         options.bvh.clip = clip;
@@ -84,12 +89,14 @@ void bindIo(py::module_& module) {
       py::arg("character"), py::arg("path"), py::kw_only(), py::arg("skeleton") = 0, py::arg("clip") = 0,
       py::arg("rotation_order") = "ZXY", py::arg("fps") = 0.0f, py::arg("units_per_metre") = 1.0f,
       "Saves a Character as .glb, .gltf or .bvh (by extension), atomically: a failure leaves no file and no "
-      "half-written one. The keyword arguments apply to BVH: which skeleton and clip (-1: the rest pose), the "
+      "half-written one. The keyword arguments apply to BVH: which skeleton and clip (-1: the rest pose), "
+      "the "
       "Euler order, the frame rate (0: the clip's) and units per metre (100 writes centimetres).");
 
   module.def(
       "detect_format", [](const std::string& path) { return formatName(unwrap(detectFormat(path))); },
-      py::arg("path"), "'gltf', 'glb', 'bvh' or 'assimp', by the file's content checked against its extension.");
+      py::arg("path"),
+      "'gltf', 'glb', 'bvh' or 'assimp', by the file's content checked against its extension.");
 }
 
 }  // namespace rigforge::python

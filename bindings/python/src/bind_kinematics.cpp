@@ -20,14 +20,14 @@ namespace {
 
 void requireMatching(const Skeleton& skeleton, const Pose& pose) {
   if (pose.jointCount() != skeleton.jointCount())
-    throwUsage("pose: expected " + std::to_string(skeleton.jointCount()) + " joints (the skeleton's), found " +
-               std::to_string(pose.jointCount()));
+    throwUsage("pose: expected " + std::to_string(skeleton.jointCount()) +
+               " joints (the skeleton's), found " + std::to_string(pose.jointCount()));
 }
 
 const Skeleton& skeletonOf(const Character& character, int skeleton) {
   if (skeleton < 0 || skeleton >= static_cast<int>(character.skeletons.size()))
-    throwUsage("skeleton: expected an index below " + std::to_string(character.skeletons.size()) + ", found " +
-               std::to_string(skeleton));
+    throwUsage("skeleton: expected an index below " + std::to_string(character.skeletons.size()) +
+               ", found " + std::to_string(skeleton));
   return character.skeletons[static_cast<size_t>(skeleton)];
 }
 
@@ -46,8 +46,10 @@ const AnimationClip& clipOf(const Character& character, const py::object& clip) 
 }
 
 // Model-space vertex positions of every primitive placed on `skeleton` posed by `pose`: skinned primitives
-// by linear blend skinning, rigid ones moved by their node. One (V, 3) array per primitive, instance by instance.
-std::vector<py::array_t<float>> posedVertices(const Character& character, const Pose& pose, int skeletonIndex) {
+// by linear blend skinning, rigid ones moved by their node. One (V, 3) array per primitive, instance by
+// instance.
+std::vector<py::array_t<float>> posedVertices(const Character& character, const Pose& pose,
+                                              int skeletonIndex) {
   const Skeleton& skeleton = skeletonOf(character, skeletonIndex);
   requireMatching(skeleton, pose);
   std::vector<std::vector<Vec3>> posed;
@@ -131,12 +133,14 @@ void bindKinematics(py::module_& module) {
         return copyOfVectors(positions, {static_cast<py::ssize_t>(times.size()), skeleton.jointCount()});
       },
       py::arg("character"), py::arg("clip"), py::arg("times"),
-      "Model-space joint positions of a clip (index or name) of the character at each time: (F, J, 3) float32, "
+      "Model-space joint positions of a clip (index or name) of the character at each time: (F, J, 3) "
+      "float32, "
       "metres, on the clip's skeleton.");
-  module.def("posed_vertices", &posedVertices, py::arg("character"), py::arg("pose"), py::arg("skeleton") = 0,
-             "Model-space positions of every primitive placed on the skeleton posed by pose: skinned primitives by "
-             "linear blend skinning, rigid ones by their node. A list with one (V, 3) float32 array per primitive, "
-             "instance by instance (Character.instances order).");
+  module.def(
+      "posed_vertices", &posedVertices, py::arg("character"), py::arg("pose"), py::arg("skeleton") = 0,
+      "Model-space positions of every primitive placed on the skeleton posed by pose: skinned primitives by "
+      "linear blend skinning, rigid ones by their node. A list with one (V, 3) float32 array per primitive, "
+      "instance by instance (Character.instances order).");
 }
 
 }  // namespace rigforge::python

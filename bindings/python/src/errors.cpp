@@ -14,18 +14,25 @@ struct ErrorClasses {
 };
 
 ErrorClasses& errorClasses() {
-  static ErrorClasses* classes = new ErrorClasses();  // never destroyed: Python objects outlive static teardown
+  static ErrorClasses* classes =
+      new ErrorClasses();  // never destroyed: Python objects outlive static teardown
   return *classes;
 }
 
 const char* codeName(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kIo: return "io";
-    case ErrorCode::kParse: return "parse";
-    case ErrorCode::kInvalidData: return "invalid-data";
-    case ErrorCode::kUnsupported: return "unsupported";
-    case ErrorCode::kUsage: return "usage";
-    case ErrorCode::kCancelled: return "cancelled";
+    case ErrorCode::kIo:
+      return "io";
+    case ErrorCode::kParse:
+      return "parse";
+    case ErrorCode::kInvalidData:
+      return "invalid-data";
+    case ErrorCode::kUnsupported:
+      return "unsupported";
+    case ErrorCode::kUsage:
+      return "usage";
+    case ErrorCode::kCancelled:
+      return "cancelled";
   }
   return "invalid-data";
 }
@@ -53,7 +60,8 @@ void bindErrors(py::module_& module) {
   constexpr std::array<std::pair<const char*, const char*>, 6> kClasses = {{
       {"IoError", "A file could not be opened, read, written or renamed."},
       {"ParseError", "The bytes are not valid in the file's format."},
-      {"InvalidDataError", "Well-formed but inconsistent data (an index out of range, NaN, a broken hierarchy)."},
+      {"InvalidDataError",
+       "Well-formed but inconsistent data (an index out of range, NaN, a broken hierarchy)."},
       {"UnsupportedError", "Valid input RigForge does not handle."},
       {"UsageError", "The caller asked for something impossible (an unknown name, a bad option value)."},
       {"CancelledError", "The progress callback returned False (or raised) and the call stopped."},
@@ -78,7 +86,9 @@ void bindErrors(py::module_& module) {
   });
 }
 
-void throwUsage(std::string message) { throw ErrorException{makeError(ErrorCode::kUsage, std::move(message))}; }
+void throwUsage(std::string message) {
+  throw ErrorException{makeError(ErrorCode::kUsage, std::move(message))};
+}
 
 void warnEach(const std::vector<std::string>& sentences) {
   for (const std::string& sentence : sentences) {

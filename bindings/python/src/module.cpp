@@ -5,7 +5,8 @@
 
 PYBIND11_MODULE(_rigforge, module) {
   module.doc() =
-      "RigForge's library: load and save characters and motion, forward kinematics and skinning, IK, skeleton "
+      "RigForge's library: load and save characters and motion, forward kinematics and skinning, IK, "
+      "skeleton "
       "matching, retargeting, auto-rigging, skin weights, metrics and rendering. Lengths are metres, +Y up, "
       "characters face +Z; rotations are unit quaternions stored x, y, z, w.";
   module.attr("__version__") = RIGFORGE_VERSION;

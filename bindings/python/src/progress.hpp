@@ -11,9 +11,9 @@ namespace rigforge::python {
 
 // The bridge between a Python progress callable, `progress(fraction: float, stage: str) -> bool | None`, and
 // the library's ProgressCallback, for calls that run without the GIL: the callback takes the GIL for each
-// report, a return of False cancels the call (which then raises rigforge.CancelledError), and an exception the
-// callable raises cancels it too and is raised again in place of that error. None for the callable gives an
-// empty callback (no reports, no GIL taken). Keep the PythonProgress alive for as long as the call runs.
+// report, a return of False cancels the call (which then raises rigforge.CancelledError), and an exception
+// the callable raises cancels it too and is raised again in place of that error. None for the callable gives
+// an empty callback (no reports, no GIL taken). Keep the PythonProgress alive for as long as the call runs.
 class PythonProgress {
  public:
   explicit PythonProgress(pybind11::object callable);

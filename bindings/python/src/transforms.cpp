@@ -14,13 +14,15 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 // The array as (count, columns) floats, or a usage error naming `what`.
 FloatArray rowsOf(const py::array& values, size_t count, int columns, const std::string& what) {
   FloatArray rows = FloatArray::ensure(values);
-  if (!rows || rows.ndim() != 2 || rows.shape(0) != static_cast<py::ssize_t>(count) || rows.shape(1) != columns) {
-    throwUsage(what + ": expected an array of shape (" + std::to_string(count) + ", " + std::to_string(columns) +
-               ")");
+  if (!rows || rows.ndim() != 2 || rows.shape(0) != static_cast<py::ssize_t>(count) ||
+      rows.shape(1) != columns) {
+    throwUsage(what + ": expected an array of shape (" + std::to_string(count) + ", " +
+               std::to_string(columns) + ")");
   }
   const float* data = rows.data();
   for (size_t i = 0; i < count * static_cast<size_t>(columns); ++i) {
-    if (!std::isfinite(data[i])) throwUsage(what + ": expected finite values, found " + std::to_string(data[i]));
+    if (!std::isfinite(data[i]))
+      throwUsage(what + ": expected finite values, found " + std::to_string(data[i]));
   }
   return rows;
 }
@@ -49,7 +51,9 @@ Quat quatFromXyzw(const Vec4& xyzw, const std::string& what) {
 Vec4 xyzwOf(const Quat& rotation) { return rotation.coeffs(); }
 
 py::array_t<float> translationsOf(const std::vector<Transform>& transforms) {
-  return partOf(transforms, 3, [](const Transform& t) { return Vec4(t.translation.x(), t.translation.y(), t.translation.z(), 0); });
+  return partOf(transforms, 3, [](const Transform& t) {
+    return Vec4(t.translation.x(), t.translation.y(), t.translation.z(), 0);
+  });
 }
 
 py::array_t<float> rotationsOf(const std::vector<Transform>& transforms) {
@@ -57,25 +61,28 @@ py::array_t<float> rotationsOf(const std::vector<Transform>& transforms) {
 }
 
 py::array_t<float> scalesOf(const std::vector<Transform>& transforms) {
-  return partOf(transforms, 3, [](const Transform& t) { return Vec4(t.scale.x(), t.scale.y(), t.scale.z(), 0); });
+  return partOf(transforms, 3,
+                [](const Transform& t) { return Vec4(t.scale.x(), t.scale.y(), t.scale.z(), 0); });
 }
 
 void setTranslations(std::vector<Transform>& transforms, const py::array& values, const std::string& what) {
   const FloatArray rows = rowsOf(values, transforms.size(), 3, what);
-  for (size_t i = 0; i < transforms.size(); ++i) transforms[i].translation = Vec3(rows.at(i, 0), rows.at(i, 1), rows.at(i, 2));
+  for (size_t i = 0; i < transforms.size(); ++i)
+    transforms[i].translation = Vec3(rows.at(i, 0), rows.at(i, 1), rows.at(i, 2));
 }
 
 void setRotations(std::vector<Transform>& transforms, const py::array& values, const std::string& what) {
   const FloatArray rows = rowsOf(values, transforms.size(), 4, what);
   for (size_t i = 0; i < transforms.size(); ++i) {
-    transforms[i].rotation =
-        quatFromXyzw(Vec4(rows.at(i, 0), rows.at(i, 1), rows.at(i, 2), rows.at(i, 3)), what + "[" + std::to_string(i) + "]");
+    transforms[i].rotation = quatFromXyzw(Vec4(rows.at(i, 0), rows.at(i, 1), rows.at(i, 2), rows.at(i, 3)),
+                                          what + "[" + std::to_string(i) + "]");
   }
 }
 
 void setScales(std::vector<Transform>& transforms, const py::array& values, const std::string& what) {
   const FloatArray rows = rowsOf(values, transforms.size(), 3, what);
-  for (size_t i = 0; i < transforms.size(); ++i) transforms[i].scale = Vec3(rows.at(i, 0), rows.at(i, 1), rows.at(i, 2));
+  for (size_t i = 0; i < transforms.size(); ++i)
+    transforms[i].scale = Vec3(rows.at(i, 0), rows.at(i, 1), rows.at(i, 2));
 }
 
 py::array_t<float> matricesOf(const std::vector<Mat4>& matrices) {

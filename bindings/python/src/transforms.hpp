@@ -22,7 +22,8 @@ pybind11::array_t<float> scalesOf(const std::vector<Transform>& transforms);
 
 // Sets one part of every transform from an array of shape (#T, 3) or (#T, 4), naming `what` in the error for
 // another shape or a value that is not finite (rotations are normalized).
-void setTranslations(std::vector<Transform>& transforms, const pybind11::array& values, const std::string& what);
+void setTranslations(std::vector<Transform>& transforms, const pybind11::array& values,
+                     const std::string& what);
 void setRotations(std::vector<Transform>& transforms, const pybind11::array& values, const std::string& what);
 void setScales(std::vector<Transform>& transforms, const pybind11::array& values, const std::string& what);
 
