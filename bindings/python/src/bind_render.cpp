@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -283,7 +284,14 @@ void bindContactSheets(py::module_& module) {
       .def_readonly("start", &JointMarkerSpan::start, "float: seconds, clip time")
       .def_readonly("end", &JointMarkerSpan::end, "float: seconds, clip time (inclusive)")
       .def_readonly("radius", &JointMarkerSpan::radius, "float: metres")
-      .def_readonly("color", &JointMarkerSpan::color, "(4,) float32 display RGBA");
+      .def_readonly("color", &JointMarkerSpan::color, "(4,) float32 display RGBA")
+      .def("__repr__", [](const JointMarkerSpan& m) {
+        std::ostringstream out;
+        out << "JointMarker(joint=" << m.joint << ", start=" << m.start << ", end=" << m.end
+            << ", radius=" << m.radius << ", color=[" << m.color.x() << ", " << m.color.y() << ", "
+            << m.color.z() << ", " << m.color.w() << "])";
+        return out.str();
+      });
 
   module.def(
       "render",
