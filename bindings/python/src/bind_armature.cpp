@@ -137,7 +137,8 @@ void bindOptions(py::module_& module) {
            }),
            py::kw_only(), py::arg("use_names") = true, py::arg("profile_threshold") = 0.6f,
            py::arg("keep_stubs") = false, py::arg("keep_helpers") = false,
-           py::arg("end_sites_in_chains") = false, py::arg("trim_root_helpers") = true)
+           py::arg("end_sites_in_chains") = false, py::arg("trim_root_helpers") = true,
+           "The defaults suit retargeting humanoids.")
       .def_readwrite(
           "use_names", &ArmatureOptions::useNames,
           "bool: False labels and matches from geometry only (the CLI's --geometry-only); the best "
@@ -166,7 +167,8 @@ void bindOptions(py::module_& module) {
           "trim_root_helpers", [](const ArmatureOptions& o) { return o.chains.trimRootHelpers; },
           [](ArmatureOptions& o, bool v) { o.chains.trimRootHelpers = v; },
           "bool: skip helper joints above the first real joint of a root chain")
-      .def("copy", [](const ArmatureOptions& o) { return o; })
+      .def(
+          "copy", [](const ArmatureOptions& o) { return o; }, "A copy.")
       .def("__copy__", [](const ArmatureOptions& o) { return o; })
       .def(
           "__deepcopy__", [](const ArmatureOptions& o, py::dict) { return o; }, py::arg("memo"));
@@ -303,7 +305,8 @@ void bindAnalysis(py::module_& module) {
           "Per joint, the canonical joint its name stands for (from the matched profile, else any built-in "
           "one), "
           "None for names no profile knows.")
-      .def("copy", [](const ArmatureAnalysis& a) { return a; })
+      .def(
+          "copy", [](const ArmatureAnalysis& a) { return a; }, "A copy.")
       .def("__copy__", [](const ArmatureAnalysis& a) { return a; })
       .def(
           "__deepcopy__", [](const ArmatureAnalysis& a, py::dict) { return a; }, py::arg("memo"))
@@ -376,7 +379,7 @@ void bindMatching(py::module_& module) {
       "The per-term scores of one source/target chain pair, each in [0, 1] (1 = perfect "
       "agreement), compared in unit-height body space. name is -1 when either skeleton has "
       "no matched name profile (the term is then left out of the score).");
-  terms.def(py::init<>())
+  terms.def(py::init<>(), "All terms 0 and name -1 (no name evidence).")
       .def_readwrite("effector", &MatchTerms::effector, "float: Eq. 3.2 α term, end-effector distance")
       .def_readwrite("root", &MatchTerms::root, "float: Eq. 3.2 β term, chain-root distance")
       .def_readwrite("direction", &MatchTerms::direction, "float: Eq. 3.2 γ term, chain direction")
@@ -391,7 +394,8 @@ void bindMatching(py::module_& module) {
                     a.length == b.length && a.connectivity == b.connectivity && a.symmetry == b.symmetry &&
                     a.label == b.label && a.name == b.name;
            })
-      .def("copy", [](const MatchTerms& t) { return t; })
+      .def(
+          "copy", [](const MatchTerms& t) { return t; }, "A copy.")
       .def("__copy__", [](const MatchTerms& t) { return t; })
       .def(
           "__deepcopy__", [](const MatchTerms& t, py::dict) { return t; }, py::arg("memo"))
@@ -420,7 +424,8 @@ void bindMatching(py::module_& module) {
       }),
       py::kw_only(), py::arg("effector") = 1.0f, py::arg("root") = 1.0f, py::arg("direction") = 2.0f,
       py::arg("length") = 0.5f, py::arg("connectivity") = 1.0f, py::arg("symmetry") = 2.0f,
-      py::arg("label") = 3.0f, py::arg("name") = 1.0f);
+      py::arg("label") = 3.0f, py::arg("name") = 1.0f,
+      "The defaults the CLI uses, or the weights given (each >= 0).");
   weightProperty(weights, "effector", &MatchWeights::effector, "float >= 0: α (the CLI's --alpha)");
   weightProperty(weights, "root", &MatchWeights::root, "float >= 0: β (--beta)");
   weightProperty(weights, "direction", &MatchWeights::direction, "float >= 0: γ (--gamma)");
@@ -429,7 +434,9 @@ void bindMatching(py::module_& module) {
   weightProperty(weights, "symmetry", &MatchWeights::symmetry, "float >= 0");
   weightProperty(weights, "label", &MatchWeights::label, "float >= 0");
   weightProperty(weights, "name", &MatchWeights::name, "float >= 0");
-  weights.def("copy", [](const MatchWeights& w) { return w; })
+  weights
+      .def(
+          "copy", [](const MatchWeights& w) { return w; }, "A copy.")
       .def("__copy__", [](const MatchWeights& w) { return w; })
       .def(
           "__deepcopy__", [](const MatchWeights& w, py::dict) { return w; }, py::arg("memo"));
@@ -447,7 +454,7 @@ void bindMatching(py::module_& module) {
              return options;
            }),
            py::kw_only(), py::arg("weights") = py::none(), py::arg("distance_scale") = 0.25f,
-           py::arg("threshold") = 0.55f)
+           py::arg("threshold") = 0.55f, "The CLI's defaults, or the values given (checked).")
       .def_readwrite("weights", &MatchOptions::weights, "MatchWeights (refers into the options)")
       .def_property(
           "distance_scale", [](const MatchOptions& o) { return o.distanceScale; },
@@ -464,7 +471,8 @@ void bindMatching(py::module_& module) {
             o.threshold = value;
           },
           "float in [0, 1]: pairs scoring below this stay unmatched (the CLI's --threshold)")
-      .def("copy", [](const MatchOptions& o) { return o; })
+      .def(
+          "copy", [](const MatchOptions& o) { return o; }, "A copy.")
       .def("__copy__", [](const MatchOptions& o) { return o; })
       .def(
           "__deepcopy__", [](const MatchOptions& o, py::dict) { return o; }, py::arg("memo"));
@@ -549,12 +557,14 @@ void bindChainMaps(py::module_& module) {
       .def(py::init([](std::string root, std::string effector) {
              return ChainEnds{std::move(root), std::move(effector)};
            }),
-           py::arg("root"), py::arg("effector"))
+           py::arg("root"), py::arg("effector"), "Joint names of the chain's two ends.")
       .def_readwrite("root", &ChainEnds::root, "str: joint name of the chain root")
       .def_readwrite("effector", &ChainEnds::effector, "str: joint name of the end effector")
       .def("__eq__", [](const ChainEnds& a,
                         const ChainEnds& b) { return a.root == b.root && a.effector == b.effector; })
-      .def("__iter__", [](const ChainEnds& e) { return py::iter(py::make_tuple(e.root, e.effector)); })
+      .def(
+          "__iter__", [](const ChainEnds& e) { return py::iter(py::make_tuple(e.root, e.effector)); },
+          "root, effector = ends")
       .def("__repr__", [](const ChainEnds& e) { return "ChainEnds('" + e.root + "', '" + e.effector + "')"; })
       .attr("__hash__") = py::none();
 
@@ -646,7 +656,8 @@ void bindChainMaps(py::module_& module) {
           "float in [0, 1]: the weighted total")
       .def_readwrite("terms", &ChainPair::terms, "MatchTerms the score is made of (refers into the pair)")
       .def("__eq__", &samePair)
-      .def("copy", [](const ChainPair& p) { return p; })
+      .def(
+          "copy", [](const ChainPair& p) { return p; }, "A copy.")
       .def("__copy__", [](const ChainPair& p) { return p; })
       .def(
           "__deepcopy__", [](const ChainPair& p, py::dict) { return p; }, py::arg("memo"))
@@ -738,7 +749,8 @@ void bindChainMaps(py::module_& module) {
           "__iter__", [](const ChainMap& m) { return py::iter(py::cast(m.pairs)); },
           "Iterates over copies of the pairs.")
       .def("__eq__", &sameMap)
-      .def("copy", [](const ChainMap& m) { return m; })
+      .def(
+          "copy", [](const ChainMap& m) { return m; }, "A copy.")
       .def("__copy__", [](const ChainMap& m) { return m; })
       .def(
           "__deepcopy__", [](const ChainMap& m, py::dict) { return m; }, py::arg("memo"))

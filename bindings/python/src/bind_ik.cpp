@@ -384,7 +384,8 @@ void bindSolveTypes(py::module_& module) {
              return SolveParameters{maxIterations, tolerance, orientationTolerance, minProgress};
            }),
            py::kw_only(), py::arg("max_iterations") = 50, py::arg("tolerance") = 1e-4,
-           py::arg("orientation_tolerance") = 1e-3, py::arg("min_progress") = 1e-9)
+           py::arg("orientation_tolerance") = 1e-3, py::arg("min_progress") = 1e-9,
+           "Each keyword checked (UsageError for a negative or non-finite value).")
       .def_property(
           "max_iterations", [](const SolveParameters& p) { return p.maxIterations; },
           [](SolveParameters& p, int value) {
@@ -442,7 +443,7 @@ void bindSolveTypes(py::module_& module) {
 
   py::class_<SolveResult>(module, "SolveResult",
                           "What one chain solve achieved; errors are measured on the pose written.")
-      .def(py::init<>())
+      .def(py::init<>(), "An empty result (no iterations, not converged).")
       .def_readonly("iterations", &SolveResult::iterations,
                     "int: iterations run (0 when the pose already met the target)")
       .def_readonly("position_error", &SolveResult::positionError,
@@ -452,7 +453,8 @@ void bindSolveTypes(py::module_& module) {
       .def_readonly("converged", &SolveResult::converged, "bool: both errors within their tolerances")
       .def_readonly("reachable", &SolveResult::reachable,
                     "bool: the target position lies within the chain's reach from its root")
-      .def("copy", [](const SolveResult& r) { return r; })
+      .def(
+          "copy", [](const SolveResult& r) { return r; }, "A copy.")
       .def("__copy__", [](const SolveResult& r) { return r; })
       .def(
           "__deepcopy__", [](const SolveResult& r, py::dict) { return r; }, py::arg("memo"))
@@ -519,7 +521,8 @@ void bindSolveTypes(py::module_& module) {
             t.orientationWeight = w;
           },
           "float >= 0, per radian against metres; used only with an orientation")
-      .def("copy", [](const IkTarget& t) { return t; })
+      .def(
+          "copy", [](const IkTarget& t) { return t; }, "A copy.")
       .def("__copy__", [](const IkTarget& t) { return t; })
       .def(
           "__deepcopy__", [](const IkTarget& t, py::dict) { return t; }, py::arg("memo"))
@@ -684,7 +687,8 @@ void bindConstraints(py::module_& module) {
           },
           py::arg("relative"), py::arg("bone_axis") = Eigen::Vector3d::UnitY(),
           "How far relative (rest⁻¹·local, x, y, z, w) is outside the limit, radians (0 inside).")
-      .def("copy", [](const JointConstraint& c) { return c; })
+      .def(
+          "copy", [](const JointConstraint& c) { return c; }, "A copy.")
       .def("__copy__", [](const JointConstraint& c) { return c; })
       .def(
           "__deepcopy__", [](const JointConstraint& c, py::dict) { return c; }, py::arg("memo"))
@@ -805,7 +809,8 @@ void bindChains(py::module_& module) {
           "a "
           "constraint off the chain or out of range, a negative weight.")
       .def("__len__", [](const IkChain& c) { return c.joints.size(); })
-      .def("copy", [](const IkChain& c) { return c; })
+      .def(
+          "copy", [](const IkChain& c) { return c; }, "A copy.")
       .def("__copy__", [](const IkChain& c) { return c; })
       .def(
           "__deepcopy__", [](const IkChain& c, py::dict) { return c; }, py::arg("memo"))
@@ -1117,7 +1122,7 @@ void bindArmatures(py::module_& module) {
              if (priority < 0) throwUsage("priority: expected >= 0, found " + std::to_string(priority));
              return ArmatureChain{chain, priority};
            }),
-           py::arg("chain"), py::arg("priority") = 0)
+           py::arg("chain"), py::arg("priority") = 0, "chain: IkChain (copied); priority: int >= 0.")
       .def_readwrite("chain", &ArmatureChain::chain, "IkChain (refers into this ArmatureChain)")
       .def_property(
           "priority", [](const ArmatureChain& c) { return c.priority; },
@@ -1126,7 +1131,8 @@ void bindArmatures(py::module_& module) {
             c.priority = priority;
           },
           "int >= 0, lower first")
-      .def("copy", [](const ArmatureChain& c) { return c; })
+      .def(
+          "copy", [](const ArmatureChain& c) { return c; }, "A copy.")
       .def("__copy__", [](const ArmatureChain& c) { return c; })
       .def(
           "__deepcopy__", [](const ArmatureChain& c, py::dict) { return c; }, py::arg("memo"))
@@ -1146,7 +1152,7 @@ void bindArmatures(py::module_& module) {
              return s;
            }),
            py::kw_only(), py::arg("passes") = 4, py::arg("damping") = 0.1, py::arg("max_step_angle") = 0.3,
-           py::arg("null_space_gain") = 0.0)
+           py::arg("null_space_gain") = 0.0, "The defaults, or the values given (checked).")
       .def_readwrite("passes", &ArmatureSettings::passes,
                      "int >= 1: sequential/priority passes over the chains when they share joints")
       .def_readwrite("damping", &ArmatureSettings::damping, "float > 0, metres: jacobian mode's λ")
@@ -1154,7 +1160,8 @@ void bindArmatures(py::module_& module) {
                      "float > 0, radians: jacobian mode's largest rotation of one joint per iteration")
       .def_readwrite("null_space_gain", &ArmatureSettings::nullSpaceGain,
                      "float in [0, 1]: jacobian mode's pull towards the reference pose")
-      .def("copy", [](const ArmatureSettings& s) { return s; })
+      .def(
+          "copy", [](const ArmatureSettings& s) { return s; }, "A copy.")
       .def("__copy__", [](const ArmatureSettings& s) { return s; })
       .def(
           "__deepcopy__", [](const ArmatureSettings& s, py::dict) { return s; }, py::arg("memo"))
@@ -1231,7 +1238,8 @@ void bindArmatures(py::module_& module) {
           py::arg("skeleton"),
           "Raises UsageError naming the chain ('chains/2') or setting that does not fit skeleton.")
       .def("__len__", [](const IkArmature& a) { return a.chains.size(); })
-      .def("copy", [](const IkArmature& a) { return a; })
+      .def(
+          "copy", [](const IkArmature& a) { return a; }, "A copy.")
       .def("__copy__", [](const IkArmature& a) { return a; })
       .def(
           "__deepcopy__", [](const IkArmature& a, py::dict) { return a; }, py::arg("memo"))
@@ -1314,8 +1322,9 @@ void bindArmatures(py::module_& module) {
            "jacobian mode's null-space task pulls towards (default: the rest pose).")
       .def("set_reference_pose", &BoundArmatureSolver::setReference, py::arg("pose"),
            "The pose the null-space task (jacobian mode, null_space_gain > 0) pulls towards.")
-      .def_property_readonly("chain_count",
-                             [](const BoundArmatureSolver& s) { return s.armature.chains.size(); })
+      .def_property_readonly(
+          "chain_count", [](const BoundArmatureSolver& s) { return s.armature.chains.size(); },
+          "int: chains of the bound armature (targets needed per solve)")
       .def_property_readonly(
           "armature", [](const BoundArmatureSolver& s) { return s.armature; }, "IkArmature (a copy)")
       .def("solve", &BoundArmatureSolver::solve, py::arg("pose"), py::arg("targets"),
