@@ -10,3 +10,9 @@ See docs/PYTHON.md for a worked example.
 
 from ._rigforge import *  # noqa: F401,F403
 from ._rigforge import __version__  # noqa: F401
+
+# Classes and errors print as rigforge.X (they are defined in the extension rigforge._rigforge).
+for _value in list(globals().values()):
+    if isinstance(_value, type) and _value.__module__ == "rigforge._rigforge":
+        _value.__module__ = "rigforge"
+del _value

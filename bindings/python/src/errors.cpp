@@ -37,13 +37,20 @@ const char* codeName(ErrorCode code) {
   return "invalid-data";
 }
 
+// Text from the library as a Python str: messages may quote a file's bytes, which need not be UTF-8, so
+// invalid bytes become U+FFFD instead of a UnicodeDecodeError in place of the real error.
+py::str textOf(const std::string& text) {
+  return py::reinterpret_steal<py::str>(
+      PyUnicode_DecodeUTF8(text.data(), static_cast<Py_ssize_t>(text.size()), "replace"));
+}
+
 void raise(const Error& error) {
   const py::object& type = errorClasses().byCode[static_cast<size_t>(error.code)];
-  py::object instance = type(error.toString());
+  py::object instance = type(textOf(error.toString()));
   instance.attr("code") = codeName(error.code);
-  instance.attr("file") = error.file;
-  instance.attr("location") = error.location;
-  instance.attr("message") = error.message;
+  instance.attr("file") = textOf(error.file);
+  instance.attr("location") = textOf(error.location);
+  instance.attr("message") = textOf(error.message);
   PyErr_SetObject(type.ptr(), instance.ptr());
 }
 
@@ -92,7 +99,9 @@ void throwUsage(std::string message) {
 
 void warnEach(const std::vector<std::string>& sentences) {
   for (const std::string& sentence : sentences) {
-    if (PyErr_WarnEx(errorClasses().warning.ptr(), sentence.c_str(), 2) != 0) throw py::error_already_set();
+    const py::str text = textOf(sentence);
+    if (PyErr_WarnEx(errorClasses().warning.ptr(), text.cast<std::string>().c_str(), 2) != 0)
+      throw py::error_already_set();
   }
 }
 
