@@ -215,7 +215,7 @@ void bindMetricFunctions(py::module_& module) {
         requireValid(skeleton);
         const MirrorPlane plane =
             fitMirrorPlaneX(skeleton, pointsFrom(positionsArray, "positions", skeleton.jointCount()));
-        return py::make_tuple(plane.normal, plane.offset);
+        return std::pair<Vec3, float>(plane.normal, plane.offset);
       },
       py::arg("skeleton"), py::arg("positions"),
       "The plane x = c that best fits the left/right pairs' midpoints: (normal (3,), offset c metres).");

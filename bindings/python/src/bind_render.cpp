@@ -358,15 +358,15 @@ void bindContactSheets(py::module_& module) {
 
 void bindCharacterPreview() {
   py::handle type = py::type::of<Character>();
-  const auto reprPng = [](const Character& character) -> py::object {
-    if (character.meshes.empty() && character.skeletons.empty()) return py::none();
-    if (!character.validate()) return py::none();
+  const auto reprPng = [](const Character& character) -> std::optional<py::bytes> {
+    if (character.meshes.empty() && character.skeletons.empty()) return std::nullopt;
+    if (!character.validate()) return std::nullopt;
     Result<std::vector<std::uint8_t>> png = withoutGil([&]() -> Result<std::vector<std::uint8_t>> {
       Result<RgbaImage> image = previewOf(character);
       if (!image) return image.error();
       return pngBytesOf(*image);
     });
-    if (!png) return py::none();  // no OpenGL here: Jupyter falls back to the text repr
+    if (!png) return std::nullopt;  // no OpenGL here: Jupyter falls back to the text repr
     return py::bytes(reinterpret_cast<const char*>(png->data()), png->size());
   };
   py::setattr(

@@ -7,7 +7,9 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "arrays.hpp"
@@ -251,7 +253,7 @@ void bindRigOptions(py::module_& module) {
                      "bool: move the output to the origin facing +Z instead of rigging it in place")
       .def_readwrite("joint_names", &CharacterRigOptions::jointNames,
                      "dict[str, str]: the rigger's joint name → the name written; joints not listed keep the "
-                     "rigger's name (rig()'s `profile` fills this)");
+                     "rigger's name (rig()'s `profile` fills this); a copy: assign a new dict to change it");
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -466,15 +468,16 @@ void bindExternalRiggers(py::module_& module) {
       "The same as load_rigger_config from the document's text.");
 }
 
-std::unique_ptr<AutoRigger> riggerOf(const py::object& rigger, const std::optional<std::string>& config,
+using RiggerChoice = std::variant<std::string, ExternalRiggerConfig>;
+using WeightsChoice = std::variant<std::string, WeightsOptions>;
+
+std::unique_ptr<AutoRigger> riggerOf(const RiggerChoice& rigger, const std::optional<std::string>& config,
                                      const std::optional<HumanoidFitOptions>& fit) {
-  if (py::isinstance<ExternalRiggerConfig>(rigger)) {
+  if (const auto* external = std::get_if<ExternalRiggerConfig>(&rigger)) {
     if (fit) throwUsage("fit: applies to the native rigger only, found an external rigger");
-    return std::make_unique<ExternalRigger>(rigger.cast<ExternalRiggerConfig>());
+    return std::make_unique<ExternalRigger>(*external);
   }
-  if (!py::isinstance<py::str>(rigger))
-    throwUsage("rigger: expected 'native', the name of a rigger in `config` or an ExternalRiggerConfig");
-  const std::string name = rigger.cast<std::string>();
+  const std::string& name = std::get<std::string>(rigger);
   if (name == "native") return std::make_unique<NativeHumanoidRigger>(fit.value_or(HumanoidFitOptions{}));
   if (fit) throwUsage("fit: applies to the native rigger only, found rigger '" + name + "'");
   if (!config)
@@ -489,20 +492,18 @@ std::unique_ptr<AutoRigger> riggerOf(const py::object& rigger, const std::option
       makeError(ErrorCode::kUsage, "rigger: expected one of " + known + ", found '" + name + "'", *config)};
 }
 
-CharacterRig rigPython(const Character& character, const std::string& profile, const py::object& weights,
+CharacterRig rigPython(const Character& character, const std::string& profile, const WeightsChoice& weights,
                        int influences, const std::string& up, bool force, bool normalize,
-                       const py::object& rigger, const std::optional<std::string>& config,
+                       const RiggerChoice& rigger, const std::optional<std::string>& config,
                        const std::optional<CharacterRigOptions>& given,
                        const std::optional<HumanoidFitOptions>& fit, py::object progressCallable) {
   CharacterRigOptions options = given.value_or(CharacterRigOptions{});
-  if (py::isinstance<WeightsOptions>(weights)) {
-    options.rig.weights = weights.cast<WeightsOptions>();
-  } else if (py::isinstance<py::str>(weights)) {
-    const std::string method = weights.cast<std::string>();
+  if (const auto* full = std::get_if<WeightsOptions>(&weights)) {
+    options.rig.weights = *full;
+  } else {
+    const std::string& method = std::get<std::string>(weights);
     const WeightsMethod parsed = weightsMethodOf(method, "weights");
     if (!given || method != "heat") options.rig.weights.method = parsed;
-  } else {
-    throwUsage("weights: expected heat, voxel, nearest or a WeightsOptions");
   }
   if (influences != 4 && influences != 8)
     throwUsage("influences: expected 4 or 8, found " + std::to_string(influences));
@@ -655,10 +656,10 @@ WeightsOptions weightsOptionsOf(const std::optional<WeightsOptions>& given, cons
   return options;
 }
 
-py::tuple computeWeightsPython(const Character& character, const std::string& method, int influences,
-                               const std::string& jointSource, const std::string& fallback, int smooth,
-                               int voxelResolution, const std::optional<WeightsOptions>& given,
-                               py::object progressCallable) {
+std::tuple<std::unique_ptr<Character>, CharacterWeightsResult> computeWeightsPython(
+    const Character& character, const std::string& method, int influences, const std::string& jointSource,
+    const std::string& fallback, int smooth, int voxelResolution, const std::optional<WeightsOptions>& given,
+    py::object progressCallable) {
   CharacterWeightsOptions options;
   options.weights = weightsOptionsOf(given, method, influences, fallback, smooth, voxelResolution);
   if (jointSource == "rest") {
@@ -680,13 +681,13 @@ py::tuple computeWeightsPython(const Character& character, const std::string& me
     result.skeletonNames.push_back(copy->skeletons[static_cast<size_t>(skeleton.skeleton)].name);
   warnEach(result.report.warnings);
   for (const SkeletonWeightsReport& skeleton : result.report.skeletons) warnEach(skeleton.weights.warnings);
-  return py::make_tuple(py::cast(std::move(copy)), py::cast(std::move(result)));
+  return {std::move(copy), std::move(result)};
 }
 
-py::tuple computeSkinWeightsPython(const py::object& positionsArray, const py::object& indicesArray,
-                                   const Skeleton& skeleton, const std::string& method, int influences,
-                                   const std::optional<WeightsOptions>& given, const py::object& componentIds,
-                                   py::object progressCallable) {
+std::tuple<py::array_t<int>, py::array_t<float>, WeightsReport> computeSkinWeightsPython(
+    const py::object& positionsArray, const py::object& indicesArray, const Skeleton& skeleton,
+    const std::string& method, int influences, const std::optional<WeightsOptions>& given,
+    const py::object& componentIds, py::object progressCallable) {
   const std::vector<Vec3> positions = pointsFrom(positionsArray, "positions");
   const std::vector<std::uint32_t> indices = indicesFrom(indicesArray, positions.size(), "indices");
   std::vector<int> components;
@@ -716,7 +717,7 @@ py::tuple computeSkinWeightsPython(const py::object& positionsArray, const py::o
   std::copy(out.influences.joints.begin(), out.influences.joints.end(), joints.mutable_data());
   py::array_t<float> values = copyOf(out.influences.weights.data(), {rows, per});
   warnEach(out.report.warnings);
-  return py::make_tuple(joints, values, py::cast(std::move(out.report)));
+  return {joints, values, std::move(out.report)};
 }
 
 void bindWeightsFunctions(py::module_& module) {
@@ -972,7 +973,8 @@ void bindSynthetic(py::module_& module) {
           }
           return 0;
         });
-        return py::make_tuple(py::cast(std::move(out)), applied);
+        return std::tuple<std::unique_ptr<Character>, std::vector<std::string>>(std::move(out),
+                                                                                std::move(applied));
       },
       py::arg("character"), py::arg("damage"),
       "A NEW Character whose every primitive carries the defects of `damage`, and the sentences saying what "
