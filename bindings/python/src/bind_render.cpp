@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -297,7 +298,8 @@ void bindContactSheets(py::module_& module) {
       "render",
       [](const Character& character, const std::optional<std::string>& clip, const std::string& frames,
          const std::string& view, std::pair<int, int> size, int columns, int samples,
-         const std::optional<std::string>& weights, const Character* compare,
+         const std::optional<std::string>& weights,
+         const std::optional<std::reference_wrapper<const Character>>& compare,
          const std::optional<std::string>& compareClip, bool contacts,
          const std::optional<std::string>& label, const std::vector<JointMarkerSpan>& markers, bool alpha) {
         SheetRequest request;
@@ -309,7 +311,7 @@ void bindContactSheets(py::module_& module) {
         request.columns = columns;
         request.samples = samples;
         request.weights = weights;
-        request.compare = compare;
+        request.compare = compare ? &compare->get() : nullptr;
         request.compareClip = compareClip;
         request.contacts = contacts;
         request.label = label;
@@ -318,7 +320,7 @@ void bindContactSheets(py::module_& module) {
       },
       py::arg("character"), py::kw_only(), py::arg("clip") = py::none(), py::arg("frames") = "",
       py::arg("view") = "front", py::arg("size") = std::pair<int, int>(256, 256), py::arg("columns") = 4,
-      py::arg("samples") = 4, py::arg("weights") = py::none(), py::arg("compare") = nullptr,
+      py::arg("samples") = 4, py::arg("weights") = py::none(), py::arg("compare") = py::none(),
       py::arg("compare_clip") = py::none(), py::arg("contacts") = false, py::arg("label") = py::none(),
       py::arg("markers") = std::vector<JointMarkerSpan>{}, py::arg("alpha") = true,
       "Renders a contact sheet, like `rigforge render` (headless OpenGL through EGL; Mesa's llvmpipe on a "
