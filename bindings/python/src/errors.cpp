@@ -100,7 +100,7 @@ void throwUsage(std::string message) {
 void warnEach(const std::vector<std::string>& sentences) {
   for (const std::string& sentence : sentences) {
     const py::str text = textOf(sentence);
-    if (PyErr_WarnEx(errorClasses().warning.ptr(), text.cast<std::string>().c_str(), 2) != 0)
+    if (PyErr_WarnEx(errorClasses().warning.ptr(), text.cast<std::string>().c_str(), 1) != 0)
       throw py::error_already_set();
   }
 }
