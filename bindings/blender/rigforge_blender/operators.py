@@ -84,7 +84,10 @@ def run(operator, context, title, body):
             with Progress(context, title) as progress:
                 summary = body(rigforge, progress)
         except rigforge.Error as error:
-            operator.report({"ERROR"}, f"RigForge {title}: {error}")
+            text = str(error)
+            if "--force" in text:
+                text += " (tick Force in the Auto-Rig panel)"
+            operator.report({"ERROR"}, f"RigForge {title}: {text}")
             return {"CANCELLED"}
         except (UserError, convert.ConversionError) as error:
             operator.report({"ERROR"}, f"RigForge {title}: {error}")
