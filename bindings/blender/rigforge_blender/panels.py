@@ -1,6 +1,7 @@
 """The RigForge tab of the 3D view's sidebar (N): Auto-Rig, Retarget, Chain Map and Weights panels."""
 
 import json
+import textwrap
 
 import bpy
 
@@ -31,11 +32,17 @@ def _rig_owner(obj):
     return None
 
 
-def _lines(layout, lines, icon="NONE"):
+def _lines(layout, lines, icon="NONE", context=None):
+    """Labels for report lines, wrapped to the sidebar's width (labels do not wrap by themselves)."""
     column = layout.column(align=True)
+    width = 40
+    if context is not None and context.region is not None:
+        scale = context.preferences.view.ui_scale * context.preferences.system.pixel_size
+        width = max(16, int(context.region.width / (7.0 * scale)) - 5)
     for line in lines:
-        column.label(text=line, icon=icon)
-        icon = "NONE"
+        for k, piece in enumerate(textwrap.wrap(line, width) or [""]):
+            column.label(text=piece if k == 0 else "   " + piece, icon=icon)
+            icon = "NONE"
 
 
 class RigForgePanel:
@@ -68,7 +75,7 @@ class VIEW3D_PT_rigforge_rig(RigForgePanel, bpy.types.Panel):
         column = layout.column()
         column.prop(settings, "rig_profile")
         column.prop(settings, "rig_weights")
-        column.prop(settings, "rig_influences", expand=True)
+        column.row(align=True).prop(settings, "rig_influences", expand=True)
         column.prop(settings, "rig_up")
         column.prop(settings, "rig_rigger")
         if settings.rig_rigger.strip() not in ("", "native"):
@@ -80,7 +87,7 @@ class VIEW3D_PT_rigforge_rig(RigForgePanel, bpy.types.Panel):
         report = _report(owner.rigforge.rig_report) if owner is not None else None
         if report:
             box = layout.box()
-            box.label(text=f"Fit report ({owner.name})", icon="INFO")
+            box.label(text=f"Fit report: {owner.name}", icon="INFO")
             lines = [f"Rigger: {report.get('rigger', '?')}, {len(report.get('joints', []))} joints, "
                      f"{report.get('seconds', 0.0):.1f} s"]
             humanoid = report.get("humanoid")
@@ -94,10 +101,10 @@ class VIEW3D_PT_rigforge_rig(RigForgePanel, bpy.types.Panel):
                 lines.append(placement["sentence"])
             for key in ("preparation", "detected", "assumptions"):
                 lines.extend(report.get(key) or [])
-            _lines(box, lines)
+            _lines(box, lines, context=context)
             warnings = report.get("warnings") or []
             if warnings:
-                _lines(box, warnings, icon="ERROR")
+                _lines(box, warnings, icon="ERROR", context=context)
 
 
 class VIEW3D_PT_rigforge_retarget(RigForgePanel, bpy.types.Panel):
@@ -110,23 +117,23 @@ class VIEW3D_PT_rigforge_retarget(RigForgePanel, bpy.types.Panel):
         layout.use_property_split = True
         layout.use_property_decorate = False
         column = layout.column()
-        column.prop(settings, "source_type", expand=True)
+        column.row(align=True).prop(settings, "source_type", expand=True)
         if settings.source_type == "FILE":
             column.prop(settings, "source_file")
             column.prop(settings, "source_clip")
         else:
             column.prop(settings, "source_armature")
             column.prop(settings, "source_action")
-        row = layout.row(align=True)
-        row.operator("rigforge.match_chains", icon="LINKED")
-        row.operator("rigforge.retarget", icon="ACTION")
+        column = layout.column(align=True)
+        column.operator("rigforge.match_chains", icon="LINKED")
+        column.operator("rigforge.retarget", icon="ACTION")
         obj = context.active_object
         report = _report(obj.rigforge.retarget_report) if obj is not None and obj.type == "ARMATURE" else None
         if report:
             metrics = report.get("metrics", {})
             box = layout.box()
-            box.label(text=f"Last: {report['action']}", icon="INFO")
-            lines = [f"{report['frames']} frames at {report['fps']:g} fps from {report['source']}"]
+            box.label(text=report["action"], icon="ACTION")
+            lines = [f"{report['frames']} keys at {report['fps']:g} per second from {report['source']}"]
             for key, label, scale, unit in (("footSlidingAfterCm", "Foot sliding", 1.0, "cm"),
                                             ("floorPenetrationMax", "Floor penetration", 100.0, "cm"),
                                             ("plantedFootGapMax", "Planted foot gap", 100.0, "cm"),
@@ -135,7 +142,10 @@ class VIEW3D_PT_rigforge_retarget(RigForgePanel, bpy.types.Panel):
                     lines.append(f"{label}: {scale * metrics[key]:.2f} {unit}")
             lines.append(f"Source pose: {report.get('sourceReference', '')}")
             lines.append(f"Target pose: {report.get('targetReference', '')}")
-            _lines(box, lines)
+            chains = report.get("chains") or []
+            if chains:
+                lines.append("IK: " + ", ".join(f"{c['label']} {c['solver']}" for c in chains))
+            _lines(box, lines, context=context)
 
 
 class VIEW3D_PT_rigforge_retarget_options(RigForgePanel, bpy.types.Panel):
@@ -155,17 +165,20 @@ class VIEW3D_PT_rigforge_retarget_options(RigForgePanel, bpy.types.Panel):
 
 
 class RIGFORGE_UL_chains(bpy.types.UIList):
+    """One chain pair per row: label, source effector → target effector, score ('edited' for a pair a person
+    added)."""
+
     def draw_item(self, context, layout, data, item, icon, active_data, active_property, index=0, flag=0):
-        row = layout.row(align=True)
-        row.label(text=item.label or "?")
-        row.label(text=f"{item.source_root} → {item.source_effector}")
-        row.label(text=f"{item.target_root} → {item.target_effector}")
-        row.label(text=f"{item.score:.2f}" if item.score > 0 else "edited")
+        split = layout.split(factor=0.3)
+        split.label(text=item.label or "?")
+        split = split.split(factor=0.78)
+        split.label(text=f"{item.source_root}..{item.source_effector} → {item.target_root}..{item.target_effector}")
+        split.label(text=f"{item.score:.2f}" if item.score > 0 else "edited")
 
 
 class VIEW3D_PT_rigforge_chain_map(RigForgePanel, bpy.types.Panel):
     bl_label = "Chain Map"
-    bl_parent_id = "VIEW3D_PT_rigforge_retarget"
+    bl_parent_id = "VIEW3D_PT_rigforge"
 
     @classmethod
     def poll(cls, context):
@@ -218,7 +231,7 @@ class VIEW3D_PT_rigforge_weights(RigForgePanel, bpy.types.Panel):
         layout.use_property_decorate = False
         column = layout.column()
         column.prop(settings, "weights_method")
-        column.prop(settings, "weights_influences", expand=True)
+        column.row(align=True).prop(settings, "weights_influences", expand=True)
         if settings.weights_method == "heat":
             column.prop(settings, "weights_fallback")
         if settings.weights_method == "voxel":
@@ -236,9 +249,9 @@ class VIEW3D_PT_rigforge_weights(RigForgePanel, bpy.types.Panel):
             for skeleton in report.get("skeletons", []):
                 lines.append(f"{skeleton['vertices']} welded vertices, {skeleton['bones']} bones, "
                              f"{skeleton['fallbacks']} fallbacks")
-            _lines(box, lines)
+            _lines(box, lines, context=context)
             if report.get("warnings"):
-                _lines(box, report["warnings"], icon="ERROR")
+                _lines(box, report["warnings"], icon="ERROR", context=context)
 
 
 CLASSES = (VIEW3D_PT_rigforge, VIEW3D_PT_rigforge_rig, VIEW3D_PT_rigforge_retarget,
