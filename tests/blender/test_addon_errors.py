@@ -54,6 +54,14 @@ settings.rig_rigger = "rignet"
 refused(bpy.ops.rigforge.auto_rig, "rignet", "Auto-Rig with an external rigger and no config")
 settings.rig_config = os.path.join(bad_dir, "does-not-exist.json")
 refused(bpy.ops.rigforge.auto_rig, "does-not-exist", "Auto-Rig with a missing config file")
+failing = os.path.join(source_dir, "tests", "data", "riggers", "failing_rigger.py")
+config = os.path.join(output, "riggers.json")
+with open(config, "w") as f:
+    f.write('{"rigforge": "config", "version": 1, "riggers": [{"name": "failing", "command": ["/usr/bin/python3", '
+            f'"{failing}", "{{mesh}}", "{{output}}"], "timeoutSeconds": 30}}]}}')
+settings.rig_config = config
+settings.rig_rigger = "failing"
+refused(bpy.ops.rigforge.auto_rig, "CUDA out of memory", "Auto-Rig with an external rigger that fails")
 settings.rig_rigger = "native"
 settings.rig_config = ""
 check(scene_state() == state, "nothing was added")
@@ -75,6 +83,9 @@ for name in ("bvh_truncated_in_hierarchy.bvh", "bvh_nan_channel_value.bvh", "bvh
     settings.source_file = os.path.join(bad_dir, name)
     refused(bpy.ops.rigforge.retarget, name, f"Retarget from the broken {name}")
 settings.source_file = os.path.join(models, "BVH", "01_01.bvh")
+settings.source_unit = "parsec"
+refused(bpy.ops.rigforge.retarget, "parsec", "Retarget with an unknown source unit")
+settings.source_unit = ""
 settings.source_clip = "no such clip"
 refused(bpy.ops.rigforge.retarget, "no such clip", "Retarget of a clip the file does not have")
 settings.source_clip = ""

@@ -59,6 +59,7 @@ root = [b.name for b in armature.data.bones if b.parent is None][0]
 check(action.fcurves.find(f'pose.bones["{root}"].location', index=0) is not None, "the root's location is keyed")
 report = json.loads(armature.rigforge.retarget_report)
 check(report["frames"] == frames and report["metrics"]["frames"] == frames, "the panel's report has the run")
+check(len(report["stages"]) >= 2, f"the module's progress reached Blender's: {report['stages']}")
 chains = {row.label: row for row in armature.rigforge.chains}
 check({"arm.L", "arm.R", "leg.L", "leg.R", "spine"} <= set(chains),
       f"the chain map shows {len(chains)} pairs: {sorted(chains)}")

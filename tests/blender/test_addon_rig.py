@@ -122,6 +122,38 @@ for name in rotations:
     pose_bones[name].rotation_quaternion = (1, 0, 0, 0)
 pose_bones["Hips"].location = (0, 0, 0)
 
+# An external rigger from a RigForge config file (the tests' stand-in for RigNet).
+rigger_script = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "data", "riggers",
+                             "fake_rignet.py")
+config = os.path.join(output, "riggers.json")
+with open(config, "w") as f:
+    json.dump({"rigforge": "config", "version": 1,
+               "riggers": [{"name": "fake-rignet", "command": [sys.executable if os.path.basename(sys.executable)
+                                                               .startswith("python") else "/usr/bin/python3",
+                                                               rigger_script, "{mesh}", "{output}"],
+                            "timeoutSeconds": 60}]}, f)
+second = support.load_human(models)
+settings.rig_rigger = "fake-rignet"
+settings.rig_config = config
+check(bpy.ops.rigforge.auto_rig() == {"FINISHED"}, "Auto-Rig with the external rigger fake-rignet finished")
+external = second.parent
+check(sorted(b.name for b in external.data.bones) == ["chest", "head", "hips"], "the external rig's three bones")
+dense = support.group_weights(second, [b.name for b in external.data.bones])
+check(np.all(np.abs(dense.sum(axis=1) - 1) < 1e-4), "every vertex weighted by the external rigger")
+external_report = json.loads(external.rigforge.rig_report)
+check(external_report["rigger"] == "fake-rignet" and "fake_rignet: rigged" in external_report["toolStderr"],
+      "the report names the external rigger and keeps its stderr")
+expected = rigforge.rig(character, rigger="fake-rignet", config=config)
+names = [b.name for b in external.data.bones]
+module_dense = support.skin_dense(expected.character, len(expected.character.skeletons[0].joint_names))
+columns = [names.index(n) for n in expected.character.skeletons[0].joint_names]
+external_error = float(np.max(np.abs(module_dense - dense[:, columns])))
+figure("rig.external_weights_vs_module_max", f"{external_error:.2e}")
+check(external_error < 1e-6, f"the external rig's weights equal rig(rigger=…)'s (max {external_error:.1e})")
+check(report["blender"]["stages"], f"the module's progress reached Blender: {report['blender']['stages']}")
+settings.rig_rigger = "native"
+settings.rig_config = ""
+
 # Undo: background Blender has no undo stack (ed.undo's poll fails without a window), so check that each
 # operator registers an undo step.
 for name in ("auto_rig", "retarget", "match_chains", "weights", "chain_add", "chain_remove", "chain_clear"):

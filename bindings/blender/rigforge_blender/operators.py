@@ -163,7 +163,14 @@ def source_character(rigforge, context, settings, target_object, progress):
         path = bpy.path.abspath(settings.source_file)
         if not settings.source_file:
             raise UserError("choose a motion file (BVH, glTF, FBX, …) as the source")
-        character = rigforge.load(path)
+        unit = settings.source_unit.strip() or None
+        if unit is not None:
+            try:
+                unit = float(unit)
+            except ValueError:
+                pass
+        up = None if settings.source_up == "AUTO" else settings.source_up
+        character = rigforge.load(path, unit=unit, up=up)
         clip = settings.source_clip.strip()
         if clip == "":
             clip = 0
@@ -438,7 +445,8 @@ def auto_rig(context, rigforge, progress):
     mesh_object.matrix_world = world
     report = rigged.to_dict()
     report["blender"] = {"mesh": mesh_object.name, "vertices": data.vertex_count,
-                         "weightedVertices": int(np.count_nonzero(weights.sum(axis=1) > 0)), "notes": notes}
+                         "weightedVertices": int(np.count_nonzero(weights.sum(axis=1) > 0)), "notes": notes,
+                         "stages": progress.stages}
     armature_object.rigforge.rig_report = json.dumps(report)
     armature_object.rigforge.chains.clear()
     armature_object.select_set(True)
@@ -720,7 +728,8 @@ def recompute_weights(context, rigforge, progress):
         ensure_armature_modifier(mesh_object, armature_object)
     weighted = int(np.count_nonzero(weights.sum(axis=1) > 0.0))
     summary["blender"] = {"meshes": [m.name for m in meshes], "vertices": int(len(weights)),
-                          "weightedVertices": weighted, "method": settings.weights_method}
+                          "weightedVertices": weighted, "method": settings.weights_method,
+                          "stages": progress.stages}
     armature_object.rigforge.weights_report = json.dumps(summary)
     names = ", ".join(m.name for m in meshes)
     return f"{settings.weights_method} weights on {names}: {weighted} of {len(weights)} vertices weighted"

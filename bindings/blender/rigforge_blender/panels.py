@@ -121,6 +121,9 @@ class VIEW3D_PT_rigforge_retarget(RigForgePanel, bpy.types.Panel):
         if settings.source_type == "FILE":
             column.prop(settings, "source_file")
             column.prop(settings, "source_clip")
+            row = column.row(align=True)
+            row.prop(settings, "source_unit")
+            row.prop(settings, "source_up", text="")
         else:
             column.prop(settings, "source_armature")
             column.prop(settings, "source_action")

@@ -64,6 +64,12 @@ class RigForgeSceneSettings(bpy.types.PropertyGroup):
                                 description="BVH, glTF, GLB, FBX, … motion to put on the selected armature")
     source_clip: StringProperty(name="Clip", default="",
                                 description="Clip of the file to use (name or index); empty: the first")
+    source_unit: StringProperty(name="Unit", default="",
+                                description="The file's length unit ('cm', 'inch', … or metres per unit); empty: "
+                                            "detected (the CLI's --unit)")
+    source_up: EnumProperty(name="Up", default="AUTO", description="The file's up axis (the CLI's --up)",
+                            items=[("AUTO", "Auto", "Detected"), ("y", "Y", ""), ("z", "Z", ""), ("-z", "-Z", ""),
+                                   ("x", "X", "")])
     source_armature: PointerProperty(name="Source Armature", type=bpy.types.Object, poll=_is_other_armature,
                                      description="Armature whose action is retargeted")
     source_action: PointerProperty(name="Action", type=bpy.types.Action,
