@@ -7,7 +7,6 @@ module computes for the same input, rebuilt here from Blender's data without the
 Measured figures are printed as lines `RIGFORGE_BLENDER_FIGURE name value`.
 """
 
-import json
 import os
 import sys
 import time
@@ -176,9 +175,11 @@ def bone_heads_world(armature, names):
 
 
 def rigforge_to_world(points, armature):
-    """RigForge points of an armature's skeleton (its object space, RigForge's axes) → world."""
+    """RigForge points of an armature's skeleton (its object space in RigForge's axes, lengths × the object's
+    uniform scale, as the add-on hands them to the module) → world."""
     to_world = np.array(armature.matrix_world)
-    blender = np.asarray(points, np.float64) @ np.array(C)[:3, :3]
+    scale = abs(np.linalg.det(to_world[:3, :3])) ** (1.0 / 3.0)
+    blender = np.asarray(points, np.float64) @ np.array(C)[:3, :3] / scale
     return blender @ to_world[:3, :3].T + to_world[:3, 3]
 
 

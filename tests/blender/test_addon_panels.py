@@ -104,7 +104,8 @@ settings = bpy.context.scene.rigforge
 body = support.load_human(models)
 logs = draw_all("a mesh selected")
 check(("operator", "rigforge.auto_rig") in logs["VIEW3D_PT_rigforge_rig"], "the Auto-Rig button is drawn")
-check(labels(logs["VIEW3D_PT_rigforge"]).startswith("rigforge "), f"the module's version: {labels(logs['VIEW3D_PT_rigforge'])}")
+check(labels(logs["VIEW3D_PT_rigforge"]).startswith("rigforge "),
+      f"the module's version: {labels(logs['VIEW3D_PT_rigforge'])}")
 
 settings.rig_rigger = "rignet"
 logs = draw_all("an external rigger chosen")

@@ -189,7 +189,8 @@ a = read_positions[:, [reader.names.index(n) for n in common]] * source.source.m
 b = file_positions[:, [file_names.index(n) for n in common]]
 read_error = float(np.max(np.linalg.norm(a - b, axis=2)))
 figure("retarget.importer_action_vs_load_max_m", f"{read_error:.3e}")
-check(read_error < 1e-3, f"the importer's action read back equals rigforge.load()'s clip (max {read_error * 1000:.3f} mm)")
+check(read_error < 1e-3,
+      f"the importer's action read back equals rigforge.load()'s clip (max {read_error * 1000:.3f} mm)")
 
 # Retargeting that action: the same walk as from the file (keys at 120 fps, compared at the 24 fps frames).
 settings.source_type = "ARMATURE"

@@ -87,6 +87,36 @@ for k, frame in enumerate(sample_frames):
 figure("retarget_gltf.walk_vs_module_max_m", f"{worst:.2e}")
 check(worst < 1e-5 * height, f"BCN's bones equal rigforge.retarget()'s joints (max {worst:.1e} m)")
 
+# The same on the armature moved, turned and scaled ×2 (object transforms of FBX imports, say): the add-on
+# works in the armature's space with its scale baked into the lengths.
+bcn.location = (1.0, -2.0, 0.5)
+bcn.rotation_euler = (0.0, 0.0, 0.7)
+bcn.scale = (2.0, 2.0, 2.0)
+bpy.context.view_layer.update()
+check(bpy.ops.rigforge.retarget() == {"FINISHED"}, "Retarget onto the scaled BCN finished")
+scaled_walk = bcn.animation_data.action
+_, scaled_target = operators.target_character(rigforge, bpy.context, bcn)
+scaled_positions = np.asarray(scaled_target.character.meshes[0].primitives[0].positions)
+check(abs(float(np.ptp(scaled_positions[:, 1])) / float(np.ptp(np.asarray(
+    scene_target.character.meshes[0].primitives[0].positions)[:, 1])) - 2.0) < 1e-4,
+      "the module sees the scaled armature's meshes twice as tall")
+scaled = rigforge.retarget(rigforge.load(bvh), scaled_target.character, 0, options=options)
+scaled_module = rigforge.sample_positions(scaled.character, scaled.character.find_clip(scaled.clip.name),
+                                          [scaled.clip.start_time + (f - 1) / 30 for f in sample_frames])
+worst = 0.0
+for k, frame in enumerate(sample_frames):
+    scene.frame_set(frame)
+    blender = support.bone_heads_world(bcn, names)
+    worst = max(worst, float(np.max(np.linalg.norm(blender - support.rigforge_to_world(scaled_module[k], bcn),
+                                                   axis=1))))
+figure("retarget_gltf.scaled_walk_vs_module_max_m", f"{worst:.2e}")
+check(worst < 2e-5 * height, f"the scaled armature's bones equal the module's joints (max {worst:.1e} m)")
+bcn.location = (0.0, 0.0, 0.0)
+bcn.rotation_euler = (0.0, 0.0, 0.0)
+bcn.scale = (1.0, 1.0, 1.0)
+bcn.animation_data.action = walk
+bpy.context.view_layer.update()
+
 
 def lowest():
     return min(float(np.min(support.evaluated_vertices(m)[:, 2])) for m in meshes)
@@ -112,8 +142,8 @@ figure("retarget_gltf.planted_lowest_vertex_minus_floor_max_abs_m", f"{np.max(np
 figure("retarget_gltf.module_planted_foot_gap_max_m", f"{result.metrics.planted_foot_gap_max:.4f}")
 check(abs(np.median(gaps)) < 0.01 * height and np.max(np.abs(gaps)) <= result.metrics.planted_foot_gap_max + 1e-3,
       f"BCN's planted feet on the floor: lowest vertex − floor median {100 * np.median(gaps):.2f} cm, max "
-      f"|{100 * np.max(np.abs(gaps)):.2f}| cm (the module's planted-foot gap {100 * result.metrics.planted_foot_gap_max:.2f} cm, "
-      f"{len(gaps)} frames)")
+      f"|{100 * np.max(np.abs(gaps)):.2f}| cm (the module's planted-foot gap "
+      f"{100 * result.metrics.planted_foot_gap_max:.2f} cm, {len(gaps)} frames)")
 
 # BCN's own action as the source, onto the auto-rigged HUMAN.
 body = support.load_human(models)
@@ -126,7 +156,7 @@ settings.source_action = own_action
 support.select_only(human)
 check(bpy.ops.rigforge.retarget() == {"FINISHED"}, "Retarget of BCN's action onto HUMAN finished")
 moved = human.animation_data.action
-keys = len(moved.fcurves.find(f'pose.bones["Hips"].rotation_quaternion', index=0).keyframe_points)
+keys = len(moved.fcurves.find('pose.bones["Hips"].rotation_quaternion', index=0).keyframe_points)
 check(keys == len(frames), f"{keys} keys, one per frame of BCN's action ({len(frames)})")
 chains = {row.label for row in human.rigforge.chains}
 check({"arm.L", "arm.R", "leg.L", "leg.R"} <= chains, f"the chain map: {sorted(chains)}")

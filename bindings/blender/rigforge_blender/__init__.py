@@ -12,17 +12,14 @@ bl_info = {
     "category": "Rigging",
 }
 
-if "bpy" in locals():
+if "operators" in locals():
+    # Blender's Reload Scripts: take the edited files again, dependencies first.
     import importlib
 
     for _name in ("module", "convert", "properties", "operators", "panels"):
-        if _name in locals():
-            importlib.reload(locals()[_name])
-
-import bpy  # noqa: E402
-
-from . import convert, module, operators, panels, properties  # noqa: E402,F401
-
+        importlib.reload(globals()[_name])
+else:
+    from . import convert, module, operators, panels, properties  # noqa: F401
 
 def register():
     properties.register()
