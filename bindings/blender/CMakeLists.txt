@@ -24,6 +24,8 @@ add_custom_command(
   VERBATIM)
 add_custom_target(rigforge_blender_zip ALL DEPENDS ${RIGFORGE_BLENDER_ZIP})
 add_dependencies(rigforge_blender_zip rigforge_python)
+# `cmake --install <build> --component blender` puts the zip in <prefix>/share/rigforge.
+install(FILES ${RIGFORGE_BLENDER_ZIP} DESTINATION share/rigforge COMPONENT blender)
 
 # Headless tests with Debian's Blender: each script installs the add-on from the zip into a user folder of
 # its own, runs an operator on the test models and checks the result against the module's for the same input.

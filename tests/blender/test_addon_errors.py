@@ -91,6 +91,9 @@ settings.source_clip = ""
 settings.source_pose = "sideways"
 refused(bpy.ops.rigforge.retarget, "sideways", "Retarget with a bad source pose")
 settings.source_pose = "auto"
+settings.target_pose = "first"
+refused(bpy.ops.rigforge.retarget, "has none", "Retarget with the target pose 'first' and no target action")
+settings.target_pose = "auto"
 settings.source_type = "ARMATURE"
 settings.source_armature = None
 refused(bpy.ops.rigforge.retarget, "source armature", "Retarget without a source armature")

@@ -161,6 +161,14 @@ check("arm.L" not in [row.label for row in armature.rigforge.chains], "the panel
 settings.use_chain_map = False
 armature.animation_data.action = action
 
+# The target pose from the armature's own action (the CLI's --target-pose 40: its frame 40).
+settings.target_pose = "40"
+check(bpy.ops.rigforge.retarget() == {"FINISHED"}, "Retarget with the target pose at frame 40 of its action")
+reference = json.loads(armature.rigforge.retarget_report)["targetReference"]
+check("40" in reference, f"the target's reference pose: {reference}")
+settings.target_pose = "auto"
+armature.animation_data.action = action
+
 # ---- From an armature in the scene: Blender's BVH importer, keys at the file's 120 fps.
 scene.render.fps = 120
 check(support.import_bvh(bvh, update_scene_fps=False, use_fps_scale=False, frame_start=1) == {"FINISHED"},

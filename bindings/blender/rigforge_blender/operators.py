@@ -64,13 +64,6 @@ class Progress:
         return callback
 
 
-def rigforge_or_error():
-    rigforge = module.rigforge()
-    if rigforge is None:
-        raise UserError("the Python module rigforge could not be imported: " + module.error())
-    return rigforge
-
-
 def run(operator, context, title, body):
     """Runs body(rigforge, progress) → a summary sentence, turning errors and warnings into reports."""
     rigforge = module.rigforge()
@@ -157,7 +150,7 @@ class SceneCharacter:
         self.character = rigforge.make_character(**arguments)
 
 
-def source_character(rigforge, context, settings, target_object, progress):
+def source_character(rigforge, context, settings, target_object):
     """(Character, clip, first frame, description) of the retarget source chosen in the panel."""
     if settings.source_type == "FILE":
         path = bpy.path.abspath(settings.source_file)
@@ -186,15 +179,7 @@ def source_character(rigforge, context, settings, target_object, progress):
     if action is None:
         raise UserError(f"armature '{source.name}' has no action to retarget")
     armature = convert.ArmatureSkeleton(rigforge, source)
-    first, last = convert.action_frame_range(action)
-    if last <= first:
-        raise UserError(f"action '{action.name}' has fewer than two frames")
-    frames = np.arange(first, last + 1, dtype=np.float64)
-    translations, rotations, scales = convert.read_action(armature, action, frames)
-    fps = scene_fps(context.scene)
-    scales_or_none = None if np.allclose(scales, 1.0, atol=1e-6) else f32(scales)
-    clip = rigforge.clip_from_poses(armature.skeleton, f32((frames - first) / fps), f32(translations),
-                                    f32(rotations), scales_or_none, name=action.name)
+    clip, first = action_clip(rigforge, context, armature, action)
     character = rigforge.make_character(skeleton=armature.skeleton, clips=[clip], name=source.name)
     return character, 0, first, f"{source.name} ({action.name})"
 
@@ -492,18 +477,40 @@ def retarget_options(rigforge, settings, fps):
     return options
 
 
-def target_character(rigforge, context, target_object):
+def action_clip(rigforge, context, armature, action):
+    """(AnimationClip of an armature's action at the scene's frame rate, its first frame)."""
+    first, last = convert.action_frame_range(action)
+    if last <= first:
+        raise UserError(f"action '{action.name}' has fewer than two frames")
+    frames = np.arange(first, last + 1, dtype=np.float64)
+    translations, rotations, scales = convert.read_action(armature, action, frames)
+    scales_or_none = None if np.allclose(scales, 1.0, atol=1e-6) else f32(scales)
+    clip = rigforge.clip_from_poses(armature.skeleton, f32((frames - first) / scene_fps(context.scene)),
+                                    f32(translations), f32(rotations), scales_or_none, name=action.name)
+    return clip, first
+
+
+def target_character(rigforge, context, target_object, target_pose="auto"):
+    """The retarget target: the armature with every mesh it deforms (their soles are its floor), and its
+    current action as its clip when the target pose names one of its frames ('first' or a number)."""
     armature = convert.ArmatureSkeleton(rigforge, target_object)
-    return armature, SceneCharacter(rigforge, armature, armature_meshes(context, target_object))
+    meshes = convert.deformed_meshes(context.view_layer.objects, target_object)
+    clips = []
+    if target_pose.strip() not in ("", "auto", "rest"):
+        action = target_object.animation_data.action if target_object.animation_data else None
+        if action is None:
+            raise UserError(f"target pose '{target_pose}' is a frame of the armature's action, and "
+                            f"'{target_object.name}' has none")
+        clips.append(action_clip(rigforge, context, armature, action)[0])
+    return armature, SceneCharacter(rigforge, armature, meshes, clips=clips)
 
 
 def retarget(context, rigforge, progress):
     settings = context.scene.rigforge
     target_object = context.active_object
     progress.update(0.0, "reading the scene")
-    target, scene_target = target_character(rigforge, context, target_object)
-    source, clip, first_frame, description = source_character(rigforge, context, settings, target_object,
-                                                              progress)
+    target, scene_target = target_character(rigforge, context, target_object, settings.target_pose)
+    source, clip, first_frame, description = source_character(rigforge, context, settings, target_object)
     progress.update(0.1, "retargeting")
     fps = settings.fps if settings.fps > 0.0 else scene_fps(context.scene)
     options = retarget_options(rigforge, settings, fps)
@@ -577,7 +584,7 @@ def match_chains(context, rigforge, progress):
     if not hasattr(rigforge, "match"):
         raise UserError("this rigforge module has no match() (rebuild it)")
     _, scene_target = target_character(rigforge, context, target_object)
-    source, _, _, description = source_character(rigforge, context, settings, target_object, progress)
+    source, _, _, description = source_character(rigforge, context, settings, target_object)
     chain_map = rigforge.match(source, scene_target.character)
     rows_from_chain_map(target_object.rigforge, chain_map, description, main_joint_names(rigforge, source))
     settings.use_chain_map = True
