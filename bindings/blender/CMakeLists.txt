@@ -29,7 +29,7 @@ install(FILES ${RIGFORGE_BLENDER_ZIP} DESTINATION share/rigforge COMPONENT blend
 
 # Headless tests with Debian's Blender: each script installs the add-on from the zip into a user folder of
 # its own, runs an operator on the test models and checks the result against the module's for the same input.
-if(BUILD_TESTING OR RIGFORGE_BUILD_TESTS)
+if(RIGFORGE_BUILD_TESTS)
   find_program(BLENDER blender)
   if(BLENDER)
     if(DEFINED RIGFORGE_MODELS_DIR)
@@ -39,27 +39,17 @@ if(BUILD_TESTING OR RIGFORGE_BUILD_TESTS)
     endif()
     set(RIGFORGE_BLENDER_TEST_ARGS ${RIGFORGE_BLENDER_ZIP} ${models} ${CMAKE_BINARY_DIR}/test-output/blender
         CACHE INTERNAL "")
-    function(rigforge_add_blender_tests)
-      file(GLOB scripts CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/blender/test_addon_*.py)
-      foreach(script IN LISTS scripts)
-        get_filename_component(stem ${script} NAME_WE)
-        string(REPLACE "test_addon_" "" what ${stem})
-        set(home ${CMAKE_BINARY_DIR}/test-output/blender/${what})
-        # No PYTHONPATH: the add-on imports the rigforge copy inside the zip, as a user's Blender would.
-        add_test(NAME Blender.addon_${what}
-                 COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1 --python ${script} --
-                         ${RIGFORGE_BLENDER_TEST_ARGS})
-        set_tests_properties(Blender.addon_${what} PROPERTIES LABELS blender TIMEOUT 120 ENVIRONMENT
-          "BLENDER_USER_SCRIPTS=${home}/scripts;BLENDER_USER_CONFIG=${home}/config;PYTHONPATH=;PYTHONNOUSERSITE=1")
-      endforeach()
-    endfunction()
-    # add_test() only registers tests in a directory where testing is enabled: the top level calls
-    # enable_testing() after add_subdirectory(bindings), so until then the tests are added at the end of
-    # the top level's configuration.
-    if(CMAKE_TESTING_ENABLED)
-      rigforge_add_blender_tests()
-    else()
-      cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL rigforge_add_blender_tests)
-    endif()
+    file(GLOB scripts CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/blender/test_addon_*.py)
+    foreach(script IN LISTS scripts)
+      get_filename_component(stem ${script} NAME_WE)
+      string(REPLACE "test_addon_" "" what ${stem})
+      set(home ${CMAKE_BINARY_DIR}/test-output/blender/${what})
+      # No PYTHONPATH: the add-on imports the rigforge copy inside the zip, as a user's Blender would.
+      add_test(NAME Blender.addon_${what}
+               COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1 --python ${script} --
+                       ${RIGFORGE_BLENDER_TEST_ARGS})
+      set_tests_properties(Blender.addon_${what} PROPERTIES LABELS blender TIMEOUT 120 ENVIRONMENT
+        "BLENDER_USER_SCRIPTS=${home}/scripts;BLENDER_USER_CONFIG=${home}/config;PYTHONPATH=;PYTHONNOUSERSITE=1")
+    endforeach()
   endif()
 endif()
