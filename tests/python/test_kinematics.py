@@ -86,5 +86,7 @@ def test_a_pose_of_the_wrong_size_is_refused(bcn, walk_bvh):
     walk = rigforge.load(str(walk_bvh))
     with pytest.raises(rigforge.UsageError, match="pose: expected"):
         rigforge.joint_positions(bcn.skeletons[0], rigforge.Pose.rest(walk.skeletons[0]))
+    with pytest.raises(rigforge.UsageError, match="clip: expected an index or a name"):
+        rigforge.sample_positions(walk, walk.clips[0], [0.0])
     with pytest.raises(rigforge.UsageError, match="skeleton: expected an index"):
         rigforge.posed_vertices(bcn, rigforge.Pose.rest(bcn.skeletons[0]), skeleton=4)

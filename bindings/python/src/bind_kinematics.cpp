@@ -37,6 +37,7 @@ const AnimationClip& clipOf(const Character& character, const py::object& clip) 
     index = character.findClip(clip.cast<std::string>());
     if (index < 0) throwUsage("clip: no clip called '" + clip.cast<std::string>() + "'");
   } else {
+    if (!py::isinstance<py::int_>(clip)) throwUsage("clip: expected an index or a name");
     index = clip.cast<int>();
     if (index < 0 || index >= static_cast<int>(character.clips.size()))
       throwUsage("clip: expected an index below " + std::to_string(character.clips.size()) + ", found " +

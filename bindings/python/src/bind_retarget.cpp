@@ -447,6 +447,7 @@ int clipIndexOf(const Character& source, const py::object& clip) {
     }
     return index;
   }
+  if (!py::isinstance<py::int_>(clip)) throwUsage("clip: expected an index or a name");
   const int index = clip.cast<int>();
   if (index < 0 || index >= static_cast<int>(source.clips.size()))
     throwUsage("clip: expected an index below " + std::to_string(source.clips.size()) + ", found " +
