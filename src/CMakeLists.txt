@@ -11,7 +11,7 @@ include(EmbedFiles)
 rigforge_embed_files(rigforge_armature NAME profiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/*.json)
 rigforge_add_layer(retarget PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature
                    PRIVATE_DEPS Threads::Threads)
-rigforge_add_layer(rig PUBLIC_DEPS rigforge::core rigforge::kinematics
+rigforge_add_layer(rig PUBLIC_DEPS rigforge::core rigforge::kinematics nlohmann_json::nlohmann_json
                    PRIVATE_DEPS rigforge::document meshoptimizer::meshoptimizer Threads::Threads)
 rigforge_add_layer(render PUBLIC_DEPS rigforge::core rigforge::kinematics
                    PRIVATE_DEPS rigforge::document OpenGL::OpenGL OpenGL::EGL stb)

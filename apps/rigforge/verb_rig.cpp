@@ -10,6 +10,7 @@
 #include "rigforge/rig/character_rigging.hpp"
 #include "rigforge/rig/external_rigger.hpp"
 #include "rigforge/rig/native_rigger.hpp"
+#include "rigforge/rig/rig_report_json.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -48,38 +49,6 @@ Result<std::unique_ptr<AutoRigger>> makeRigger(const RigOptions& options) {
   }
   return makeError(ErrorCode::kUsage,
                    "--rigger: expected one of " + known + ", found '" + options.rigger + "'", options.config);
-}
-
-nlohmann::json placementJson(const RigPlacement& placement) {
-  const Vec3& at = placement.standing;
-  return {{"normalized", placement.normalized},
-          {"upAxis", placement.upAxis},
-          {"translationMetres", {at.x(), at.y(), at.z()}},
-          {"turnDegrees", placement.turnDegrees},
-          {"tiltDegrees", placement.tiltDegrees},
-          {"sentence", placement.sentence()}};
-}
-
-nlohmann::json humanoidJson(const std::optional<HumanoidConfidence>& humanoid) {
-  if (!humanoid) return nullptr;
-  nlohmann::json cues = nlohmann::json::array();
-  for (const HumanoidCue& cue : humanoid->cues)
-    cues.push_back({{"name", cue.name}, {"score", cue.score}, {"found", cue.found}});
-  return {{"score", humanoid->score}, {"threshold", kHumanoidThreshold}, {"legs", humanoid->legs},
-          {"arms", humanoid->arms},   {"heads", humanoid->heads},        {"cues", cues}};
-}
-
-nlohmann::json reportJson(const CharacterRig& rig) {
-  return {{"rigger", rig.report.rigger},
-          {"humanoid", humanoidJson(rig.report.humanoid)},
-          {"placement", placementJson(rig.placement)},
-          {"seconds", rig.report.seconds},
-          {"joints", rig.character.skeletons.front().jointNames},
-          {"preparation", rig.preparation},
-          {"detected", rig.report.detected},
-          {"assumptions", rig.report.assumptions},
-          {"warnings", rig.report.warnings},
-          {"toolStderr", rig.report.toolStderr}};
 }
 
 Status runRig(const RigOptions& options) {
@@ -130,7 +99,7 @@ Status runRig(const RigOptions& options) {
     if (Status status = saveCharacter(rigged->character, options.output); !status) return status;
   }
   if (!options.report.empty()) {
-    if (Status status = writeFileAtomically(options.report, reportJson(*rigged).dump(2) + "\n"); !status) {
+    if (Status status = writeFileAtomically(options.report, toJson(*rigged).dump(2) + "\n"); !status) {
       return status;
     }
   }

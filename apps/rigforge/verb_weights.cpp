@@ -7,6 +7,7 @@
 #include "progress_line.hpp"
 #include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
+#include "rigforge/rig/rig_report_json.hpp"
 #include "rigforge/rig/weights_character.hpp"
 #include "verbs.hpp"
 
@@ -26,34 +27,6 @@ struct WeightsVerbOptions {
   int smooth = 0;
   int voxelResolution = 128;
 };
-
-nlohmann::json reportJson(const CharacterWeightsReport& report, const Character& character) {
-  nlohmann::json out;
-  out["warnings"] = report.warnings;
-  out["skeletons"] = nlohmann::json::array();
-  for (const SkeletonWeightsReport& skeleton : report.skeletons) {
-    nlohmann::json entry;
-    entry["skeleton"] = character.skeletons[skeleton.skeleton].name;
-    entry["meshes"] = skeleton.meshes;
-    entry["vertices"] = skeleton.vertices;
-    entry["originalVertices"] = skeleton.originalVertices;
-    entry["bones"] = skeleton.bones;
-    entry["method"] = toString(skeleton.weights.requested);
-    entry["fallbacks"] = skeleton.weights.fallbackCount();
-    entry["warnings"] = skeleton.weights.warnings;
-    entry["components"] = nlohmann::json::array();
-    for (const ComponentWeightsReport& component : skeleton.weights.components) {
-      entry["components"].push_back({{"component", component.component},
-                                     {"vertices", component.vertexCount},
-                                     {"triangles", component.triangleCount},
-                                     {"method", toString(component.method)},
-                                     {"fellBack", component.fellBack},
-                                     {"note", component.note}});
-    }
-    out["skeletons"].push_back(std::move(entry));
-  }
-  return out;
-}
 
 Status runWeights(const WeightsVerbOptions& options) {
   Result<ImportOptions> importOptions = options.import.toOptions();
@@ -91,7 +64,7 @@ Status runWeights(const WeightsVerbOptions& options) {
     if (Status status = saveCharacter(character, options.output); !status) return status;
   }
   if (!options.report.empty()) {
-    if (Status status = writeFileAtomically(options.report, reportJson(*report, character).dump(2) + "\n");
+    if (Status status = writeFileAtomically(options.report, toJson(*report, character).dump(2) + "\n");
         !status)
       return status;
   }

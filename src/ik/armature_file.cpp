@@ -14,18 +14,6 @@ using nlohmann::json;
 
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
-const char* constraintKindName(ConstraintKind kind) {
-  switch (kind) {
-    case ConstraintKind::kBallSocket:
-      return "ball-socket";
-    case ConstraintKind::kHinge:
-      return "hinge";
-    case ConstraintKind::kTwist:
-      return "twist";
-  }
-  return "ball-socket";
-}
-
 std::string inQuotes(const std::string& text) { return "\"" + text + "\""; }
 
 // Reads one armature document, remembering the file name for errors and collecting unknown keys.
@@ -217,16 +205,12 @@ class ArmatureReader {
                    "expected a joint of chain " + inQuotes(chain.name) + ", found " + object["joint"].dump());
     }
     constraint.joint = *joint;
-    if (kind == "ball-socket") {
-      constraint.kind = ConstraintKind::kBallSocket;
-    } else if (kind == "hinge") {
-      constraint.kind = ConstraintKind::kHinge;
-    } else if (kind == "twist") {
-      constraint.kind = ConstraintKind::kTwist;
-    } else {
+    const std::optional<ConstraintKind> parsedKind = parseConstraintKind(kind);
+    if (!parsedKind) {
       return error(path + "/kind",
                    "expected one of [\"ball-socket\", \"hinge\", \"twist\"], found " + inQuotes(kind));
     }
+    constraint.kind = *parsedKind;
     if (!axis.empty()) {
       if (axis.size() != 3)
         return error(path + "/axis", "expected 3 numbers, found " + object["axis"].dump());
@@ -323,8 +307,7 @@ Result<std::string> armatureToText(const IkArmature& armature, const Skeleton& s
     object["parameters"] = parameters;
     json constraints = json::array();
     for (const JointConstraint& constraint : chain.constraints) {
-      json limit = {{"joint", skeleton.jointNames[constraint.joint]},
-                    {"kind", constraintKindName(constraint.kind)}};
+      json limit = {{"joint", skeleton.jointNames[constraint.joint]}, {"kind", toString(constraint.kind)}};
       if (constraint.axis.squaredNorm() > 0.0f) {
         limit["axis"] = {constraint.axis.x(), constraint.axis.y(), constraint.axis.z()};
       }

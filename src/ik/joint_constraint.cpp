@@ -5,6 +5,25 @@
 #include <string>
 
 namespace rigforge {
+
+const char* toString(ConstraintKind kind) {
+  switch (kind) {
+    case ConstraintKind::kBallSocket:
+      return "ball-socket";
+    case ConstraintKind::kHinge:
+      return "hinge";
+    case ConstraintKind::kTwist:
+      return "twist";
+  }
+  return "ball-socket";
+}
+
+std::optional<ConstraintKind> parseConstraintKind(std::string_view name) {
+  for (ConstraintKind kind : {ConstraintKind::kBallSocket, ConstraintKind::kHinge, ConstraintKind::kTwist}) {
+    if (name == toString(kind)) return kind;
+  }
+  return std::nullopt;
+}
 namespace {
 
 using Eigen::AngleAxisd;

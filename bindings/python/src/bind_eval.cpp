@@ -15,7 +15,7 @@
 #include "names.hpp"
 #include "progress.hpp"
 #include "rig_inputs.hpp"
-#include "rig_json.hpp"
+#include "json_values.hpp"
 #include "rig_options.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/eval/ik_comparison.hpp"

@@ -74,27 +74,8 @@ ArmatureMode modeOf(const std::string& name) {
   return parseName(name, parseArmatureMode, "mode", "one of " + joined(modeNames()));
 }
 
-// The names armature files use for ConstraintKind.
-const char* constraintKindName(ConstraintKind kind) {
-  switch (kind) {
-    case ConstraintKind::kBallSocket:
-      return "ball-socket";
-    case ConstraintKind::kHinge:
-      return "hinge";
-    case ConstraintKind::kTwist:
-      return "twist";
-  }
-  return "ball-socket";
-}
-
 ConstraintKind constraintKindOf(const std::string& name) {
-  const auto parse = [](std::string_view text) -> std::optional<ConstraintKind> {
-    if (text == "ball-socket") return ConstraintKind::kBallSocket;
-    if (text == "hinge") return ConstraintKind::kHinge;
-    if (text == "twist") return ConstraintKind::kTwist;
-    return std::nullopt;
-  };
-  return parseName(name, parse, "kind", "one of ball-socket, hinge or twist");
+  return parseName(name, parseConstraintKind, "kind", "one of ball-socket, hinge or twist");
 }
 
 std::string reprOf(py::handle value) { return py::repr(value).cast<std::string>(); }
@@ -652,7 +633,7 @@ void bindConstraints(py::module_& module) {
           "A twist range about the bone's own direction, radians in [-π, π].")
       .def_readwrite("joint", &JointConstraint::joint, "int: skeleton joint index")
       .def_property(
-          "kind", [](const JointConstraint& c) { return constraintKindName(c.kind); },
+          "kind", [](const JointConstraint& c) { return toString(c.kind); },
           [](JointConstraint& c, const std::string& kind) { c.kind = constraintKindOf(kind); },
           "str: 'ball-socket', 'hinge' or 'twist'")
       .def_readwrite(
@@ -694,8 +675,8 @@ void bindConstraints(py::module_& module) {
           "__deepcopy__", [](const JointConstraint& c, py::dict) { return c; }, py::arg("memo"))
       .def("__repr__", [](const JointConstraint& c) {
         std::ostringstream out;
-        out << "JointConstraint(" << c.joint << ", '" << constraintKindName(c.kind) << "', axis=["
-            << c.axis.x() << ", " << c.axis.y() << ", " << c.axis.z() << "], cone_angle=" << c.coneAngle
+        out << "JointConstraint(" << c.joint << ", '" << toString(c.kind) << "', axis=[" << c.axis.x() << ", "
+            << c.axis.y() << ", " << c.axis.z() << "], cone_angle=" << c.coneAngle
             << ", min_angle=" << c.minAngle << ", max_angle=" << c.maxAngle << ")";
         return out.str();
       });

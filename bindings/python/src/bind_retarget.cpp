@@ -8,6 +8,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "errors.hpp"
+#include "json_values.hpp"
 #include "names.hpp"
 #include "progress.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
@@ -363,10 +364,7 @@ void bindResults(py::module_& module) {
                     "largest bone length change, metres (~0)")
       .def_readonly("jitter", &RetargetMetrics::jitter, "mean joint acceleration, metres per second²")
       .def(
-          "as_dict",
-          [](const RetargetMetrics& m) {
-            return py::module_::import("json").attr("loads")(toJson(m).dump());
-          },
+          "as_dict", [](const RetargetMetrics& m) { return pythonOf(toJson(m)); },
           "The metrics as a dict with the names `rigforge retarget --json` prints.");
 
   py::class_<ReferencePoseInfo>(module, "ReferencePoseInfo",

@@ -15,10 +15,10 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "errors.hpp"
+#include "json_values.hpp"
 #include "names.hpp"
 #include "progress.hpp"
 #include "rig_inputs.hpp"
-#include "rig_json.hpp"
 #include "rig_options.hpp"
 #include "rigforge/armature/name_profile.hpp"
 #include "rigforge/core/humanoid_joint.hpp"
@@ -27,6 +27,7 @@
 #include "rigforge/rig/humanoid_check.hpp"
 #include "rigforge/rig/humanoid_fitter.hpp"
 #include "rigforge/rig/native_rigger.hpp"
+#include "rigforge/rig/rig_report_json.hpp"
 #include "rigforge/rig/synthetic_damage.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/weights.hpp"
@@ -259,40 +260,6 @@ void bindRigOptions(py::module_& module) {
 // ---------------------------------------------------------------------------------------------------------
 // Reports.
 
-nlohmann::json placementJson(const RigPlacement& placement) {
-  const Vec3& at = placement.standing;
-  return {{"normalized", placement.normalized},
-          {"upAxis", placement.upAxis},
-          {"translationMetres", {at.x(), at.y(), at.z()}},
-          {"turnDegrees", placement.turnDegrees},
-          {"tiltDegrees", placement.tiltDegrees},
-          {"sentence", placement.sentence()}};
-}
-
-nlohmann::json humanoidJson(const std::optional<HumanoidConfidence>& humanoid) {
-  if (!humanoid) return nullptr;
-  nlohmann::json cues = nlohmann::json::array();
-  for (const HumanoidCue& cue : humanoid->cues)
-    cues.push_back({{"name", cue.name}, {"score", cue.score}, {"found", cue.found}});
-  return {{"score", humanoid->score}, {"threshold", kHumanoidThreshold}, {"legs", humanoid->legs},
-          {"arms", humanoid->arms},   {"heads", humanoid->heads},        {"cues", cues}};
-}
-
-// The document `rigforge rig --report` writes.
-nlohmann::json rigReportJson(const CharacterRig& rig) {
-  return {{"rigger", rig.report.rigger},
-          {"humanoid", humanoidJson(rig.report.humanoid)},
-          {"placement", placementJson(rig.placement)},
-          {"seconds", rig.report.seconds},
-          {"joints", rig.character.skeletons.empty() ? std::vector<std::string>{}
-                                                     : rig.character.skeletons.front().jointNames},
-          {"preparation", rig.preparation},
-          {"detected", rig.report.detected},
-          {"assumptions", rig.report.assumptions},
-          {"warnings", rig.report.warnings},
-          {"toolStderr", rig.report.toolStderr}};
-}
-
 void bindRigReports(py::module_& module) {
   module.attr("HUMANOID_THRESHOLD") = kHumanoidThreshold;
 
@@ -324,7 +291,7 @@ void bindRigReports(py::module_& module) {
       .def("summary", &HumanoidConfidence::summary, "str: the score and every cue on one line.")
       .def("refusal", &HumanoidConfidence::refusal, "str: why such a mesh is refused.")
       .def(
-          "to_dict", [](const HumanoidConfidence& h) { return pythonOf(humanoidJson(h)); },
+          "to_dict", [](const HumanoidConfidence& h) { return pythonOf(toJson(h)); },
           "dict: the 'humanoid' entry of `rigforge rig --report`.")
       .def("__repr__",
            [](const HumanoidConfidence& h) { return "<rigforge.HumanoidConfidence " + h.summary() + ">"; });
@@ -349,7 +316,7 @@ void bindRigReports(py::module_& module) {
            "(3, 3) float32: the rotation input directions get on the way to the output.")
       .def_property_readonly("sentence", &RigPlacement::sentence, "str: the placement in one sentence")
       .def(
-          "to_dict", [](const RigPlacement& p) { return pythonOf(placementJson(p)); },
+          "to_dict", [](const RigPlacement& p) { return pythonOf(toJson(p)); },
           "dict: the 'placement' entry of `rigforge rig --report`.")
       .def("__repr__", [](const RigPlacement& p) { return "<rigforge.RigPlacement: " + p.sentence() + ">"; });
 
@@ -400,7 +367,7 @@ void bindRigReports(py::module_& module) {
           },
           "list[str]: the output skeleton's joints")
       .def(
-          "to_dict", [](const CharacterRig& r) { return pythonOf(rigReportJson(r)); },
+          "to_dict", [](const CharacterRig& r) { return pythonOf(toJson(r)); },
           "dict: the JSON document `rigforge rig --report` writes (rigger, humanoid, placement, seconds, "
           "joints, "
           "preparation, detected, assumptions, warnings, toolStderr).")
@@ -554,39 +521,13 @@ void bindRigFunction(py::module_& module) {
 // ---------------------------------------------------------------------------------------------------------
 // Weights.
 
-nlohmann::json componentJson(const ComponentWeightsReport& component) {
-  return {{"component", component.component},     {"vertices", component.vertexCount},
-          {"triangles", component.triangleCount}, {"method", toString(component.method)},
-          {"fellBack", component.fellBack},       {"note", component.note}};
-}
-
-// A character's weights report with the names of its skeletons, for the `rigforge weights --report` document.
+// A character's weights report with the names of its skeletons (by index), for the `rigforge weights
+// --report` document.
 struct CharacterWeightsResult {
   CharacterWeightsReport report;
-  std::vector<std::string> skeletonNames;  // per entry of report.skeletons
+  std::vector<std::string> skeletonNames;  // the re-weighted character's skeleton names, by index
 
-  nlohmann::json json() const {
-    nlohmann::json out;
-    out["warnings"] = report.warnings;
-    out["skeletons"] = nlohmann::json::array();
-    for (size_t i = 0; i < report.skeletons.size(); ++i) {
-      const SkeletonWeightsReport& skeleton = report.skeletons[i];
-      nlohmann::json entry;
-      entry["skeleton"] = skeletonNames[i];
-      entry["meshes"] = skeleton.meshes;
-      entry["vertices"] = skeleton.vertices;
-      entry["originalVertices"] = skeleton.originalVertices;
-      entry["bones"] = skeleton.bones;
-      entry["method"] = toString(skeleton.weights.requested);
-      entry["fallbacks"] = skeleton.weights.fallbackCount();
-      entry["warnings"] = skeleton.weights.warnings;
-      entry["components"] = nlohmann::json::array();
-      for (const ComponentWeightsReport& component : skeleton.weights.components)
-        entry["components"].push_back(componentJson(component));
-      out["skeletons"].push_back(std::move(entry));
-    }
-    return out;
-  }
+  nlohmann::json json() const { return toJson(report, skeletonNames); }
 };
 
 void bindWeightsReports(py::module_& module) {
@@ -601,7 +542,7 @@ void bindWeightsReports(py::module_& module) {
       .def_readonly("fell_back", &ComponentWeightsReport::fellBack, "bool: method is not the requested one")
       .def_readonly("note", &ComponentWeightsReport::note, "str: why it fell back, or a remark, or ''")
       .def(
-          "to_dict", [](const ComponentWeightsReport& c) { return pythonOf(componentJson(c)); }, "dict");
+          "to_dict", [](const ComponentWeightsReport& c) { return pythonOf(toJson(c)); }, "dict");
 
   py::class_<WeightsReport>(module, "WeightsReport", "The account a weights computation gives of itself.")
       .def_property_readonly(
@@ -677,8 +618,7 @@ std::tuple<std::unique_ptr<Character>, CharacterWeightsResult> computeWeightsPyt
       withoutGil([&] { return recomputeCharacterWeights(*copy, options); });
   progress.rethrowIfRaised();
   CharacterWeightsResult result{unwrap(std::move(report)), {}};
-  for (const SkeletonWeightsReport& skeleton : result.report.skeletons)
-    result.skeletonNames.push_back(copy->skeletons[static_cast<size_t>(skeleton.skeleton)].name);
+  for (const Skeleton& skeleton : copy->skeletons) result.skeletonNames.push_back(skeleton.name);
   warnEach(result.report.warnings);
   for (const SkeletonWeightsReport& skeleton : result.report.skeletons) warnEach(skeleton.weights.warnings);
   return {std::move(copy), std::move(result)};

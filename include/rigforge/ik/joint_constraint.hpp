@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <numbers>
+#include <optional>
+#include <string_view>
 
 #include "rigforge/core/math.hpp"
 #include "rigforge/core/result.hpp"
@@ -14,6 +16,11 @@ enum class ConstraintKind {
   kHinge,       // the joint turns only about `axis`, between `minAngle` and `maxAngle`
   kTwist,       // the twist about the bone's own direction stays between `minAngle` and `maxAngle`
 };
+
+// The names armature files and the bindings use: "ball-socket", "hinge", "twist".
+const char* toString(ConstraintKind kind);
+// Parses a name given by `toString`; nullopt when unknown.
+std::optional<ConstraintKind> parseConstraintKind(std::string_view name);
 
 // One limit on one joint's rotation. Every limit is expressed relative to the joint's rest rotation: the
 // "relative rotation" is rest⁻¹·local, a rotation in the joint's rest frame, so a joint at rest satisfies any
