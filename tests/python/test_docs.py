@@ -35,4 +35,4 @@ def test_the_worked_example_runs(source_dir, out, capsys):
     assert len(human.clips) == 1 and human.clips[0].duration > 20.0
     assert human.meshes and all(p.weights.shape[0] == p.vertex_count for m in human.meshes for p in m.primitives)
     hips = rigforge.sample_positions(human, 0, np.linspace(0, human.clips[0].duration, 50))[:, 0]
-    assert np.ptp(hips[:, 2]) > 1.0 or np.ptp(hips[:, 0]) > 1.0, "the character walks"
+    assert np.ptp(hips[:, 2]) > 1.0 or np.ptp(hips[:, 0]) > 1.0, "the character moves across the floor"
