@@ -20,6 +20,7 @@ option(RIGFORGE_BUILD_STUDIO "Build the editor, rigforge-studio (needs the apps,
 option(RIGFORGE_BUILD_TESTS "Build the GoogleTest suite (needs the apps)" ON)
 option(RIGFORGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RIGFORGE_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RIGFORGE_FUZZ_COVERAGE "With the fuzz targets, instrument every library for libFuzzer's coverage guidance" ON)
 option(RIGFORGE_BUILD_PYTHON "Build the Python module rigforge (pybind11) and the Blender add-on" ON)
 option(RIGFORGE_HEADER_CHECK "Compile every public header on its own (target rigforge_header_check)" ON)
 option(RIGFORGE_UNITY_BUILD "Compile each target's sources in batches of 8 (full builds about 2x faster)" ON)

@@ -39,9 +39,13 @@ function(rigforge_add_layer name)
   target_link_libraries(rigforge_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE rigforge_options ${ARG_PRIVATE_DEPS})
 endfunction()
 
-# Fuzz builds instrument every library for coverage and AddressSanitizer; the fuzz executables add the
-# libFuzzer driver (fuzz/CMakeLists.txt).
+# Fuzz builds instrument every library for AddressSanitizer and, with RIGFORGE_FUZZ_COVERAGE, for libFuzzer's
+# coverage guidance (a fifth of the build's compile time: CI's short smoke runs go without it); the fuzz
+# executables add the libFuzzer driver (fuzz/CMakeLists.txt).
 if(RIGFORGE_BUILD_FUZZ)
-  target_compile_options(rigforge_options INTERFACE -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  target_compile_options(rigforge_options INTERFACE -fsanitize=address -fno-omit-frame-pointer)
   target_link_options(rigforge_options INTERFACE -fsanitize=address)
+  if(RIGFORGE_FUZZ_COVERAGE)
+    target_compile_options(rigforge_options INTERFACE -fsanitize=fuzzer-no-link)
+  endif()
 endif()

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # Quick start (2): installs what is needed, then runs the whole test suite:
-#   1. a Release build with warnings as errors (library, CLI, editor, Python module, tests; the benchmarks are
-#      left to scripts/build-benchmarks.sh and the headers compiled one by one to scripts/check-headers.sh)
-#      and every CTest test: each GoogleTest
-#      (glTF-Validator and Blender checks included) and the layer check (scripts/check-layers.py);
-#   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1, libraries instrumented for
-#      libFuzzer too: every GoogleTest again except the Blender imports (they test Blender reading files the
-#      first stage already wrote), the editor app's end-to-end runs (its editor layer is tested there) and the
-#      whole-pipeline tests listed in tests/sanitizer-long-tests.txt
-#      (scripts/test-sanitizer-long.sh runs those under the sanitizers), then each libFuzzer target for a short
-#      fixed time from its seed corpus (RIGFORGE_FUZZ_SECONDS, 5 s each, two at a time; scripts/fuzz-long.sh runs them for
-#      hours).
+#   1. a Release build with warnings as errors (library, CLI, editor, Python module, Blender add-on, tests; the
+#      benchmarks are left to scripts/build-benchmarks.sh and the headers compiled one by one to
+#      scripts/check-headers.sh) and every CTest test: each GoogleTest (glTF-Validator and Blender checks
+#      included), the Python module's pytest files, the add-on's headless Blender runs and the layer check
+#      (scripts/check-layers.py);
+#   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1 (test sources at -O0): every
+#      GoogleTest again except the Blender imports (they test Blender reading files the first stage already
+#      wrote), the editor app's end-to-end runs (its editor layer is tested there) and the whole-pipeline tests
+#      listed in tests/sanitizer-long-tests.txt (scripts/test-sanitizer-long.sh runs those under the
+#      sanitizers), then each libFuzzer target for a short fixed time from its seed corpus
+#      (RIGFORGE_FUZZ_SECONDS, 5 s each, two at a time): a smoke run of each harness on its corpus and random
+#      mutations, the libraries not instrumented for coverage here; scripts/fuzz-long.sh builds a
+#      coverage-guided tree and runs them for hours.
 # Exits non-zero on the first failure.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,9 +24,9 @@ bash "$root/scripts/build.sh" build/release -DRIGFORGE_WERROR=ON -DRIGFORGE_BUIL
 echo "-- release tests ($(date +%T))"
 ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)" --timeout 600
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1) ($(date +%T)) =="
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1, tests -O0) ($(date +%T)) =="
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
-  -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_FUZZ_COVERAGE=OFF -DRIGFORGE_BUILD_BENCH=OFF \
   -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_STUDIO=OFF -DRIGFORGE_BUILD_PYTHON=OFF
 echo "-- sanitizer tests ($(date +%T))"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \

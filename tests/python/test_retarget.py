@@ -55,6 +55,8 @@ def test_the_record_is_a_set_of_read_only_views(walk, walk_onto_bcn):
     assert errors.max() == pytest.approx(walk_onto_bcn.metrics.effector_error_max, rel=1e-4)
     assert errors.max() < 0.005
     assert len(record.feet) == 2 and all(foot.contact_frames > 20 for foot in record.feet)
+    np.testing.assert_allclose(record.up, [0, 1, 0], atol=1e-6)
+    assert 1.5 < record.target_height < 2.0 and np.isfinite(record.floor_height)
     assert record.feet[0].contact.dtype == np.bool_ and record.feet[0].contact.shape == (frames,)
     labels = {chain.label for chain in walk_onto_bcn.chains}
     assert {"leg.L", "leg.R", "arm.L", "arm.R"} <= labels
