@@ -10,7 +10,7 @@ rigforge_add_layer(armature PUBLIC_DEPS rigforge::core rigforge::kinematics PRIV
 include(EmbedFiles)
 rigforge_embed_files(rigforge_armature NAME profiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/*.json)
 rigforge_add_layer(retarget PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::ik rigforge::armature
-                   PRIVATE_DEPS Threads::Threads)
+                   nlohmann_json::nlohmann_json PRIVATE_DEPS rigforge::document Threads::Threads)
 rigforge_add_layer(rig PUBLIC_DEPS rigforge::core rigforge::kinematics nlohmann_json::nlohmann_json
                    PRIVATE_DEPS rigforge::document meshoptimizer::meshoptimizer Threads::Threads)
 rigforge_add_layer(render PUBLIC_DEPS rigforge::core rigforge::kinematics
@@ -23,6 +23,15 @@ rigforge_add_layer(eval PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge
                    rigforge::retarget rigforge::rig
                    PRIVATE_DEPS rigforge::io orocos_kdl_peer)
 rigforge_embed_files(rigforge_eval NAME evalProfiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/eval/*.json)
+# Studies: cells of inputs × methods run in parallel with a cache, measured with the eval layer's metrics, and the
+# report folder (index.html with Vega-Lite charts, results.csv, results.json) with contact sheets from render.
+rigforge_add_layer(study PUBLIC_DEPS rigforge::core rigforge::eval
+                   PRIVATE_DEPS rigforge::io rigforge::render rigforge::document rigforge::retarget rigforge::rig
+                   Threads::Threads)
+target_compile_definitions(rigforge_study PRIVATE RIGFORGE_VERSION="${PROJECT_VERSION}")
+rigforge_embed_files(rigforge_study NAME studyReportAssets GLOB ${PROJECT_SOURCE_DIR}/data/study-report/*)
+target_compile_definitions(rigforge_study PRIVATE
+                           RIGFORGE_REPORT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/build/tools/node_modules")
 # The editor's document, commands, file actions, viewport scene, background jobs and mathematics, without
 # window code (the studio app draws it).
 rigforge_add_layer(editor PUBLIC_DEPS rigforge::core rigforge::io rigforge::render rigforge::eval

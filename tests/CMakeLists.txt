@@ -88,6 +88,7 @@ rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(editor rigforge::editor rigforge::kinematics)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
+rigforge_add_tests(study rigforge::study rigforge::io)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
 # The editor end to end: each test runs rigforge-studio with a script on an Xvfb display of its own.
 if(TARGET rigforge-studio)

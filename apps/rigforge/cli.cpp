@@ -58,6 +58,8 @@ int run(int argc, char** argv) {
       addRetargetVerb);
   add("eval-rig", "Measure the native rigger on synthetic humanoids and real meshes against the targets.",
       addEvalRigVerb);
+  add("study", "Compare rigging or retargeting methods over many inputs and write a report (HTML, CSV, JSON).",
+      addStudyVerb);
   add("studio", "Open the interactive editor (rigforge-studio) on the given files.", addStudioVerb);
 
   try {

@@ -10,6 +10,8 @@ constexpr std::array<const char*, 18> kLabelNames = {
     "spine",  "neck",    "arm.L",   "arm.R",   "leg.L",    "leg.R",  "thumb.L", "index.L", "middle.L",
     "ring.L", "pinky.L", "thumb.R", "index.R", "middle.R", "ring.R", "pinky.R", "tail",    "other"};
 
+constexpr std::array<const char*, 7> kKindNames = {"spine", "neck", "arm", "leg", "finger", "tail", "other"};
+
 }  // namespace
 
 const char* toString(Side side) {
@@ -29,6 +31,15 @@ const char* toString(LimbLabel label) { return kLabelNames[static_cast<size_t>(l
 std::optional<LimbLabel> parseLimbLabel(std::string_view text) {
   for (size_t i = 0; i < kLabelNames.size(); ++i) {
     if (text == kLabelNames[i]) return static_cast<LimbLabel>(i);
+  }
+  return std::nullopt;
+}
+
+const char* toString(LimbKind kind) { return kKindNames[static_cast<size_t>(kind)]; }
+
+std::optional<LimbKind> parseLimbKind(std::string_view text) {
+  for (size_t i = 0; i < kKindNames.size(); ++i) {
+    if (text == kKindNames[i]) return static_cast<LimbKind>(i);
   }
   return std::nullopt;
 }

@@ -106,7 +106,7 @@ RigCaseResult evaluateStatic(const std::string& path, const RigEvaluationOptions
   };
   Result<Character> input = loadCharacter(path);
   if (!input) return finish("load: " + input.error().toString());
-  Result<CharacterRig> rig = rigNatively(*input, options);
+  Result<CharacterRig> rig = rigForEvaluation(*input, options);
   if (!rig) return finish("rig: " + rig.error().toString());
   const Character& rigged = rig->character;
   measureRigShape(rigged, result);
@@ -152,7 +152,7 @@ RigCaseResult evaluateOwnRig(const std::string& path, const RigEvaluationOptions
                  std::to_string(own.jointCount()) + "-joint skeleton and skin";
 
   const Character stripped = strippedMesh(*original);
-  Result<CharacterRig> rig = rigNatively(stripped, options);
+  Result<CharacterRig> rig = rigForEvaluation(stripped, options);
   if (!rig) return finish("rig: " + rig.error().toString());
   const Character& rigged = rig->character;
   measureRigShape(rigged, result);

@@ -70,10 +70,15 @@ Mat4 fittedSimilarity(std::span<const Vec3> from, std::span<const Vec3> to) {
   return Eigen::umeyama(a, b, true).cast<float>();
 }
 
-Result<CharacterRig> rigNatively(const Character& input, const RigEvaluationOptions& options) {
-  NativeHumanoidRigger rigger;
+Result<CharacterRig> rigForEvaluation(const Character& input, const RigEvaluationOptions& options) {
   CharacterRigOptions rigOptions;
   rigOptions.rig.weights.method = options.weights;
+  rigOptions.rig.weights.influences = options.influences;
+  if (options.rigger) {
+    ExternalRigger rigger(*options.rigger);
+    return rigCharacter(input, rigger, rigOptions);
+  }
+  NativeHumanoidRigger rigger;
   return rigCharacter(input, rigger, rigOptions);
 }
 

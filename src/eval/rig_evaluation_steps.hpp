@@ -36,8 +36,8 @@ std::vector<float> evaluationSampleTimes(const AnimationClip& clip, int count);
 // how rigCharacter moved a mesh into RigForge's frame.
 Mat4 fittedSimilarity(std::span<const Vec3> from, std::span<const Vec3> to);
 
-// Rigs `input` with the native rigger and the options' weights method.
-Result<CharacterRig> rigNatively(const Character& input, const RigEvaluationOptions& options);
+// Rigs `input` with the options' rigger (native unless an external one is set), weights method and influences.
+Result<CharacterRig> rigForEvaluation(const Character& input, const RigEvaluationOptions& options);
 
 // Fills what needs no reference: size, topology, labels, joints inside, symmetry; sets `valid`.
 void measureRigShape(const Character& rigged, RigCaseResult& result);

@@ -33,6 +33,7 @@ Result<Character> groundTruthRig(const Character& rigged, const std::vector<Vec3
   Primitive& body = reference.meshes.front().primitives.front();
   WeightsOptions weightsOptions;
   weightsOptions.method = options.weights;
+  weightsOptions.influences = options.influences;
   Result<SkinWeights> weights = computeSkinWeights(WeightsMesh{body.positions, body.indices},
                                                    reference.skeletons.front(), weightsOptions);
   if (!weights) return weights.error();
@@ -70,7 +71,7 @@ RigCaseResult evaluateSynthetic(std::uint32_t seed, const RigEvaluationOptions& 
   Mesh mesh;
   mesh.primitives.push_back(humanoid->mesh);
   input.meshes.push_back(std::move(mesh));
-  Result<CharacterRig> rig = rigNatively(input, options);
+  Result<CharacterRig> rig = rigForEvaluation(input, options);
   if (!rig) return finish("rig: " + rig.error().toString());
   const Character& rigged = rig->character;
   measureRigShape(rigged, result);

@@ -4,7 +4,19 @@
 
 namespace rigforge {
 
+namespace {
+
+const ChainKindIk* entryOf(LimbKind kind, const IkCleanupOptions& options) {
+  for (const ChainKindIk& entry : options.byKind) {
+    if (entry.kind == kind) return &entry;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 SolverKind cleanupSolverKind(LimbKind kind, int jointCount, const IkCleanupOptions& options) {
+  if (const ChainKindIk* entry = entryOf(kind, options); entry && entry->solver) return *entry->solver;
   if (options.solver) return *options.solver;
   if ((kind == LimbKind::kArm || kind == LimbKind::kLeg) && jointCount == 3) return SolverKind::kTwoBone;
   return options.otherSolver;
@@ -18,7 +30,8 @@ Status IkCleanup::bind(const Skeleton& target, std::span<const ChainSpec> chains
     IkChain chain;
     chain.joints = spec.joints;
     chain.solver = cleanupSolverKind(spec.kind, static_cast<int>(spec.joints.size()), options);
-    chain.settings = options.settings;
+    const ChainKindIk* entry = entryOf(spec.kind, options);
+    chain.settings = entry && entry->settings ? *entry->settings : options.settings;
     chain.name = target.jointNames[static_cast<size_t>(spec.joints.front())];
     std::unique_ptr<ChainSolver> solver = createSolver(chain.solver, chain.settings);
     if (!solver)

@@ -12,8 +12,9 @@
 
 namespace rigforge {
 
-// The solver a chain gets by default: options.solver when set; otherwise the analytic two-bone solver for an
-// arm or a leg of exactly three joints, options.otherSolver for everything else.
+// The solver a chain gets: its kind's entry in options.byKind when that sets one, else options.solver when
+// set; otherwise the analytic two-bone solver for an arm or a leg of exactly three joints, options.otherSolver
+// for everything else.
 SolverKind cleanupSolverKind(LimbKind kind, int jointCount, const IkCleanupOptions& options);
 
 // Step 5: the IK cleanup of a set of target chains, one bound solver each. `bind` allocates (solvers,

@@ -74,6 +74,9 @@ TEST(IkCleanup, DefaultSolversAndAReachedLeg) {
   EXPECT_EQ(cleanupSolverKind(LimbKind::kSpine, 4, options), SolverKind::kFabrik);
   options.solver = SolverKind::kDampedLeastSquares;
   EXPECT_EQ(cleanupSolverKind(LimbKind::kLeg, 3, options), SolverKind::kDampedLeastSquares);
+  options.byKind.push_back({LimbKind::kSpine, SolverKind::kCcdBackward, std::nullopt});
+  EXPECT_EQ(cleanupSolverKind(LimbKind::kSpine, 4, options), SolverKind::kCcdBackward);
+  EXPECT_EQ(cleanupSolverKind(LimbKind::kLeg, 3, options), SolverKind::kDampedLeastSquares);
 
   Skeleton leg;
   leg.addJoint("hip", kNoParent, {Vec3(0.0f, 1.0f, 0.0f), Quat::Identity(), Vec3::Ones()});

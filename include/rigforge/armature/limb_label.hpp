@@ -39,6 +39,11 @@ enum class LimbLabel {
 // The kind of a label with its side removed: arm.L and arm.R are both kArm, all ten fingers are kFinger.
 enum class LimbKind { kSpine, kNeck, kArm, kLeg, kFinger, kTail, kOther };
 
+// The names of the kinds: "spine", "neck", "arm", "leg", "finger", "tail", "other".
+const char* toString(LimbKind kind);
+// Parses a name given by `toString`; nullopt for an unknown text.
+std::optional<LimbKind> parseLimbKind(std::string_view text);
+
 const char* toString(LimbLabel label);
 // Parses the text form ("arm.L"); nullopt for an unknown text.
 std::optional<LimbLabel> parseLimbLabel(std::string_view text);

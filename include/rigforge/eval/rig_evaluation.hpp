@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "rigforge/eval/rig_metrics_skin.hpp"
 #include "rigforge/eval/rig_metrics_symmetry.hpp"
 #include "rigforge/eval/rig_metrics_topology.hpp"
+#include "rigforge/rig/external_rigger.hpp"
 #include "rigforge/rig/weights_options.hpp"
 
 namespace rigforge {
@@ -26,6 +28,8 @@ struct RigEvaluationOptions {
   std::string motion;                            // clip for the skin checks; "" = modelsDir/BVH/01_01.bvh
   int skinFrames = 24;                           // frames of the clip the skins are compared on
   WeightsMethod weights = WeightsMethod::kHeat;  // weights of the evaluated rig
+  int influences = 4;                            // per vertex, 4 or 8
+  std::optional<ExternalRiggerConfig> rigger;    // an external rigger instead of the native one
   std::string keepDir;  // when set, the rigged characters are written here as <case>.glb
   std::function<void(int done, int total, const std::string& next)> progress;  // before each case
 };

@@ -35,6 +35,13 @@ struct RootMotionOptions {
                            // metres, 1 scales them by target/source hip height (Algorithm 3.21's rootScale)
 };
 
+// The solver and settings of the chains of one kind (the legs, the arms, the spine), over the cleanup's own.
+struct ChainKindIk {
+  LimbKind kind = LimbKind::kLeg;
+  std::optional<SolverKind> solver;        // unset: the cleanup's choice for the chain
+  std::optional<SolverSettings> settings;  // unset: IkCleanupOptions::settings
+};
+
 // Step 5: IK cleanup per matched arm, leg and spine chain.
 struct IkCleanupOptions {
   bool enabled = true;
@@ -42,7 +49,8 @@ struct IkCleanupOptions {
                                      // with a two-bone core, `otherSolver` for the rest
   SolverKind otherSolver = SolverKind::kFabrik;  // spine and chains without a two-bone core
   SolverSettings settings;                       // settings passed to every solver
-  SolveParameters parameters;                    // stopping rules of every solve
+  std::vector<ChainKindIk> byKind;      // per chain kind, over `solver`, `otherSolver` and `settings`
+  SolveParameters parameters;           // stopping rules of every solve
   bool warmStart = true;                // start each frame from the imitated pose plus the previous frame's
                                         // IK correction
   bool spine = true;                    // also solve the spine chain (effector: the chest)
