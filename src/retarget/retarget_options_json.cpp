@@ -128,9 +128,14 @@ void readContacts(JsonFieldReader& r, ContactOptions& c) {
   c.mapFloor = r.get<bool>("mapFloor", c.mapFloor);
 }
 
-// A solver parameter's text as JSON: a number or a boolean when it reads as one, else the text.
+// A solver parameter's text as JSON: a whole number, a number or a boolean when it reads as one, else the
+// text.
 json settingValue(const std::string& text) {
   if (text == "true" || text == "false") return text == "true";
+  long long whole = 0;
+  if (const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), whole);
+      error == std::errc() && end == text.data() + text.size())
+    return whole;
   double number = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
   if (error == std::errc() && end == text.data() + text.size()) return number;
