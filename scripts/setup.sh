@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything RigForge needs on a Debian 12 machine (run as root): the Debian packages listed in
-# scripts/debian-packages.txt, and the Khronos glTF-Validator from npm into build/tools (not globally).
+# scripts/debian-packages.txt, and from npm into build/tools (not globally) the Khronos glTF-Validator and the
+# charting scripts that study reports inline (vega, vega-lite, vega-embed; pinned versions).
 # Safe to run again: it installs only what is missing.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,4 +25,18 @@ if [ ! -f "$tools/node_modules/gltf-validator/package.json" ]; then
   mkdir -p "$tools"
   [ -f "$tools/package.json" ] || echo '{"name":"rigforge-tools","private":true}' >"$tools/package.json"
   npm install --prefix "$tools" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 >/dev/null
+fi
+# The study report's charts (src/study/study_report_scripts.cpp reads these packages' browser builds).
+report_packages=(vega@5.33.1 vega-lite@5.23.0 vega-embed@6.29.0)
+report_missing=()
+for spec in "${report_packages[@]}"; do
+  name=${spec%@*} version=${spec##*@}
+  installed=$(node -p "require(process.argv[1]).version" "$tools/node_modules/$name/package.json" 2>/dev/null || true)
+  [ "$installed" = "$version" ] || report_missing+=("$spec")
+done
+if [ ${#report_missing[@]} -gt 0 ]; then
+  echo "setup: installing ${report_missing[*]} into build/tools"
+  mkdir -p "$tools"
+  [ -f "$tools/package.json" ] || echo '{"name":"rigforge-tools","private":true}' >"$tools/package.json"
+  npm install --prefix "$tools" --no-audit --no-fund --silent --save-exact "${report_packages[@]}" >/dev/null
 fi
