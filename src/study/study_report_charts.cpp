@@ -220,11 +220,11 @@ StudyReportChart distributionChart(const StudyResults& results, const std::vecto
   spec["columns"] = std::min(kDistributionColumns, titleOrder.size());
   spec["spec"] = std::move(panel);
   spec["resolve"] = {{"scale", {{"y", "independent"}}}};
-  return {"chart-distributions", "Distributions per method",
-          "Box plots over the inputs of each figure (box: quartiles and median; whiskers: minimum to "
-          "maximum); dots "
-          "are the cells.",
-          std::move(spec)};
+  return {
+      "chart-distributions", "Distributions per method",
+      "Box plots over the inputs of each figure (box: quartiles and median; whiskers: minimum to maximum); "
+      "dots are the cells.",
+      std::move(spec)};
 }
 
 }  // namespace
@@ -262,8 +262,7 @@ json studyReportDatasets(const StudyResults& results) {
   return {{"scatter", std::move(scatter)}, {"metrics", std::move(metrics)}, {"curves", std::move(curves)}};
 }
 
-std::vector<StudyReportChart> studyReportCharts(const StudyResults& results) {
-  const json datasets = studyReportDatasets(results);
+std::vector<StudyReportChart> studyReportCharts(const StudyResults& results, const json& datasets) {
   std::vector<StudyReportChart> charts;
   if (chartColumn(results, results.primaryMetric) && chartColumn(results, results.timeMetric) &&
       !datasets["scatter"].empty()) {

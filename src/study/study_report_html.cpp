@@ -1,6 +1,7 @@
 // index.html: the header with the run's facts, the per-method summary, the charts and the table of cells, in
 // one file that opens from disk with no network (scripts, style and data inlined; images linked relatively).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -29,24 +30,16 @@ std::string htmlText(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
+    const char* entity = c == '&'    ? "&amp;"
+                         : c == '<'  ? "&lt;"
+                         : c == '>'  ? "&gt;"
+                         : c == '"'  ? "&quot;"
+                         : c == '\'' ? "&#39;"
+                                     : nullptr;
+    if (entity != nullptr) {
+      out += entity;
+    } else {
+      out += c;
     }
   }
   return out;
@@ -56,13 +49,10 @@ std::string htmlText(const std::string& text) {
 // or change the element (each becomes an escape that means the same in JavaScript and CSS).
 std::string escapeRawText(std::string text) {
   for (size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
-    const std::string next = text.substr(at + 1, 6);
-    std::string lower = next;
+    std::string lower = text.substr(at + 1, 6);
     std::transform(lower.begin(), lower.end(), lower.begin(),
                    [](unsigned char c) { return std::tolower(c); });
-    if (lower.rfind("/scrip", 0) == 0 || lower.rfind("/style", 0) == 0) {
-      text.insert(at + 1, "\\");
-    } else if (next.rfind("!--", 0) == 0) {
+    if (lower.rfind("/scrip", 0) == 0 || lower.rfind("/style", 0) == 0 || lower.rfind("!--", 0) == 0) {
       text.insert(at + 1, "\\");
     }
   }
@@ -143,7 +133,7 @@ void writeHtmlHeader(std::ostringstream& out, const StudyResults& results,
   std::vector<std::pair<std::string, std::string>> run = {
       {"study file", info.studyFile},      {"RigForge", info.rigforgeVersion},
       {"started (UTC)", info.started},     {"wall time", htmlSeconds(info.seconds)},
-      {"jobs", std::to_string(info.jobs)}, {"charts", charts}};
+      {"jobs", std::to_string(info.jobs)}, {"chart scripts", charts}};
   run.erase(std::remove_if(run.begin(), run.end(), [](const auto& fact) { return fact.second.empty(); }),
             run.end());
   out << "<section id=\"run\" class=\"fact-row\">\n";
@@ -153,40 +143,49 @@ void writeHtmlHeader(std::ostringstream& out, const StudyResults& results,
   out << "</section>\n";
 }
 
-void writeHtmlSummary(std::ostringstream& out, const StudyResults& results) {
-  // Mean of each column over a method's ok cells, and the best mean of each column across methods.
+// One method's row of the summary: its cells' outcomes and the mean of each column over its ok cells.
+struct MethodSummary {
+  int ok = 0;
+  int failed = 0;
+  std::vector<double> means;  // per column of the results, NaN when no ok cell has the figure
+  double meanSeconds = NAN;   // wall time per ok cell
+};
+
+MethodSummary summarizeMethod(const StudyResults& results, const std::string& method) {
   const size_t columns = results.columns.size();
-  std::vector<std::vector<double>> means(results.methods.size(), std::vector<double>(columns, NAN));
-  std::vector<double> meanSeconds(results.methods.size(), NAN);
-  std::vector<int> okCount(results.methods.size(), 0), failedCount(results.methods.size(), 0);
-  for (size_t m = 0; m < results.methods.size(); ++m) {
-    std::vector<double> sum(columns, 0.0);
-    std::vector<int> count(columns, 0);
-    double seconds = 0.0;
-    for (const StudyCellResult& cell : results.cells) {
-      if (cell.method != results.methods[m]) continue;
-      if (!cell.ok) {
-        ++failedCount[m];
-        continue;
-      }
-      ++okCount[m];
-      seconds += cell.seconds;
-      for (size_t c = 0; c < columns; ++c) {
-        const auto found = cell.metrics.find(results.columns[c].key);
-        if (found == cell.metrics.end() || !std::isfinite(found->second)) continue;
-        sum[c] += found->second;
-        ++count[c];
-      }
+  MethodSummary summary;
+  std::vector<double> sum(columns, 0.0);
+  std::vector<int> count(columns, 0);
+  double seconds = 0.0;
+  for (const StudyCellResult& cell : results.cells) {
+    if (cell.method != method) continue;
+    if (!cell.ok) {
+      ++summary.failed;
+      continue;
     }
-    for (size_t c = 0; c < columns; ++c)
-      if (count[c] > 0) means[m][c] = sum[c] / count[c];
-    if (okCount[m] > 0) meanSeconds[m] = seconds / okCount[m];
+    ++summary.ok;
+    seconds += cell.seconds;
+    for (size_t c = 0; c < columns; ++c) {
+      const auto found = cell.metrics.find(results.columns[c].key);
+      if (found == cell.metrics.end() || !std::isfinite(found->second)) continue;
+      sum[c] += found->second;
+      ++count[c];
+    }
   }
-  std::vector<double> best(columns, NAN);
-  for (size_t c = 0; c < columns; ++c) {
+  summary.means.assign(columns, NAN);
+  for (size_t c = 0; c < columns; ++c)
+    if (count[c] > 0) summary.means[c] = sum[c] / count[c];
+  if (summary.ok > 0) summary.meanSeconds = seconds / summary.ok;
+  return summary;
+}
+
+// The best mean of each column across methods; NaN where fewer than two methods have one (nothing to rank).
+std::vector<double> bestMeans(const StudyResults& results, const std::vector<MethodSummary>& summaries) {
+  std::vector<double> best(results.columns.size(), NAN);
+  for (size_t c = 0; c < results.columns.size(); ++c) {
     int withValue = 0;
-    for (size_t m = 0; m < results.methods.size(); ++m) {
-      const double value = means[m][c];
+    for (const MethodSummary& summary : summaries) {
+      const double value = summary.means[c];
       if (!std::isfinite(value)) continue;
       ++withValue;
       const bool better = results.columns[c].lowerIsBetter ? value < best[c] : value > best[c];
@@ -194,26 +193,33 @@ void writeHtmlSummary(std::ostringstream& out, const StudyResults& results) {
     }
     if (withValue < 2) best[c] = NAN;
   }
+  return best;
+}
 
-  out << "<section id=\"summary\">\n<h2>Methods</h2>\n<p class=\"note\">Means over each method's ok cells; "
-         "the best mean of each column is <span class=\"best-sample\">highlighted</span> (↓ lower is better, "
-         "↑ "
-         "higher is better). Click a header to sort.</p>\n"
+void writeHtmlSummary(std::ostringstream& out, const StudyResults& results) {
+  std::vector<MethodSummary> summaries;
+  for (const std::string& method : results.methods) summaries.push_back(summarizeMethod(results, method));
+  const std::vector<double> best = bestMeans(results, summaries);
+  out << "<section id=\"summary\">\n<h2>Methods</h2>\n"
+      << "<p class=\"note\">Means over each method's ok cells; the best mean of each column is "
+      << "<span class=\"best-sample\">highlighted</span> (↓ lower is better, ↑ higher is better). "
+      << "Click a header to sort.</p>\n"
       << "<table class=\"sortable data\" id=\"summary-table\">\n<thead><tr><th data-type=\"text\">method</th>"
       << "<th data-type=\"number\">ok</th><th data-type=\"number\">failed</th>";
   for (const StudyMetricColumn& column : results.columns) out << htmlColumnHeader(column);
-  out << "<th data-type=\"number\">wall time<span class=\"unit\">s per "
-         "cell</span></th></tr></thead>\n<tbody>\n";
+  out << "<th data-type=\"number\">wall time<span class=\"unit\">s per cell</span></th></tr></thead>\n"
+      << "<tbody>\n";
   for (size_t m = 0; m < results.methods.size(); ++m) {
+    const MethodSummary& summary = summaries[m];
     out << "<tr><td class=\"method\">" << htmlText(results.methods[m])
-        << "</td><td class=\"num\" data-value=\"" << okCount[m] << "\">" << okCount[m]
-        << "</td><td class=\"num" << (failedCount[m] ? " bad" : "") << "\" data-value=\"" << failedCount[m]
-        << "\">" << failedCount[m] << "</td>";
-    for (size_t c = 0; c < columns; ++c) {
-      const bool isBest = std::isfinite(best[c]) && means[m][c] == best[c];
-      out << htmlNumberCell(means[m][c], isBest ? " best" : "");
+        << "</td><td class=\"num\" data-value=\"" << summary.ok << "\">" << summary.ok
+        << "</td><td class=\"num" << (summary.failed ? " bad" : "") << "\" data-value=\"" << summary.failed
+        << "\">" << summary.failed << "</td>";
+    for (size_t c = 0; c < results.columns.size(); ++c) {
+      const bool isBest = std::isfinite(best[c]) && summary.means[c] == best[c];
+      out << htmlNumberCell(summary.means[c], isBest ? " best" : "");
     }
-    out << htmlNumberCell(meanSeconds[m]) << "</tr>\n";
+    out << htmlNumberCell(summary.meanSeconds) << "</tr>\n";
   }
   out << "</tbody>\n</table>\n</section>\n";
 }
@@ -230,14 +236,14 @@ void writeHtmlCharts(std::ostringstream& out, const std::vector<StudyReportChart
 }
 
 void writeHtmlCells(std::ostringstream& out, const StudyResults& results, const std::string& folder) {
-  out << "<section id=\"cells\">\n<h2>Cells</h2>\n<p class=\"note\">One row per input and method. A "
-         "thumbnail "
-         "links to the full contact sheet; hover a figure for its exact value.</p>\n"
+  out << "<section id=\"cells\">\n<h2>Cells</h2>\n"
+      << "<p class=\"note\">One row per input and method. A thumbnail links to the full contact sheet; hover "
+      << "a figure for its exact value.</p>\n"
       << "<table class=\"sortable data\" id=\"cells-table\">\n<thead><tr><th data-type=\"text\">input</th>"
       << "<th data-type=\"text\">method</th><th data-type=\"text\">status</th>";
   for (const StudyMetricColumn& column : results.columns) out << htmlColumnHeader(column);
-  out << "<th data-type=\"number\">wall time<span class=\"unit\">s</span></th><th "
-         "data-type=\"text\">cached</th>"
+  out << "<th data-type=\"number\">wall time<span class=\"unit\">s</span></th>"
+      << "<th data-type=\"text\">cached</th>"
       << "<th class=\"nosort\">sheet</th><th class=\"nosort\">output</th></tr></thead>\n<tbody>\n";
   for (const StudyCellResult& cell : results.cells) {
     out << "<tr id=\"cell-" << htmlText(cell.id) << "\"" << (cell.ok ? "" : " class=\"failed-row\"")
@@ -281,10 +287,10 @@ void writeHtmlCells(std::ostringstream& out, const StudyResults& results, const 
 }
 
 // The charts' specs and datasets for report.js, as JSON in a data block ('<' escaped so no tag can end it).
-std::string chartPayload(const StudyResults& results, const std::vector<StudyReportChart>& charts) {
+std::string chartPayload(const nlohmann::json& datasets, const std::vector<StudyReportChart>& charts) {
   nlohmann::json list = nlohmann::json::array();
   for (const StudyReportChart& chart : charts) list.push_back({{"id", chart.id}, {"spec", chart.spec}});
-  const nlohmann::json payload = {{"datasets", studyReportDatasets(results)}, {"charts", std::move(list)}};
+  const nlohmann::json payload = {{"datasets", datasets}, {"charts", std::move(list)}};
   std::string text = payload.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string out;
   out.reserve(text.size());
@@ -296,7 +302,8 @@ std::string chartPayload(const StudyResults& results, const std::vector<StudyRep
 
 std::string studyReportHtml(const StudyResults& results, const std::vector<StudyReportScript>& scripts,
                             const std::string& folder) {
-  const std::vector<StudyReportChart> charts = studyReportCharts(results);
+  const nlohmann::json datasets = studyReportDatasets(results);
+  const std::vector<StudyReportChart> charts = studyReportCharts(results, datasets);
   const std::string title = results.info.name.empty() ? "Study" : results.info.name;
   std::ostringstream out;
   out << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -315,7 +322,7 @@ std::string studyReportHtml(const StudyResults& results, const std::vector<Study
   writeHtmlCharts(out, charts);
   writeHtmlCells(out, results, folder);
   out << "</main>\n<pre id=\"report-status\" hidden></pre>\n"
-      << "<script type=\"application/json\" id=\"report-charts\">" << chartPayload(results, charts)
+      << "<script type=\"application/json\" id=\"report-charts\">" << chartPayload(datasets, charts)
       << "</script>\n<script>\n"
       << escapeRawText(reportAsset("report.js")) << "</script>\n</body>\n</html>\n";
   return out.str();

@@ -31,8 +31,9 @@ struct StudyReportChart {
 // The ok cells as the charts' datasets: "scatter" (time and primary metric per cell), "metrics" (one row per
 // cell and column) and "curves" (one row per curve sample, thinned to a bounded count per curve).
 nlohmann::json studyReportDatasets(const StudyResults& results);
-// Charts: primary metric against time, per-frame curves per curve key, distributions per method.
-std::vector<StudyReportChart> studyReportCharts(const StudyResults& results);
+// Charts: primary metric against time, per-frame curves per curve key, distributions per method; a chart
+// whose dataset (`datasets`, from studyReportDatasets) is empty is left out.
+std::vector<StudyReportChart> studyReportCharts(const StudyResults& results, const nlohmann::json& datasets);
 
 // results.csv: a header row, then one row per cell (RFC 4180 quoting, CRLF line ends).
 std::string studyResultsCsv(const StudyResults& results);

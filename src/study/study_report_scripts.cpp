@@ -29,13 +29,13 @@ constexpr ScriptPackage kPackages[] = {
 };
 
 Error reportScriptsError(ErrorCode code, const std::string& folder, const std::string& what) {
-  return makeError(code,
-                   "expected the study report's scripts (npm packages vega 5, vega-lite 5 and vega-embed 6) "
-                   "in this folder, but " +
-                       what +
-                       "; run scripts/setup.sh to install them (or set RIGFORGE_REPORT_SCRIPTS to a "
-                       "node_modules folder that has them)",
-                   folder);
+  const std::string expected =
+      "expected the study report's scripts (npm packages vega 5, vega-lite 5 and vega-embed 6) in this "
+      "folder";
+  const std::string remedy =
+      "run scripts/setup.sh to install them (or set RIGFORGE_REPORT_SCRIPTS to a node_modules folder with "
+      "them)";
+  return makeError(code, expected + ", but " + what + "; " + remedy, folder);
 }
 
 std::string withoutSourceMap(std::string text) {

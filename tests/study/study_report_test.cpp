@@ -91,8 +91,8 @@ StudyResults makeResults(const std::string& folder) {
   results.info.name = "IK solvers as the retarget cleanup";
   results.info.description =
       "Every IK solver with its default settings, and CCD with a tuned set, as the cleanup step of "
-      "retargeting "
-      "two CMU motions onto two characters. <Escaped> & checked.";
+      "retargeting two "
+      "CMU motions onto two characters. <Escaped> & checked.";
   results.info.kind = "retarget";
   results.info.studyFile = "data/studies/ik-solvers.json";
   results.info.rigforgeVersion = "0.1.0";
@@ -284,6 +284,7 @@ TEST(StudyReport, CsvHasOneQuotedRowPerCell) {
 TEST(StudyReport, JsonRoundTripsEveryCellAndTheWholeStudy) {
   StudyResults results;
   const std::string folder = writeReport("study_report_json", &results);
+  const StudyResults original = results;
   results.cells[1].metrics["footSlidingCm"] = NAN;  // written as null, read back as NaN
   results.cells[1].curves[0].values[3] = INFINITY;
   for (const StudyCellResult& cell : results.cells) {
@@ -299,7 +300,6 @@ TEST(StudyReport, JsonRoundTripsEveryCellAndTheWholeStudy) {
 
   Result<StudyResults> loaded = loadStudyResults(folder + "/results.json");
   ASSERT_TRUE(loaded.ok()) << loaded.error().toString();
-  const StudyResults original = makeResults(testing::outputDir("study_report_json_again"));
   EXPECT_EQ(loaded->info.name, original.info.name);
   EXPECT_EQ(loaded->info.description, original.info.description);
   EXPECT_EQ(loaded->info.started, original.info.started);
