@@ -88,7 +88,10 @@ rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(editor rigforge::editor rigforge::kinematics)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
-rigforge_add_tests(study rigforge::study rigforge::io)
+# The study runs draw contact sheets (Mesa), so they have an executable of their own named like the render tests.
+rigforge_add_tests(study rigforge::study rigforge::io rigforge::rig rigforge::render OWN_EXECUTABLE run_render)
+target_compile_definitions(test_study_run_render PRIVATE RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
+add_dependencies(test_study_run_render rigforge)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
 # The editor end to end: each test runs rigforge-studio with a script on an Xvfb display of its own.
 if(TARGET rigforge-studio)

@@ -9,6 +9,7 @@
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/retarget/foot_contacts.hpp"
+#include "rigforge/retarget/rest_alignment.hpp"
 
 namespace rigforge {
 
@@ -54,14 +55,15 @@ Result<ClipFootContacts> clipFootContacts(const Character& character, int clipIn
   }
   ClipFootContacts contacts;
   contacts.height = analysis->frame.height;
+  const Vec3 up = snappedUp(analysis->frame);
   for (const LimbLabel label : {LimbLabel::kLegL, LimbLabel::kLegR}) {
     const int leg = analysis->limbs.find(label);
     if (leg < 0) continue;
-    const int foot = analysis->limbs.limbs[leg].effector();
+    const int foot = analysis->limbs.limbs[static_cast<size_t>(leg)].effector();
     std::vector<Vec3> track(frameCount);
     for (int frame = 0; frame < frameCount; ++frame) track[frame] = positions[frame][foot];
     const FootContactTrack planted =
-        detectFootContacts(track, times, analysis->frame.up, analysis->frame.height, ContactOptions{});
+        detectFootContacts(track, times, up, analysis->frame.height, ContactOptions{});
     appendContactRuns(planted, times, label, foot, contacts.spans);
   }
   return contacts;

@@ -28,10 +28,9 @@ StudyCurve effectorErrorCurve(const RetargetRecord& record) {
     double sum = 0.0;
     for (size_t c = 0; c < chains; ++c)
       sum += (record.effectors[f * chains + c] - record.goals[f * chains + c]).norm();
-    curve.values.push_back(chains == 0 ? 0.0f
-                                       : static_cast<float>(100.0 * sum / static_cast<double>(chains)));
+    errors.push_back(chains == 0 ? 0.0f : static_cast<float>(100.0 * sum / static_cast<double>(chains)));
   }
-  return curve;
+  return curveOf("effectorErrorCm", "IK effector error", "cm", record.times, errors);
 }
 
 }  // namespace

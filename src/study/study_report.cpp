@@ -37,9 +37,10 @@ Status writeStudyReport(const StudyResults& results, const std::string& folder,
   std::filesystem::create_directories(folder, ec);
   if (ec) return makeError(ErrorCode::kIo, "could not create the report folder: " + ec.message(), folder);
   const std::filesystem::path root(folder);
-  // Error texts can quote an external tool's output: bytes that are not UTF-8 are replaced, not fatal.
+  // Compact (the curves are long arrays of numbers). Error texts can quote an external tool's output, so
+  // bytes that are not UTF-8 are replaced rather than fatal.
   const std::string json =
-      toJson(results).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+      toJson(results).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (Status status = writeFileAtomically((root / "results.json").string(), json); !status) return status;
   if (Status status = writeFileAtomically((root / "results.csv").string(), studyResultsCsv(results));
       !status) {

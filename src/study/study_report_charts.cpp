@@ -2,6 +2,8 @@
 // cell has no figures and shows in the tables with its error).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <set>
 
@@ -13,7 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr size_t kMaxCurvePoints = 600;     // samples per curve drawn; longer curves are thinned evenly
+constexpr size_t kMaxCurvePoints = 400;     // samples per curve drawn; longer curves are thinned evenly
 constexpr size_t kCurveColumns = 3;         // facet panels per row of a per-frame chart
 constexpr size_t kDistributionColumns = 4;  // facet panels per row of the distributions
 
@@ -68,6 +70,13 @@ std::optional<double> chartMetricOf(const StudyCellResult& cell, const std::stri
   const auto found = cell.metrics.find(key);
   if (found == cell.metrics.end() || !std::isfinite(found->second)) return std::nullopt;
   return found->second;
+}
+
+// A figure rounded to 4 significant digits: plenty for a chart, and short in the page.
+double chartFigure(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g", value);
+  return std::strtod(text, nullptr);
 }
 
 // A logarithmic scale when the values are positive and span more than two decades, else linear from the data.
@@ -249,14 +258,18 @@ json studyReportDatasets(const StudyResults& results) {
     for (const StudyCurve& curve : cell.curves) {
       const size_t count = std::min(curve.times.size(), curve.values.size());
       const size_t stride = std::max<size_t>(1, (count + kMaxCurvePoints - 1) / kMaxCurvePoints);
+      json times = json::array(), values = json::array();
       for (size_t i = 0; i < count; i += stride) {
         if (!std::isfinite(curve.times[i]) || !std::isfinite(curve.values[i])) continue;
-        curves.push_back({{"input", cell.input},
-                          {"method", cell.method},
-                          {"key", curve.key},
-                          {"t", curve.times[i]},
-                          {"value", curve.values[i]}});
+        times.push_back(chartFigure(curve.times[i]));
+        values.push_back(chartFigure(curve.values[i]));
       }
+      if (times.empty()) continue;
+      curves.push_back({{"input", cell.input},
+                        {"method", cell.method},
+                        {"key", curve.key},
+                        {"t", std::move(times)},
+                        {"value", std::move(values)}});
     }
   }
   return {{"scatter", std::move(scatter)}, {"metrics", std::move(metrics)}, {"curves", std::move(curves)}};
@@ -269,8 +282,11 @@ std::vector<StudyReportChart> studyReportCharts(const StudyResults& results, con
     charts.push_back(scatterChart(results, datasets["scatter"]));
   }
   const std::vector<std::string> inputs = inputsInOrder(results);
-  const std::vector<const StudyCurve*> kinds = curveKinds(results);
-  for (size_t k = 0; k < kinds.size(); ++k) charts.push_back(curveChart(results, *kinds[k], k, inputs));
+  std::set<std::string> drawnCurves;  // keys with samples to draw
+  for (const json& series : datasets["curves"]) drawnCurves.insert(series["key"].get<std::string>());
+  size_t curveCharts = 0;
+  for (const StudyCurve* kind : curveKinds(results))
+    if (drawnCurves.count(kind->key)) charts.push_back(curveChart(results, *kind, curveCharts++, inputs));
   if (!datasets["metrics"].empty()) {
     // The primary metric's panel first, then the others in the tables' order; only figures that have values.
     const std::vector<std::string> titles = columnTitles(results);

@@ -1,4 +1,5 @@
 // The JSON forms of a study's results (results.json) and of one cell (the runner's cache entry), both ways.
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -17,10 +18,20 @@ constexpr int kResultsVersion = 1;
 // A figure as JSON: null when not finite (JSON has no NaN or infinity).
 json jsonFigure(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
 
-template <typename T>
-json jsonFigures(const std::vector<T>& values) {
+// A float as the double with the float's shortest text (0.1f as 0.1, not 0.10000000149011612): a third of
+// the size in results.json, and it reads back as the same float.
+double shortestDouble(float value) {
+  char text[32];
+  const std::to_chars_result written = std::to_chars(text, text + sizeof(text), value);
+  double out = 0.0;
+  std::from_chars(text, written.ptr, out);
+  return out;
+}
+
+json jsonFigures(const std::vector<float>& values) {
   json array = json::array();
-  for (const T value : values) array.push_back(jsonFigure(static_cast<double>(value)));
+  for (const float value : values)
+    array.push_back(std::isfinite(value) ? json(shortestDouble(value)) : json(nullptr));
   return array;
 }
 

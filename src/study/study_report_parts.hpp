@@ -29,7 +29,8 @@ struct StudyReportChart {
 };
 
 // The ok cells as the charts' datasets: "scatter" (time and primary metric per cell), "metrics" (one row per
-// cell and column) and "curves" (one row per curve sample, thinned to a bounded count per curve).
+// cell and column) and "curves" (one entry per curve with its samples as arrays "t" and "value", thinned to a
+// bounded count and rounded to 4 significant digits; report.js expands it into one row per sample).
 nlohmann::json studyReportDatasets(const StudyResults& results);
 // Charts: primary metric against time, per-frame curves per curve key, distributions per method; a chart
 // whose dataset (`datasets`, from studyReportDatasets) is empty is left out.

@@ -24,8 +24,8 @@ struct ClipFootContacts {
 
 // Where the feet of clip `clipIndex` of `character` are planted: the legs come from the armature analysis
 // of the clip's skeleton, and each leg's last joint is tested with the retargeter's contact detector
-// (detectFootContacts) and its default thresholds, on the clip sampled at its own frame rate (30 fps when it
-// has none). No spans when no leg is found. Fails on a clip index out of range or a skeleton the analysis
+// (detectFootContacts) and its default thresholds along the body's up snapped to an axis (as the retargeter
+// does), on the clip sampled at its own frame rate (30 fps when it has none). No spans when no leg is found. Fails on a clip index out of range or a skeleton the analysis
 // refuses. `rigforge render --contacts` draws these.
 Result<ClipFootContacts> clipFootContacts(const Character& character, int clipIndex);
 
