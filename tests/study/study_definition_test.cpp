@@ -9,8 +9,8 @@ namespace {
 
 StudyPaths modelPaths() {
   StudyPaths paths;
-  paths.models = test::modelPath("");
-  paths.study = test::sourcePath("data/studies");
+  paths.models = testing::modelPath("");
+  paths.study = testing::sourcePath("data/studies");
   return paths;
 }
 
