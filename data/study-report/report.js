@@ -66,7 +66,18 @@
     wrapForScrolling(table);
   }
 
-  // Charts: each spec names the dataset it reads; it gets only that one.
+  // Charts: each spec names the dataset it reads; it gets only that one. The curves come as one entry per
+  // curve with arrays of samples (a third of the size of one object per sample) and are expanded here.
+  function expandCurves(series) {
+    const rows = [];
+    for (const curve of series) {
+      for (let i = 0; i < curve.t.length; ++i) {
+        rows.push({ input: curve.input, method: curve.method, key: curve.key, t: curve.t[i], value: curve.value[i] });
+      }
+    }
+    return rows;
+  }
+
   function rectOf(element) {
     const box = element.getBoundingClientRect();
     return {
@@ -119,6 +130,7 @@
   }
 
   const payload = JSON.parse(document.getElementById("report-charts").textContent);
+  payload.datasets.curves = expandCurves(payload.datasets.curves);
   const charts = payload.charts;
   const embeds = typeof vegaEmbed === "function"
     ? charts.map(function (chart) {

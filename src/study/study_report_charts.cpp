@@ -16,7 +16,7 @@ namespace {
 using nlohmann::json;
 
 constexpr size_t kMaxCurvePoints = 400;     // samples per curve drawn; longer curves are thinned evenly
-constexpr size_t kCurveColumns = 3;         // facet panels per row of a per-frame chart
+constexpr size_t kCurveColumns = 4;         // facet panels per row of a per-frame chart
 constexpr size_t kDistributionColumns = 4;  // facet panels per row of the distributions
 
 const StudyMetricColumn* chartColumn(const StudyResults& results, const std::string& key) {
