@@ -94,7 +94,10 @@ Result<std::vector<CellPlan>> planCells(const StudyDefinition& study) {
           cell.character = static_cast<int>(c);
           cell.method = static_cast<int>(method);
           cell.input = motion.name + " \u2192 " + character.name;
-          add(cell, {{"motion", *motionHash}, {"clip", motion.clip}, {"character", *characterHash}});
+          add(cell, {{"motion", *motionHash},
+                     {"clip", motion.clip},
+                     {"character", *characterHash},
+                     {"rigCharacter", character.rig}});
         }
       }
     }

@@ -120,10 +120,16 @@ class StudyReader {
     const json characters = array(r, "characters");
     for (size_t i = 0; i < characters.size() && ok(); ++i) {
       const std::string path = r.pathOf("characters") + "/" + std::to_string(i);
-      if (!characters[i].is_string())
-        return fail(path, "expected a file path, found " + characters[i].dump());
-      for (const std::string& file : files(characters[i].get<std::string>(), path))
-        study.characters.push_back({file, stemOf(file)});
+      std::string written;
+      bool rig = false;
+      if (characters[i].is_string()) {
+        written = characters[i].get<std::string>();
+      } else {
+        object(characters[i], path, [&](JsonFieldReader& c) { written = c.require<std::string>("rig"); });
+        rig = true;
+      }
+      for (const std::string& file : files(written, path))
+        study.characters.push_back({file, rig ? stemOf(file) + " (rigged)" : stemOf(file), rig});
     }
     const json meshes = array(r, "meshes");
     for (size_t i = 0; i < meshes.size() && ok(); ++i)

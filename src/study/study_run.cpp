@@ -11,6 +11,8 @@
 #include "rigforge/document/atomic_file.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/render/headless_context.hpp"
+#include "rigforge/rig/character_rigging.hpp"
+#include "rigforge/rig/native_rigger.hpp"
 #include "study_cell.hpp"
 #include "study_cells.hpp"
 #include "study_columns.hpp"
@@ -29,9 +31,14 @@ struct LoadedInput {
   std::string error;
 };
 
-LoadedInput loadInput(const std::string& path, const std::string& clip, bool needsClip) {
+LoadedInput loadInput(const std::string& path, const std::string& clip, bool needsClip, bool rig) {
   LoadedInput input;
   Result<Character> loaded = loadCharacter(path);
+  if (loaded && rig) {
+    NativeHumanoidRigger rigger;
+    Result<CharacterRig> rigged = rigCharacter(*loaded, rigger);
+    loaded = rigged ? Result<Character>(std::move(rigged->character)) : Result<Character>(rigged.error());
+  }
   if (!loaded) {
     input.error = loaded.error().toString();
     return input;
@@ -68,10 +75,10 @@ RetargetInputs loadRetargetInputs(const StudyDefinition& study, size_t workers) 
   const auto work = [&] {
     for (size_t i = next++; i < total; i = next++) {
       if (i < study.motions.size()) {
-        inputs.motions[i] = loadInput(study.motions[i].path, study.motions[i].clip, true);
+        inputs.motions[i] = loadInput(study.motions[i].path, study.motions[i].clip, true, false);
       } else {
         const size_t c = i - study.motions.size();
-        inputs.characters[c] = loadInput(study.characters[c].path, "", false);
+        inputs.characters[c] = loadInput(study.characters[c].path, "", false, study.characters[c].rig);
       }
     }
   };
@@ -99,7 +106,8 @@ std::optional<StudyCellResult> cachedCell(const std::string& folder, const std::
 Status saveCell(const StudyCellResult& cell, const std::string& folder) {
   StudyCellResult saved = cell;
   saved.cached = false;
-  return writeFileAtomically((std::filesystem::path(folder) / "cell.json").string(), toJson(saved).dump(2));
+  return writeFileAtomically((std::filesystem::path(folder) / "cell.json").string(),
+                             toJson(saved).dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 bool hasColumn(const std::vector<StudyMetricColumn>& columns, const std::string& key) {

@@ -19,7 +19,7 @@ Result<StudyDefinition> parse(const std::string& text) { return parseStudy(text,
 const char* kRetargetStudy = R"({
   "rigforge": "study", "version": 1, "name": "solvers", "kind": "retarget",
   "inputs": {"motions": ["{models}/BVH/01_0*.bvh", {"file": "{models}/X/Testwuson.X", "clip": "Wuson_Run"}],
-             "characters": ["{models}/X/BCN_Epileptic.X"]},
+             "characters": ["{models}/X/BCN_Epileptic.X", {"rig": "{models}/BLEND/HUMAN.blend"}]},
   "methods": [
     {"name": "default"},
     {"name": "dls legs", "retarget": {"ik": {"solver": "dls", "settings": {"damping": 0.2},
@@ -40,7 +40,10 @@ TEST(StudyDefinition, ReadsInputsGlobsAndEveryKindOfMethod) {
   EXPECT_EQ(study->motions[0].name, "01_01");
   EXPECT_EQ(study->motions[1].name, "01_03");
   EXPECT_EQ(study->motions[2].name, "Testwuson [Wuson_Run]");
-  ASSERT_EQ(study->characters.size(), 1u);
+  ASSERT_EQ(study->characters.size(), 2u);
+  EXPECT_FALSE(study->characters[0].rig);
+  EXPECT_TRUE(study->characters[1].rig);
+  EXPECT_EQ(study->characters[1].name, "HUMAN (rigged)");
   ASSERT_EQ(study->methods.size(), 3u);
   const StudyMethod& dls = study->methods[1];
   ASSERT_TRUE(dls.retarget.ik.solver.has_value());

@@ -26,10 +26,12 @@ struct StudyMotion {
   std::string name;  // shown in the tables: the file's stem, with the clip when one is named
 };
 
-// One character of a retarget study (a rigged file the motions go onto).
+// One character of a retarget study: a rigged file the motions go onto, or a static mesh RigForge rigs first
+// (natively, default options) once per run.
 struct StudyCharacter {
   std::string path;
   std::string name;  // the file's stem
+  bool rig = false;  // rig the mesh before retargeting onto it
 };
 
 // One mesh of a rig study and what its rig is compared with.
@@ -99,7 +101,8 @@ struct StudyPaths {
 
 // Reads a study file (kind "study", version 1):
 //   {"rigforge": "study", "version": 1, "name", "description", "kind": "retarget" | "rig",
-//    "inputs": {"motions": ["{models}/BVH/01_0*.bvh", {"file", "clip"}], "characters": [...],
+//    "inputs": {"motions": ["{models}/BVH/01_0*.bvh", {"file", "clip"}],
+//               "characters": ["{models}/X/BCN_Epileptic.X", {"rig": "{models}/BLEND/HUMAN.blend"}],
 //               "meshes": [{"synthetic": {"seeds": [1, 2]}}, {"file", "reference": "own" | "none"}],
 //               "rigMotion", "skinFrames", "voxelSize"},
 //    "methods": [{"name", "retarget": {...RetargetOptions...}, "sourcePose", "targetPose"} |
