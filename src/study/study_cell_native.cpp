@@ -74,8 +74,9 @@ StudyCellResult runNativeRetargetCell(const CellInputs& inputs) {
       measureRetargetOutput(*inputs.source, inputs.sourceClip, retargeted->character, 0);
   if (!measured) return fail(measured.error());
   addOutputMetrics(*measured, cell);
-  addRecordMetrics(computeRetargetMetrics(retargeted->retargeter, retargeted->record), cell);
-  cell.curves.push_back(effectorErrorCurve(retargeted->record));
+  const RetargetRecord& record = retargeted->record;
+  addRecordMetrics(computeRetargetMetrics(retargeted->retargeter, record), record.chains, cell);
+  if (record.chains > 0) cell.curves.push_back(effectorErrorCurve(record));
   cell.ok = true;
   cell.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return cell;

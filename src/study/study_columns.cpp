@@ -46,8 +46,9 @@ std::vector<StudyMetricColumn> studyColumns(StudyKind kind) {
       {"chamferPercent", "CD-J2J", "% of height", true},
       {"jointsOutside", "joints outside the mesh", "", true},
       {"symmetryMeanPercent", "left/right asymmetry", "% of height", true},
-      {"skinMeanPercent", "skin deformation error, mean", "% of height", true},
-      {"skinP95Percent", "skin deformation error, 95th percentile", "% of height", true},
+      {"skinMeanPercent", "skin error against the artist's, mean", "% of height", true},
+      {"skinP95Percent", "skin error against the artist's, 95th percentile", "% of height", true},
+      {"skinPlacementPercent", "skin error from joint placement, mean", "% of height", true},
       {"tornBeyondReference", "torn vertices beyond the reference", "", true},
       {"stuckVertices", "stuck vertices", "", true},
       {"rigSeconds", "time to rig and measure", "s", true},
@@ -76,10 +77,11 @@ void addOutputMetrics(const RetargetOutputMetrics& m, StudyCellResult& cell) {
       {"lowestFootHeightCm", "lowest foot point above the floor", "cm", m.times, m.lowestFootHeightCm});
 }
 
-void addRecordMetrics(const RetargetMetrics& m, StudyCellResult& cell) {
+void addRecordMetrics(const RetargetMetrics& m, int chains, StudyCellResult& cell) {
+  cell.metrics["msPerFrame"] = 1000.0 * m.secondsPerFrame;
+  if (chains == 0) return;
   cell.metrics["effectorErrorMeanCm"] = 100.0 * m.effectorErrorMean;
   cell.metrics["effectorErrorMaxCm"] = 100.0 * m.effectorErrorMax;
-  cell.metrics["msPerFrame"] = 1000.0 * m.secondsPerFrame;
 }
 
 void addRigMetrics(const RigCaseResult& rig, StudyCellResult& cell) {
@@ -94,8 +96,15 @@ void addRigMetrics(const RigCaseResult& rig, StudyCellResult& cell) {
   cell.metrics["jointsOutside"] = rig.inside.outside;
   cell.metrics["symmetryMeanPercent"] = rig.symmetry.meanPercent;
   if (rig.hasSkin) {
-    cell.metrics["skinMeanPercent"] = rig.skin.meanPercent;
-    cell.metrics["skinP95Percent"] = rig.skin.p95Percent;
+    // What the skin was compared with decides the column: only an artist's skin (a rigged file's own) judges
+    // the weights; a synthetic humanoid's reference has the same weights on the true skeleton (the error is
+    // the joints' placement), and a static mesh's has nearest-bone weights (only torn and stuck count).
+    if (rig.kind == "synthetic") {
+      cell.metrics["skinPlacementPercent"] = rig.skin.meanPercent;
+    } else if (rig.hasReferenceJoints) {
+      cell.metrics["skinMeanPercent"] = rig.skin.meanPercent;
+      cell.metrics["skinP95Percent"] = rig.skin.p95Percent;
+    }
     cell.metrics["tornBeyondReference"] = rig.skin.tornBeyondReference;
     cell.metrics["stuckVertices"] = rig.skin.stuckVertices;
   }

@@ -25,8 +25,9 @@ StudyCurve curveOf(std::string key, std::string label, std::string unit, const s
 // What every retarget cell gets, whatever made its output: the figures measured from the files, and the
 // per-frame curves.
 void addOutputMetrics(const RetargetOutputMetrics& metrics, StudyCellResult& cell);
-// What only RigForge's own retargeter reports (its IK goals).
-void addRecordMetrics(const RetargetMetrics& metrics, StudyCellResult& cell);
+// What only RigForge's own retargeter reports: its time per frame and, when it ran IK on `chains` > 0
+// chains, how near the effectors came to their goals.
+void addRecordMetrics(const RetargetMetrics& metrics, int chains, StudyCellResult& cell);
 // The figures of a rig cell.
 void addRigMetrics(const RigCaseResult& rig, StudyCellResult& cell);
 

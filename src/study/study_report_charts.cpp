@@ -15,9 +15,10 @@ namespace {
 
 using nlohmann::json;
 
-constexpr size_t kMaxCurvePoints = 400;     // samples per curve drawn; longer curves are thinned evenly
-constexpr size_t kCurveColumns = 4;         // facet panels per row of a per-frame chart
-constexpr size_t kDistributionColumns = 4;  // facet panels per row of the distributions
+constexpr size_t kMaxCurvePoints = 400;         // samples per curve drawn; longer curves are thinned evenly
+constexpr size_t kCurveColumns = 4;             // facet panels per row of a per-frame chart
+constexpr size_t kDistributionColumns = 4;      // facet panels per row of the distributions, at most
+constexpr size_t kDistributionRowWidth = 1150;  // pixels a row of distribution panels may take
 
 const StudyMetricColumn* chartColumn(const StudyResults& results, const std::string& key) {
   for (const StudyMetricColumn& column : results.columns)
@@ -226,7 +227,8 @@ StudyReportChart distributionChart(const StudyResults& results, const std::vecto
   const json panel = {{"width", panelWidth}, {"height", 150}, {"layer", json::array({boxes, points})}};
   json spec = baseSpec("metrics");
   spec["facet"] = {{"field", "column"}, {"type", "nominal"}, {"title", nullptr}, {"sort", titleOrder}};
-  spec["columns"] = std::min(kDistributionColumns, titleOrder.size());
+  const size_t fitting = std::max<size_t>(1, kDistributionRowWidth / (panelWidth + 70));
+  spec["columns"] = std::min({kDistributionColumns, fitting, titleOrder.size()});
   spec["spec"] = std::move(panel);
   spec["resolve"] = {{"scale", {{"y", "independent"}}}};
   return {

@@ -240,11 +240,12 @@ void writeHtmlCells(std::ostringstream& out, const StudyResults& results, const 
       << "<p class=\"note\">One row per input and method. A thumbnail links to the full contact sheet; hover "
       << "a figure for its exact value.</p>\n"
       << "<table class=\"sortable data\" id=\"cells-table\">\n<thead><tr><th data-type=\"text\">input</th>"
-      << "<th data-type=\"text\">method</th><th data-type=\"text\">status</th>";
+      << "<th data-type=\"text\">method</th><th data-type=\"text\">status</th><th "
+         "class=\"nosort\">sheet</th>";
   for (const StudyMetricColumn& column : results.columns) out << htmlColumnHeader(column);
   out << "<th data-type=\"number\">wall time<span class=\"unit\">s</span></th>"
       << "<th data-type=\"text\">cached</th>"
-      << "<th class=\"nosort\">sheet</th><th class=\"nosort\">output</th></tr></thead>\n<tbody>\n";
+      << "<th class=\"nosort\">output</th></tr></thead>\n<tbody>\n";
   for (const StudyCellResult& cell : results.cells) {
     out << "<tr id=\"cell-" << htmlText(cell.id) << "\"" << (cell.ok ? "" : " class=\"failed-row\"")
         << "><td class=\"input\">" << htmlText(cell.input) << "</td><td class=\"method\">"
@@ -255,12 +256,7 @@ void writeHtmlCells(std::ostringstream& out, const StudyResults& results, const 
       out << "<td class=\"error\" data-value=\"failed: " << htmlText(cell.error)
           << "\"><strong>failed</strong> " << htmlText(cell.error) << "</td>";
     }
-    for (const StudyMetricColumn& column : results.columns) {
-      const auto found = cell.metrics.find(column.key);
-      out << htmlNumberCell(found == cell.metrics.end() ? NAN : found->second);
-    }
-    out << htmlNumberCell(cell.seconds) << "<td>" << (cell.cached ? "cached" : "")
-        << "</td><td class=\"sheet\">";
+    out << "<td class=\"sheet\">";
     const bool hasSheet = reportHasFile(folder, cell.sheet);
     const bool hasThumbnail = reportHasFile(folder, cell.thumbnail);
     const std::string alt = "contact sheet of " + cell.input + ", " + cell.method;
@@ -272,6 +268,12 @@ void writeHtmlCells(std::ostringstream& out, const StudyResults& results, const 
       out << "sheet";
     }
     if (hasSheet) out << "</a>";
+    out << "</td>";
+    for (const StudyMetricColumn& column : results.columns) {
+      const auto found = cell.metrics.find(column.key);
+      out << htmlNumberCell(found == cell.metrics.end() ? NAN : found->second);
+    }
+    out << htmlNumberCell(cell.seconds) << "<td>" << (cell.cached ? "cached" : "");
     out << "</td><td>";
     if (reportHasFile(folder, cell.output)) {
       std::string extension = std::filesystem::path(cell.output).extension().string();
