@@ -92,8 +92,11 @@ json scaleFor(const json& rows, const std::string& field) {
   return {{"zero", false}};
 }
 
+// One colour per method: the ten-colour palette, or the twenty-colour one when more methods would repeat it.
 json methodColor(const StudyResults& results, bool legend) {
-  json color = {{"field", "method"}, {"type", "nominal"}, {"scale", {{"domain", results.methods}}}};
+  json scale = {{"domain", results.methods}};
+  if (results.methods.size() > 10) scale["scheme"] = "tableau20";
+  json color = {{"field", "method"}, {"type", "nominal"}, {"scale", scale}};
   color["legend"] = legend ? json{{"title", "method"}, {"orient", "right"}} : json(nullptr);
   return color;
 }
