@@ -18,6 +18,11 @@ pybind11_add_module(rigforge_python MODULE NO_EXTRAS ${sources})
 set_target_properties(rigforge_python PROPERTIES OUTPUT_NAME _rigforge UNITY_BUILD OFF
                                                  LIBRARY_OUTPUT_DIRECTORY ${RIGFORGE_PYTHON_PACKAGE_DIR})
 target_compile_definitions(rigforge_python PRIVATE RIGFORGE_VERSION="${PROJECT_VERSION}")
+# The bindings are wrappers around library calls (built at -O2): -O1 compiles them in 20 % less time (bind_rig.cpp:
+# 38 s at -O2, 31 s at -O1) without slowing what they call.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(rigforge_python PRIVATE -O1)
+endif()
 target_link_libraries(rigforge_python PRIVATE rigforge::io rigforge::kinematics rigforge::ik rigforge::armature
                                               rigforge::retarget rigforge::rig rigforge::eval rigforge::render
                                               rigforge_options)

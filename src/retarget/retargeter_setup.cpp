@@ -330,11 +330,10 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   computeRestCorrections(target.parents, restBoneDirections(targetLimbs, targetRest),
                          restBoneDirections(sourceLimbs, sourceRest), r.alignment_, options.restAlignment,
                          r.correspondences_);
-  // Spine chains first: solving them moves the roots of the arms.
-  if (options.ik.enabled) {
-    r.chains_ = std::move(mapping.spineChains);
-    r.chains_.insert(r.chains_.end(), mapping.limbChains.begin(), mapping.limbChains.end());
-  }
+  // Spine chains first: solving them moves the roots of the arms. The chains exist with the IK cleanup off
+  // too: their legs are the feet that put the body on the target's floor, and their goals are reported.
+  r.chains_ = std::move(mapping.spineChains);
+  r.chains_.insert(r.chains_.end(), mapping.limbChains.begin(), mapping.limbChains.end());
   r.feet_ = findFeet(r.chains_, *chains, targetRest, options);
   r.hands_ = findHands(r.chains_, source, target);
   r.bodyJoints_ = bodyJoints(r.chains_, target);

@@ -47,8 +47,9 @@ void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& recor
       }
       record.goals[f * nc + c] = goal;
     }
-    context.ik.solve(static_cast<int>(c), context.targetPose, record.goals[f * nc + c],
-                     parentModel(chain.targetJoints.front(), context));
+    if (options_.ik.enabled)
+      context.ik.solve(static_cast<int>(c), context.targetPose, record.goals[f * nc + c],
+                       parentModel(chain.targetJoints.front(), context));
   }
 }
 
@@ -56,7 +57,7 @@ void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& recor
 // time, then each planted foot solved again onto its goal, since smoothing moves it off its pin.
 void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) const {
   const size_t frames = context.frames, nt = context.nt, nc = context.nc, nf = context.nf;
-  if (!options_.smoothing.enabled || nc == 0 || frames <= 1) return;
+  if (!options_.smoothing.enabled || !options_.ik.enabled || nc == 0 || frames <= 1) return;
   std::vector<Quat> corrections(frames);
   std::vector<Quat> scratch(frames);
   for (const RetargetChain& chain : chains_) {

@@ -10,8 +10,7 @@
 #include "rigforge/kinematics/skinning.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
-#include "rigforge/rig/synthetic_humanoid.hpp"
-#include "rigforge/rig/weights_character.hpp"
+#include "support/skinned_humanoid.hpp"
 #include "support/test_paths.hpp"
 
 // The floor as a user sees it: the target posed by its own skin, its lowest vertices against its floor (the
@@ -44,13 +43,7 @@ Character skinnedHumanoid(float armRatio) {
   SyntheticHumanoidParams params = aPose();
   params.armRatio = armRatio;
   params.voxelSize = 0.02f;
-  Result<SyntheticHumanoid> humanoid = generateHumanoid(params);
-  EXPECT_TRUE(humanoid.ok()) << humanoid.error().toString();
-  Character character = toCharacter(*humanoid);
-  CharacterWeightsOptions options;
-  options.weights.method = WeightsMethod::kNearest;
-  EXPECT_TRUE(recomputeCharacterWeights(character, options).ok());
-  return character;
+  return testing::skinnedSyntheticHumanoid(params);
 }
 
 // Lowest skinned vertex height (+Y) of `character` posed by `pose`: over every vertex, and over those whose
@@ -85,14 +78,15 @@ struct FloorRun {
   int skeleton = 0;
 };
 
-FloorRun retargetOnto(const Character& source, const Character& target) {
+FloorRun retargetOnto(const Character& source, const Character& target, const RetargetOptions& options = {}) {
   Result<RetargetSide> sourceSide = prepareRetargetSide(source, 0, &source.clips[0], {}, "source");
   EXPECT_TRUE(sourceSide.ok()) << sourceSide.error().toString();
   Result<RetargetSide> targetSide = prepareRetargetSide(target, -1, nullptr, {}, "target");
   EXPECT_TRUE(targetSide.ok()) << targetSide.error().toString();
-  Result<Retargeter> retargeter = Retargeter::create(
-      sourceSide->reference, targetSide->reference,
-      matchSkeletons(sourceSide->reference.analysis, targetSide->reference.analysis), {}, targetSide->hull);
+  Result<Retargeter> retargeter =
+      Retargeter::create(sourceSide->reference, targetSide->reference,
+                         matchSkeletons(sourceSide->reference.analysis, targetSide->reference.analysis),
+                         options, targetSide->hull);
   EXPECT_TRUE(retargeter.ok()) << retargeter.error().toString();
   Result<RetargetResult> result = retargeter->run(source.clips[0], targetSide->skeleton);
   EXPECT_TRUE(result.ok()) << result.error().toString();
@@ -124,6 +118,24 @@ std::vector<float> plantedFootGaps(const Character& target, const FloorRun& run)
 
 float quantile(const std::vector<float>& sorted, double q) {
   return sorted[static_cast<size_t>(q * static_cast<double>(sorted.size() - 1))];
+}
+
+// The IK cleanup turned off keeps the imitated limbs, but the legs still put the body on the target's floor
+// (BCN's feet stand a metre below its origin): before, no chain meant no feet and the body floated there.
+TEST(RetargetFloor, WithoutIkTheBodyStillStandsOnTheTargetsFloor) {
+  const Character walk = firstFrames(loadFile("BVH/01_01.bvh"), 900);
+  const Character bcn = loadFile("X/BCN_Epileptic.X");
+  RetargetOptions options;
+  options.ik.enabled = false;
+  const FloorRun run = retargetOnto(walk, bcn, options);
+  EXPECT_EQ(run.retargeter.feet().size(), 2u);
+  const std::vector<float> gaps = plantedFootGaps(bcn, run);
+  ASSERT_GT(gaps.size(), 100u);
+  // Measured: 3.0 cm (the imitated legs are not bent onto the floor; BCN's are longer than CMU's scaled ones),
+  // 103 cm before.
+  EXPECT_LT(std::abs(quantile(gaps, 0.5)), 0.05f) << "median planted-foot gap";
+  const RetargetRecord& record = run.result.record;
+  for (size_t i = 0; i < record.goals.size(); ++i) EXPECT_TRUE(record.goals[i].allFinite());
 }
 
 // CMU's walk onto the artist-skinned BCN_Epileptic (its origin at the hips, its feet a metre below) and onto

@@ -14,8 +14,7 @@
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/retarget/character_retarget.hpp"
 #include "rigforge/retarget/joint_indexing.hpp"
-#include "rigforge/rig/synthetic_humanoid.hpp"
-#include "rigforge/rig/weights_character.hpp"
+#include "support/skinned_humanoid.hpp"
 #include "support/test_paths.hpp"
 
 // A named namespace: the eval tests are compiled in unity batches, where helpers of other files' anonymous
@@ -44,13 +43,7 @@ Character loadModel(const std::string& relative, int keys = 0) {
 Character aPoseHumanoid() {
   SyntheticHumanoidParams params = aPose();
   params.voxelSize = 0.02f;
-  Result<SyntheticHumanoid> humanoid = generateHumanoid(params);
-  EXPECT_TRUE(humanoid.ok()) << humanoid.error().toString();
-  Character character = toCharacter(*humanoid);
-  CharacterWeightsOptions options;
-  options.weights.method = WeightsMethod::kNearest;
-  EXPECT_TRUE(recomputeCharacterWeights(character, options).ok());
-  return character;
+  return testing::skinnedSyntheticHumanoid(params);
 }
 
 // Clip 0 of `source` retargeted onto `target` as `rigforge retarget` does it.

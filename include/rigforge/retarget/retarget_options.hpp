@@ -44,7 +44,8 @@ struct ChainKindIk {
 
 // Step 5: IK cleanup per matched arm, leg and spine chain.
 struct IkCleanupOptions {
-  bool enabled = true;
+  bool enabled = true;  // false: every chain keeps its imitated pose; the goals are still computed and
+                        // reported, and the legs still put the body on the target's floor
   std::optional<SolverKind> solver;  // one solver for every chain; unset: two-bone for arms and legs
                                      // with a two-bone core, `otherSolver` for the rest
   SolverKind otherSolver = SolverKind::kFabrik;  // spine and chains without a two-bone core
