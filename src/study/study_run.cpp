@@ -228,18 +228,19 @@ Result<StudyResults> runStudy(const StudyDefinition& study, const StudyRunOption
 
   if (options.sheets) {
     std::unique_ptr<HeadlessContext> context;
+    const RenderOnContext ownContext = [&context](const std::function<Status()>& draw) -> Status {
+      if (!context) {
+        Result<std::unique_ptr<HeadlessContext>> created = HeadlessContext::create();
+        if (!created) return created.error();
+        context = std::move(*created);
+      }
+      return draw();
+    };
+    const RenderOnContext& render = options.renderOnContext ? options.renderOnContext : ownContext;
     for (size_t i = 0; i < plans.size(); ++i) {
       StudyCellResult& cell = cells[i];
       if (!cell.ok || cell.output.empty()) continue;
       if (!cell.thumbnail.empty() && std::filesystem::is_regular_file(report / cell.thumbnail, ec)) continue;
-      if (!context) {
-        Result<std::unique_ptr<HeadlessContext>> created = HeadlessContext::create();
-        if (!created) {
-          results.info.settings["sheets"] = "not drawn: " + created.error().toString();
-          break;
-        }
-        context = std::move(*created);
-      }
       report_progress("contact sheet of " + cell.input + " · " + cell.method);
       study::CellSheet sheet;
       if (plans[i].motion >= 0) {
@@ -248,8 +249,10 @@ Result<StudyResults> runStudy(const StudyDefinition& study, const StudyRunOption
         sheet.sourceClip = motion.character->clips[static_cast<size_t>(motion.clip)].name;
       }
       sheet.frames = study.sheetFrames;
-      if (Status drawn = study::renderCellSheet(sheet, options.reportFolder, cell); !drawn) {
-        results.info.settings["sheets"] = "some not drawn: " + drawn.error().toString();
+      const Status drawn = render([&] { return study::renderCellSheet(sheet, options.reportFolder, cell); });
+      if (!drawn) {
+        results.info.settings["sheets"] = "not all drawn: " + drawn.error().toString();
+        if (drawn.error().code == ErrorCode::kUnsupported) break;  // no OpenGL: none will draw
         continue;
       }
       if (Status saved = saveCell(cell, (report / "cells" / cell.id).string()); !saved) return saved.error();

@@ -16,5 +16,6 @@ void bindRetarget(pybind11::module_& module);    // retarget options, retarget, 
 void bindRig(pybind11::module_& module);         // rig, weights, their options and reports
 void bindEval(pybind11::module_& module);        // retarget, rig and IK metrics
 void bindRender(pybind11::module_& module);      // images, contact sheets, Character._repr_png_
+void bindStudy(pybind11::module_& module);       // study files, study runs and their results
 
 }  // namespace rigforge::python

@@ -21,4 +21,5 @@ PYBIND11_MODULE(_rigforge, module) {
   rigforge::python::bindRig(module);
   rigforge::python::bindEval(module);
   rigforge::python::bindRender(module);
+  rigforge::python::bindStudy(module);
 }

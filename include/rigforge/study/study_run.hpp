@@ -10,12 +10,19 @@
 
 namespace rigforge {
 
+// Runs `draw` where an OpenGL 3.3 context is current and returns what it returned.
+using RenderOnContext = std::function<Status(const std::function<Status()>& draw)>;
+
 // How a study runs: where its report goes, how many cells run at once, whether earlier results are reused.
 struct StudyRunOptions {
   std::string reportFolder;  // created when missing; cells/<id>/ inside holds each cell's files
   int jobs = 0;              // cells at once; 0: one per core
   bool reuse = true;         // read back every cell whose cells/<id>/cell.json holds a successful result
   bool sheets = true;        // draw a contact sheet and thumbnail of each successful cell
+  // Where the sheets are drawn. Empty: the run makes a HeadlessContext of its own on the calling thread. A
+  // program that already owns a context (the Python module's render thread, an editor) passes a function that
+  // runs the drawing there, since a process keeps one EGL display.
+  RenderOnContext renderOnContext;
   StudyReportOptions report;
   // Called before each cell starts and once at the end (done == total), from any thread, one call at a time.
   std::function<void(int done, int total, const std::string& next)> progress;
