@@ -26,7 +26,8 @@ def test_a_rig_study_runs_draws_its_sheets_and_reads_back(out, models):
     assert [m.name for m in study.methods] == ["heat", "nearest"]
     assert study.methods[1].options["rig"] == {"weights": "nearest", "influences": 8}
     seen = []
-    results = rigforge.run_study(study, str(out / "report"), progress=lambda f, next_cell: seen.append(next_cell))
+    results = rigforge.run_study(study, str(out / "report"), reuse=False,
+                                 progress=lambda fraction, next_cell: seen.append(next_cell))
     assert [c["method"] for c in results["cells"]] == ["heat", "nearest"]
     for cell in results["cells"]:
         assert cell["ok"], cell["error"]

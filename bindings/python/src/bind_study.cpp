@@ -118,7 +118,9 @@ void bindStudy(py::module_& module) {
       "'primaryMetric', 'timeMetric', 'methods' and 'cells' (each with 'input', 'method', 'ok', 'error', "
       "'metrics', 'curves', 'sheet', 'output'). A failed cell is a cell with ok False, not an exception. "
       "jobs: cells at once (0: one per core); reuse: read back cached cells; progress: callable(fraction, "
-      "next_cell) -> None, called before each cell (its return value is ignored: a study is not cancelled).");
+      "next) -> None, called before each cell and then each contact sheet (the fraction counts each phase; "
+      "the "
+      "return value is ignored: a study is not cancelled).");
   module.def(
       "load_study_results",
       [](const std::string& path) { return pythonOf(toJson(unwrap(loadStudyResults(path)))); },

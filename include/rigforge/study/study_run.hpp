@@ -24,7 +24,8 @@ struct StudyRunOptions {
   // runs the drawing there, since a process keeps one EGL display.
   RenderOnContext renderOnContext;
   StudyReportOptions report;
-  // Called before each cell starts and once at the end (done == total), from any thread, one call at a time.
+  // Called before each cell starts, then before each contact sheet (done and total count the sheets), and
+  // once at the end with done == total; from any thread, one call at a time.
   std::function<void(int done, int total, const std::string& next)> progress;
 };
 
