@@ -109,14 +109,6 @@ struct PreparedTarget {
   RetargetSide side;
 };
 
-// The first clip of `character` on skeleton `skeleton`, or null.
-const AnimationClip* firstClipOf(const Character& character, int skeleton) {
-  for (const AnimationClip& clip : character.clips) {
-    if (clip.skeleton == skeleton) return &clip;
-  }
-  return nullptr;
-}
-
 SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOptions& importOptions,
                           const RetargetOptions& retargetOptions, const PreparedTarget& target,
                           size_t index) {
@@ -243,7 +235,7 @@ Status runRetarget(const RetargetVerbOptions& options) {
   if (!targetPose) return targetPose.error();
   const int targetSkeleton = mainSkeletonIndex(target.character);
   Result<RetargetSide> side = prepareRetargetSide(
-      target.character, targetSkeleton, firstClipOf(target.character, targetSkeleton), *targetPose, "target");
+      target.character, targetSkeleton, target.character.firstClipOn(targetSkeleton), *targetPose, "target");
   if (!side) return side.error();
   target.side = std::move(*side);
 

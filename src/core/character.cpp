@@ -13,6 +13,13 @@ int Character::findClip(const std::string& clipName) const {
   return -1;
 }
 
+const AnimationClip* Character::firstClipOn(int skeleton) const {
+  for (const AnimationClip& clip : clips) {
+    if (clip.skeleton == skeleton) return &clip;
+  }
+  return nullptr;
+}
+
 namespace {
 
 Error invalid(const std::string& where, const std::string& what) {

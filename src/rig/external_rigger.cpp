@@ -62,22 +62,8 @@ std::string objText(const RigMesh& mesh) {
   return out.str();
 }
 
-std::string substitute(std::string argument, const std::string& key, const std::string& value) {
-  for (size_t at = argument.find(key); at != std::string::npos; at = argument.find(key, at + value.size())) {
-    argument.replace(at, key.size(), value);
-  }
-  return argument;
-}
-
 std::string tail(const std::string& text) {
   return text.size() <= kStderrKept ? text : "…" + text.substr(text.size() - kStderrKept);
-}
-
-std::string stderrNote(const std::string& text) {
-  if (text.empty()) return {};
-  std::string trimmed = tail(text);
-  while (!trimmed.empty() && (trimmed.back() == '\n' || trimmed.back() == '\r')) trimmed.pop_back();
-  return "; its stderr: " + trimmed;
 }
 
 Status validateMesh(const RigMesh& mesh) {
@@ -217,9 +203,9 @@ Result<RigResult> ExternalRigger::rig(const RigMesh& mesh, const AutoRigOptions&
 
   SubprocessSpec spec;
   for (const std::string& argument : config_.command) {
-    spec.arguments.push_back(
-        substitute(substitute(substitute(argument, "{mesh}", meshPath), "{output}", outputPath), "{workdir}",
-                   scratch->path()));
+    spec.arguments.push_back(substitutePlaceholder(
+        substitutePlaceholder(substitutePlaceholder(argument, "{mesh}", meshPath), "{output}", outputPath),
+        "{workdir}", scratch->path()));
   }
   spec.workingDirectory = config_.workingDirectory.empty() ? scratch->path() : config_.workingDirectory;
   spec.timeoutSeconds = config_.timeoutSeconds;
@@ -240,20 +226,20 @@ Result<RigResult> ExternalRigger::rig(const RigMesh& mesh, const AutoRigOptions&
     return makeError(ErrorCode::kIo,
                      "expected rigger \"" + config_.name + "\" to finish within " +
                          std::to_string(config_.timeoutSeconds) + " s, found it still running: killed" +
-                         stderrNote(toolStderr),
+                         stderrNote(toolStderr, kStderrKept),
                      program);
   }
   if (outcome->exitCode != 0) {
     return makeError(ErrorCode::kIo,
                      "expected rigger \"" + config_.name + "\" to exit with status 0, found " +
-                         std::to_string(outcome->exitCode) + stderrNote(toolStderr),
+                         std::to_string(outcome->exitCode) + stderrNote(toolStderr, kStderrKept),
                      program);
   }
   Result<std::string> rigText = readFileText(outputPath);
   if (!rigText) {
     return makeError(ErrorCode::kIo,
                      "expected rigger \"" + config_.name + "\" to write its rig to {output}, found no file" +
-                         stderrNote(toolStderr),
+                         stderrNote(toolStderr, kStderrKept),
                      program);
   }
   Result<ExternalRig> parsed =

@@ -15,10 +15,7 @@ constexpr size_t kStderrShown = 2000;  // bytes of a failing tool's stderr put i
 
 std::string stderrTail(const std::string& path) {
   Result<std::string> text = readFileText(path);
-  if (!text || text->empty()) return {};
-  std::string tail = text->size() <= kStderrShown ? *text : "…" + text->substr(text->size() - kStderrShown);
-  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
-  return "; its stderr: " + tail;
+  return text ? stderrNote(*text, kStderrShown) : std::string();
 }
 
 }  // namespace

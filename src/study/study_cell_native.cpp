@@ -12,14 +12,6 @@
 namespace rigforge::study {
 namespace {
 
-// The first clip of `character` on skeleton `skeleton`, or null.
-const AnimationClip* firstClipOf(const Character& character, int skeleton) {
-  for (const AnimationClip& clip : character.clips) {
-    if (clip.skeleton == skeleton) return &clip;
-  }
-  return nullptr;
-}
-
 // The mean effector error over the IK chains of each frame, cm.
 StudyCurve effectorErrorCurve(const RetargetRecord& record) {
   std::vector<float> errors;
@@ -58,7 +50,7 @@ StudyCellResult runNativeRetargetCell(const CellInputs& inputs) {
     return cell;
   };
   const int targetSkeleton = mainSkeletonIndex(target);
-  Result<RetargetSide> side = prepareRetargetSide(target, targetSkeleton, firstClipOf(target, targetSkeleton),
+  Result<RetargetSide> side = prepareRetargetSide(target, targetSkeleton, target.firstClipOn(targetSkeleton),
                                                   method.targetPose, "target");
   if (!side) return fail(side.error());
   CharacterRetargetOptions options;

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "rigforge/rig/subprocess.hpp"
 #include "study_paths.hpp"
 
 namespace rigforge::study {
@@ -59,8 +60,8 @@ std::vector<std::string> commandArguments(const StudyCommand& command, const Stu
                                           const std::vector<std::pair<std::string, std::string>>& values) {
   std::vector<std::string> arguments;
   for (std::string argument : command.arguments) {
-    argument = replaceAll(argument, "{study}", study.folder);
-    for (const auto& [key, value] : values) argument = replaceAll(argument, key, value);
+    argument = substitutePlaceholder(argument, "{study}", study.folder);
+    for (const auto& [key, value] : values) argument = substitutePlaceholder(argument, key, value);
     arguments.push_back(std::move(argument));
   }
   return arguments;

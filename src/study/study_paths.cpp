@@ -5,17 +5,13 @@
 #include <algorithm>
 #include <filesystem>
 
-namespace rigforge::study {
+#include "rigforge/rig/subprocess.hpp"
 
-std::string replaceAll(std::string text, const std::string& key, const std::string& value) {
-  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
-    text.replace(at, key.size(), value);
-  return text;
-}
+namespace rigforge::study {
 
 std::string resolvePath(const std::string& written, const StudyPaths& paths) {
   const std::string expanded =
-      replaceAll(replaceAll(written, "{models}", paths.models), "{study}", paths.study);
+      substitutePlaceholder(substitutePlaceholder(written, "{models}", paths.models), "{study}", paths.study);
   const std::filesystem::path path(expanded);
   if (path.is_absolute() || paths.study.empty()) return path.lexically_normal().string();
   return (std::filesystem::path(paths.study) / path).lexically_normal().string();

@@ -10,9 +10,6 @@
 
 namespace rigforge::study {
 
-// `text` with every occurrence of `key` replaced by `value`.
-std::string replaceAll(std::string text, const std::string& key, const std::string& value);
-
 // `written` with {models} and {study} replaced, relative to the study's folder when not absolute.
 std::string resolvePath(const std::string& written, const StudyPaths& paths);
 

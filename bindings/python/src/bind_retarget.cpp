@@ -454,13 +454,6 @@ int clipIndexOf(const Character& source, const py::object& clip) {
   return index;
 }
 
-const AnimationClip* firstClipOf(const Character& character, int skeleton) {
-  for (const AnimationClip& clip : character.clips) {
-    if (clip.skeleton == skeleton) return &clip;
-  }
-  return nullptr;
-}
-
 RetargetOutcome retarget(const Character& source, const Character& target, const py::object& clip,
                          const std::optional<RetargetOptions>& options,
                          const std::optional<ChainMap>& chainMap, const std::string& sourcePose,
@@ -479,7 +472,7 @@ RetargetOutcome retarget(const Character& source, const Character& target, const
   Result<RetargetOutcome> outcome = withoutGil([&]() -> Result<RetargetOutcome> {
     const int skeleton = targetSkeleton >= 0 ? targetSkeleton : mainSkeletonIndex(target);
     Result<RetargetSide> side =
-        prepareRetargetSide(target, skeleton, firstClipOf(target, skeleton), targetChoice, "target");
+        prepareRetargetSide(target, skeleton, target.firstClipOn(skeleton), targetChoice, "target");
     if (!side) return side.error();
     Result<CharacterRetarget> retargeted =
         retargetCharacter(source, clipIndex, target, *side, characterOptions);

@@ -41,6 +41,8 @@ struct Character {
 
   // Index of the clip called `clipName`, or -1.
   int findClip(const std::string& clipName) const;
+  // The first clip that animates skeleton `skeleton`, or null.
+  const AnimationClip* firstClipOn(int skeleton) const;
 
   // Checks every cross reference (instances, skins, clips, materials, textures, images, influences) and the
   // invariants of each skeleton, clip and primitive. The error names the offending element.
