@@ -32,6 +32,12 @@ target_compile_definitions(rigforge_study PRIVATE RIGFORGE_VERSION="${PROJECT_VE
 rigforge_embed_files(rigforge_study NAME studyReportAssets GLOB ${PROJECT_SOURCE_DIR}/data/study-report/*)
 target_compile_definitions(rigforge_study PRIVATE
                            RIGFORGE_REPORT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/build/tools/node_modules")
+# Batches: manifests of rig, retarget and convert jobs run on a thread pool with resume, shards and Slurm job
+# arrays (the file-to-file jobs the verbs run one at a time live here too).
+rigforge_add_layer(batch PUBLIC_DEPS rigforge::core rigforge::kinematics rigforge::io rigforge::retarget rigforge::rig
+                   rigforge::eval nlohmann_json::nlohmann_json
+                   PRIVATE_DEPS rigforge::document rigforge::armature Threads::Threads)
+target_compile_definitions(rigforge_batch PRIVATE RIGFORGE_VERSION="${PROJECT_VERSION}")
 # The editor's document, commands, file actions, viewport scene, background jobs and mathematics, without
 # window code (the studio app draws it).
 rigforge_add_layer(editor PUBLIC_DEPS rigforge::core rigforge::io rigforge::render rigforge::eval

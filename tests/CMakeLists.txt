@@ -92,6 +92,16 @@ rigforge_add_tests(eval rigforge::eval rigforge::io)
 rigforge_add_tests(study rigforge::study rigforge::io rigforge::rig rigforge::render OWN_EXECUTABLE run_render)
 target_compile_definitions(test_study_run_render PRIVATE RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
 add_dependencies(test_study_run_render rigforge)
+rigforge_add_tests(batch rigforge::batch rigforge::io rigforge::rig OWN_EXECUTABLE run)
+target_compile_definitions(test_batch_run PRIVATE RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
+add_dependencies(test_batch_run rigforge)
+# A real Slurm: the test starts a single-node cluster, submits batches as job arrays, cancels and resumes one
+# (exit 77, skipped with its reason, where the daemons cannot run).
+add_test(NAME BatchSlurm.ArraysRunCancelAndResumeOnASingleNodeCluster
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_cluster_test.sh $<TARGET_FILE:rigforge> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/test-output/BatchSlurm ${RIGFORGE_MODELS_DIR})
+set_tests_properties(BatchSlurm.ArraysRunCancelAndResumeOnASingleNodeCluster PROPERTIES LABELS batch
+                     SKIP_RETURN_CODE 77 TIMEOUT 900)
 rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
 # The editor end to end: each test runs rigforge-studio with a script on an Xvfb display of its own.
 if(TARGET rigforge-studio)

@@ -60,6 +60,8 @@ int run(int argc, char** argv) {
       addEvalRigVerb);
   add("study", "Compare rigging or retargeting methods over many inputs and write a report (HTML, CSV, JSON).",
       addStudyVerb);
+  add("batch", "Run a manifest of rig, retarget and convert jobs on all cores, resumable; or submit it to Slurm.",
+      addBatchVerb);
   add("studio", "Open the interactive editor (rigforge-studio) on the given files.", addStudioVerb);
 
   try {

@@ -1,4 +1,3 @@
-#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -6,8 +5,7 @@
 #include "import_flags.hpp"
 #include "progress_line.hpp"
 #include "rigforge/io/character_file.hpp"
-#include "rigforge/kinematics/character_transform.hpp"
-#include "rigforge/kinematics/clip_resample.hpp"
+#include "rigforge/kinematics/character_conversion.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -24,28 +22,9 @@ struct ConvertOptions {
   std::string rotationOrder = "ZXY";
 };
 
-Status keepOnlyClip(Character& character, const std::string& clipName, const std::string& file) {
-  const int clip = character.findClip(clipName);
-  if (clip < 0) {
-    std::string available;
-    for (const AnimationClip& each : character.clips)
-      available += (available.empty() ? "" : ", ") + each.name;
-    return makeError(ErrorCode::kUsage,
-                     "--clip: expected one of [" + available + "], found '" + clipName + "'", file);
-  }
-  AnimationClip kept = std::move(character.clips[clip]);
-  character.clips.clear();
-  character.clips.push_back(std::move(kept));
-  return {};
-}
-
 Status runConvert(const ConvertOptions& options) {
   Result<ImportOptions> importOptions = options.import.toOptions();
   if (!importOptions) return importOptions.error();
-  if (!std::isfinite(options.scale) || options.scale <= 0.0f) {
-    return makeError(ErrorCode::kUsage,
-                     "--scale: expected a positive factor, found " + std::to_string(options.scale));
-  }
   Result<Character> loaded = [&] {
     ProgressLine progress("loading " + options.input);
     return loadCharacter(options.input, *importOptions);
@@ -53,21 +32,8 @@ Status runConvert(const ConvertOptions& options) {
   if (!loaded) return loaded.error();
   Character& character = *loaded;
 
-  if (!options.clip.empty()) {
-    if (Status status = keepOnlyClip(character, options.clip, options.input); !status) return status;
-  }
-  if (options.scale != 1.0f) {
-    CharacterTransform change;
-    change.scale = Vec3::Constant(options.scale);
-    if (Status status = applyCharacterTransform(character, change); !status) return status;
-  }
-  if (options.fps > 0.0f) {
-    for (AnimationClip& clip : character.clips) {
-      Result<AnimationClip> resampled = resampleClip(character.skeletons[clip.skeleton], clip, options.fps);
-      if (!resampled) return resampled.error();
-      clip = std::move(*resampled);
-    }
-  }
+  const CharacterConversion conversion{options.clip, options.scale, options.fps};
+  if (Status status = convertCharacter(character, conversion, options.input); !status) return status;
   SaveOptions save;
   save.bvh.rotationOrder = options.rotationOrder;
   save.bvh.fps = options.fps;

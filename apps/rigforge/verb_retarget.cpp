@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -12,12 +13,8 @@
 #include "cli.hpp"
 #include "import_flags.hpp"
 #include "progress_line.hpp"
-#include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/armature/chain_map_file.hpp"
-#include "rigforge/eval/retarget_metrics.hpp"
-#include "rigforge/io/character_file.hpp"
-#include "rigforge/retarget/character_retarget.hpp"
-#include "rigforge/retarget/retarget_side.hpp"
+#include "rigforge/batch/file_jobs.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -104,68 +101,50 @@ Result<RetargetOptions> toRetargetOptions(const RetargetVerbOptions& options) {
   return result;
 }
 
-struct PreparedTarget {
-  Character character;
-  RetargetSide side;
-};
-
 SourceOutcome retargetOne(const RetargetVerbOptions& options, const ImportOptions& importOptions,
-                          const RetargetOptions& retargetOptions, const PreparedTarget& target,
+                          const RetargetOptions& retargetOptions, const RetargetTarget& target,
                           size_t index) {
   const auto started = std::chrono::steady_clock::now();
   SourceOutcome outcome;
   outcome.source = options.sources[index];
   outcome.output = outputPathFor(options, index);
-  const auto fail = [&](Error error) {
-    outcome.status = std::move(error);
-    return outcome;
-  };
-  Result<Character> source = loadCharacter(outcome.source, importOptions);
-  if (!source) return fail(source.error());
-  if (source->clips.empty())
-    return fail(makeError(ErrorCode::kUsage, "expected a file with a clip, found none", outcome.source));
-  int clipIndex = 0;
-  if (!options.clip.empty()) {
-    clipIndex = source->findClip(options.clip);
-    if (clipIndex < 0) {
-      std::string available;
-      for (const AnimationClip& each : source->clips)
-        available += (available.empty() ? "" : ", ") + each.name;
-      return fail(makeError(ErrorCode::kUsage,
-                            "--clip: expected one of [" + available + "], found '" + options.clip + "'",
-                            outcome.source));
-    }
-  }
-  outcome.clip = source->clips[static_cast<size_t>(clipIndex)].name;
+  RetargetFileJob job;
+  job.source = outcome.source;
+  job.clip = options.clip;
+  job.output = outcome.output;
+  job.import = importOptions;
+  job.options.retarget = retargetOptions;
+  job.save.bvh.fps = options.fps;
   Result<ReferencePoseChoice> sourcePose = referencePoseArgument(options.sourcePose, "--source-pose");
-  if (!sourcePose) return fail(sourcePose.error());
-  CharacterRetargetOptions characterOptions;
-  characterOptions.retarget = retargetOptions;
-  characterOptions.sourcePose = *sourcePose;
+  if (!sourcePose) {
+    outcome.status = sourcePose.error();
+    return outcome;
+  }
+  job.options.sourcePose = *sourcePose;
   if (!options.map.empty()) {
     Result<ChainMapFile> loaded = loadChainMap(options.map);
-    if (!loaded) return fail(loaded.error());
-    characterOptions.map = std::move(loaded->map);
-    characterOptions.mapName = options.map;
-  }
-  Result<CharacterRetarget> retargeted = [&] {
-    // A line for a single source only: sources retargeted in parallel would overwrite each other's.
-    std::optional<ProgressLine> progress;
-    CharacterRetargetOptions shown = characterOptions;  // with a callback that refers to `progress`
-    if (options.sources.size() == 1) {
-      progress.emplace("retargeting " + outcome.source);
-      shown.progress = progress->callback();
+    if (!loaded) {
+      outcome.status = loaded.error();
+      return outcome;
     }
-    return retargetCharacter(*source, clipIndex, target.character, target.side, shown);
-  }();
-  if (!retargeted) return fail(retargeted.error());
-  outcome.sourceReference = retargeted->retargeter.sourceReference();
-  outcome.targetReference = retargeted->retargeter.targetReference();
-  outcome.metrics = computeRetargetMetrics(retargeted->retargeter, retargeted->record);
-  const Character& output = retargeted->character;
-  SaveOptions save;
-  save.bvh.fps = options.fps;
-  if (Status status = saveCharacter(output, outcome.output, save); !status) return fail(status.error());
+    job.options.map = std::move(loaded->map);
+    job.options.mapName = options.map;
+  }
+  // A line for a single source only: sources retargeted in parallel would overwrite each other's.
+  std::optional<ProgressLine> progress;
+  if (options.sources.size() == 1) {
+    progress.emplace("retargeting " + outcome.source);
+    job.options.progress = progress->callback();
+  }
+  Result<RetargetFileOutcome> retargeted = retargetFile(job, target);
+  if (!retargeted) {
+    outcome.status = retargeted.error();
+    return outcome;
+  }
+  outcome.clip = retargeted->clip;
+  outcome.sourceReference = retargeted->sourceReference;
+  outcome.targetReference = retargeted->targetReference;
+  outcome.metrics = retargeted->metrics;
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return outcome;
 }
@@ -227,17 +206,10 @@ Status runRetarget(const RetargetVerbOptions& options) {
     std::filesystem::create_directories(options.output, ignored);
   }
 
-  PreparedTarget target;
-  Result<Character> loaded = loadCharacter(options.target, *importOptions);
-  if (!loaded) return loaded.error();
-  target.character = std::move(*loaded);
   Result<ReferencePoseChoice> targetPose = referencePoseArgument(options.targetPose, "--target-pose");
   if (!targetPose) return targetPose.error();
-  const int targetSkeleton = mainSkeletonIndex(target.character);
-  Result<RetargetSide> side = prepareRetargetSide(
-      target.character, targetSkeleton, target.character.firstClipOn(targetSkeleton), *targetPose, "target");
-  if (!side) return side.error();
-  target.side = std::move(*side);
+  Result<RetargetTarget> target = loadRetargetTarget(options.target, *importOptions, *targetPose);
+  if (!target) return target.error();
 
   // Sources run in parallel, one per core (or --jobs), each on its own thread with its own Retargeter run.
   std::vector<SourceOutcome> outcomes(options.sources.size());
@@ -248,7 +220,7 @@ Status runRetarget(const RetargetVerbOptions& options) {
   std::atomic<size_t> next{0};
   const auto work = [&] {
     for (size_t i = next++; i < options.sources.size(); i = next++)
-      outcomes[i] = retargetOne(options, *importOptions, *retargetOptions, target, i);
+      outcomes[i] = retargetOne(options, *importOptions, *retargetOptions, *target, i);
   };
   std::vector<std::thread> threads;
   for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);

@@ -1,16 +1,11 @@
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "cli.hpp"
 #include "progress_line.hpp"
 #include "rigforge/armature/name_profile.hpp"
-#include "rigforge/document/atomic_file.hpp"
-#include "rigforge/io/character_file.hpp"
-#include "rigforge/rig/character_rigging.hpp"
-#include "rigforge/rig/external_rigger.hpp"
-#include "rigforge/rig/native_rigger.hpp"
-#include "rigforge/rig/rig_report_json.hpp"
+#include "rigforge/batch/file_jobs.hpp"
+#include "rigforge/rig/rigger_choice.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -30,26 +25,6 @@ struct RigOptions {
   bool force = false;
   bool normalize = false;
 };
-
-Result<std::unique_ptr<AutoRigger>> makeRigger(const RigOptions& options) {
-  if (options.rigger == "native")
-    return std::unique_ptr<AutoRigger>(std::make_unique<NativeHumanoidRigger>());
-  if (options.config.empty()) {
-    return makeError(
-        ErrorCode::kUsage,
-        "--rigger " + options.rigger + ": expected --config FILE naming the external riggers, found none");
-  }
-  Result<std::vector<ExternalRiggerConfig>> riggers = loadRiggerConfig(options.config);
-  if (!riggers) return riggers.error();
-  std::string known = "native";
-  for (const ExternalRiggerConfig& config : *riggers) {
-    if (config.name == options.rigger)
-      return std::unique_ptr<AutoRigger>(std::make_unique<ExternalRigger>(config));
-    known += ", " + config.name;
-  }
-  return makeError(ErrorCode::kUsage,
-                   "--rigger: expected one of " + known + ", found '" + options.rigger + "'", options.config);
-}
 
 Status runRig(const RigOptions& options) {
   CharacterRigOptions rigOptions;
@@ -78,31 +53,25 @@ Status runRig(const RigOptions& options) {
                      "--profile: expected mixamo, vrm, unity or unreal, found '" + options.profile + "'");
   }
   if (profile != mixamo) rigOptions.jointNames = profileRenaming(*mixamo, *profile);
-  Result<std::unique_ptr<AutoRigger>> rigger = makeRigger(options);
+  if (options.rigger != "native" && options.config.empty()) {
+    return makeError(
+        ErrorCode::kUsage,
+        "--rigger " + options.rigger + ": expected --config FILE naming the external riggers, found none");
+  }
+  Result<std::unique_ptr<AutoRigger>> rigger = makeRigger(options.rigger, options.config);
   if (!rigger) return rigger.error();
 
-  const ImportOptions import;
-  Result<Character> loaded = [&] {
-    ProgressLine progress("loading " + options.input);
-    return loadCharacter(options.input, import);
-  }();
-  if (!loaded) return loaded.error();
+  RigFileJob job;
+  job.mesh = options.input;
+  job.output = options.output;
+  job.report = options.report;
+  job.options = rigOptions;
   Result<CharacterRig> rigged = [&] {
     ProgressLine progress("rigging " + options.input + " with " + (*rigger)->name());
-    CharacterRigOptions shown = rigOptions;  // with a callback that refers to `progress`
-    shown.progress = progress.callback();
-    return rigCharacter(*loaded, **rigger, shown);
+    job.options.progress = progress.callback();
+    return rigFile(job, **rigger);
   }();
   if (!rigged) return rigged.error();
-  {
-    ProgressLine progress("writing " + options.output);
-    if (Status status = saveCharacter(rigged->character, options.output); !status) return status;
-  }
-  if (!options.report.empty()) {
-    if (Status status = writeFileAtomically(options.report, toJson(*rigged).dump(2) + "\n"); !status) {
-      return status;
-    }
-  }
   for (const std::string& warning : rigged->report.warnings)
     std::cerr << "rigforge: warning: " << warning << "\n";
   std::cout << "rigged " << options.input << " with " << rigged->report.rigger << ": "

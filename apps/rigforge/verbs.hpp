@@ -26,6 +26,7 @@ VerbAction addRetargetVerb(CLI::App& app);
 VerbAction addRigVerb(CLI::App& app);
 VerbAction addEvalRigVerb(CLI::App& app);
 VerbAction addStudyVerb(CLI::App& app);
+VerbAction addBatchVerb(CLI::App& app);
 VerbAction addStudioVerb(CLI::App& app);
 // Replaces this process with the editor, rigforge-studio, given `arguments`; returns only on failure.
 Status launchStudio(const std::vector<std::string>& arguments);

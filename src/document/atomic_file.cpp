@@ -1,10 +1,12 @@
 #include "rigforge/document/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,14 +20,35 @@ Error ioError(const std::string& path, const std::string& what) {
   return makeError(ErrorCode::kIo, what + ": " + std::strerror(errno), path);
 }
 
+// The prefix of every temporary sibling of `path`: ".<file name>.tmp-", followed by "<pid>-<random>".
+std::string temporaryPrefix(const std::filesystem::path& target) {
+  return "." + target.filename().string() + ".tmp-";
+}
+
 std::string temporarySibling(const std::string& path) {
   std::random_device device;
   const std::filesystem::path target(path);
-  const std::string suffix = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(device());
-  return (target.parent_path() / ("." + target.filename().string() + suffix)).string();
+  const std::string suffix = std::to_string(::getpid()) + "-" + std::to_string(device());
+  return (target.parent_path() / (temporaryPrefix(target) + suffix)).string();
 }
 
 }  // namespace
+
+int removeAbandonedTemporaries(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::string prefix = temporaryPrefix(target);
+  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    const bool running = pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+    if (!running && std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
+}
 
 Status writeFileAtomically(const std::string& path, std::string_view bytes) {
   const std::filesystem::path target(path);

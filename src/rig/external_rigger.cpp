@@ -10,6 +10,7 @@
 
 #include "rigforge/document/atomic_file.hpp"
 #include "rigforge/document/json_document.hpp"
+#include "rigforge/document/path_patterns.hpp"
 #include "rigforge/rig/subprocess.hpp"
 #include "rignet_format.hpp"
 #include "skeleton_from_positions.hpp"

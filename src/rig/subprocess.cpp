@@ -15,12 +15,6 @@ extern char** environ;
 
 namespace rigforge {
 
-std::string substitutePlaceholder(std::string argument, const std::string& key, const std::string& value) {
-  for (size_t at = argument.find(key); at != std::string::npos; at = argument.find(key, at + value.size()))
-    argument.replace(at, key.size(), value);
-  return argument;
-}
-
 std::string stderrNote(const std::string& stderrText, size_t keptBytes) {
   if (stderrText.empty()) return {};
   std::string kept =

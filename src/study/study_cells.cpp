@@ -6,29 +6,13 @@
 #include <map>
 #include <sstream>
 
-#include "rigforge/rig/subprocess.hpp"
-#include "study_paths.hpp"
+#include "rigforge/document/content_hash.hpp"
+#include "rigforge/document/path_patterns.hpp"
 
 namespace rigforge::study {
 namespace {
 
 using nlohmann::json;
-
-// Hashes of the files read so far (each input file is read once however many cells use it).
-class FileHashes {
- public:
-  Result<std::string> of(const std::string& path) {
-    if (const auto found = hashes_.find(path); found != hashes_.end()) return found->second;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::kIo, "expected a readable input file, found none", path);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return hashes_[path] = fnv1aHex(bytes.str());
-  }
-
- private:
-  std::map<std::string, std::string> hashes_;
-};
 
 // The hashes of the files an external method's arguments name (its script, a config).
 json commandFileHashes(const StudyMethod& method, const StudyDefinition& study, FileHashes& hashes) {
@@ -43,18 +27,6 @@ json commandFileHashes(const StudyMethod& method, const StudyDefinition& study, 
 }
 
 }  // namespace
-
-std::string fnv1aHex(std::string_view bytes) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ull;
-  }
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string text(16, '0');
-  for (int i = 15; i >= 0; --i, hash >>= 4) text[static_cast<size_t>(i)] = kDigits[hash & 0xF];
-  return text;
-}
 
 std::vector<std::string> commandArguments(const StudyCommand& command, const StudyDefinition& study,
                                           const std::vector<std::pair<std::string, std::string>>& values) {

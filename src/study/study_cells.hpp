@@ -26,9 +26,6 @@ struct CellPlan {
 // file cannot be read.
 Result<std::vector<CellPlan>> planCells(const StudyDefinition& study);
 
-// FNV-1a 64 of `bytes`, as 16 lowercase hex digits.
-std::string fnv1aHex(std::string_view bytes);
-
 // The arguments of an external method with its placeholders filled: `values` maps "{source}" and the like to
 // their text; {study} is always the study's folder.
 std::vector<std::string> commandArguments(const StudyCommand& command, const StudyDefinition& study,

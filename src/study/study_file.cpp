@@ -6,31 +6,31 @@
 #include <sstream>
 
 #include "rigforge/document/json_document.hpp"
+#include "rigforge/document/path_patterns.hpp"
+#include "rigforge/document/strict_json_reader.hpp"
 #include "rigforge/retarget/retarget_options_json.hpp"
 #include "rigforge/study/study_definition.hpp"
-#include "study_paths.hpp"
 
 namespace rigforge {
 namespace {
 
 using nlohmann::json;
-using study::expandFiles;
-
 constexpr int kStudyVersion = 1;
 
 // Reads one study file, remembering the first error; every object it reads must have no unknown keys.
-class StudyReader {
+class StudyReader : StrictJsonReader {
  public:
-  StudyReader(std::string file, StudyPaths paths) : file_(std::move(file)), paths_(std::move(paths)) {}
+  StudyReader(std::string file, StudyPaths paths)
+      : StrictJsonReader(std::move(file), "study file"), paths_(std::move(paths)) {}
 
   Result<StudyDefinition> read(const json& body) {
     StudyDefinition study;
-    study.file = file_;
+    study.file = file();
     study.folder = paths_.study;
     object(body, "", [&](JsonFieldReader& r) {
       r.get<std::string>("rigforge", "");
       r.get<int>("version", 1);
-      study.name = r.get<std::string>("name", std::filesystem::path(file_).stem().string());
+      study.name = r.get<std::string>("name", std::filesystem::path(file()).stem().string());
       study.description = r.get<std::string>("description", "");
       const std::string kind = r.require<std::string>("kind");
       if (kind == "rig") {
@@ -47,51 +47,17 @@ class StudyReader {
         study.sheetFrames = report.get<std::string>("sheetFrames", "");
       });
     });
-    if (!status_) return status_.error();
+    if (!status()) return status().error();
     return study;
   }
 
  private:
-  bool ok() const { return status_.ok(); }
-
-  void fail(const std::string& path, const std::string& message) {
-    if (status_) status_ = makeError(ErrorCode::kInvalidData, message, file_, path.empty() ? "/" : path);
-  }
-
-  void object(const json& value, const std::string& path, const std::function<void(JsonFieldReader&)>& read) {
-    if (!ok()) return;
-    if (!value.is_object()) return fail(path, "expected an object, found " + value.dump());
-    JsonFieldReader reader(value, path, file_);
-    read(reader);
-    if (!reader.status() && ok()) status_ = reader.status();
-    if (!ok()) return;
-    if (const std::vector<std::string> unknown = reader.unknownKeys(); !unknown.empty())
-      fail(unknown.front(), "expected a key of a study file, found an unknown one");
-  }
-
-  void child(JsonFieldReader& reader, const std::string& key, bool required,
-             const std::function<void(JsonFieldReader&)>& read) {
-    const json value = required ? reader.require<json>(key) : reader.get<json>(key, json());
-    if (!reader.status() && ok()) status_ = reader.status();
-    if (value.is_null() || !ok()) return;
-    object(value, reader.pathOf(key), read);
-  }
-
-  json array(JsonFieldReader& reader, const std::string& key) {
-    const json value = reader.get<json>(key, json::array());
-    if (!reader.status() && ok()) status_ = reader.status();
-    if (!value.is_array()) {
-      fail(reader.pathOf(key), "expected an array, found " + value.dump());
-      return json::array();
-    }
-    return value;
-  }
-
   std::vector<std::string> files(const std::string& written, const std::string& path) {
     if (!ok()) return {};
-    Result<std::vector<std::string>> expanded = expandFiles(written, paths_, file_, path);
+    const PathContext context{{{"{models}", paths_.models}, {"{study}", paths_.study}}, paths_.study};
+    Result<std::vector<std::string>> expanded = expandFilePattern(written, context, file(), path);
     if (!expanded) {
-      status_ = expanded.error();
+      keep(expanded.error());
       return {};
     }
     return std::move(*expanded);
@@ -192,7 +158,7 @@ class StudyReader {
 
   void readMethods(JsonFieldReader& r, StudyDefinition& study) {
     const json methods = r.require<json>("methods");
-    if (!r.status() && ok()) status_ = r.status();
+    keep(r.status());
     if (!ok()) return;
     if (!methods.is_array() || methods.empty())
       return fail(r.pathOf("methods"), "expected a non-empty array of methods, found " + methods.dump());
@@ -251,9 +217,9 @@ class StudyReader {
 
   void readRetargetMethod(JsonFieldReader& m, StudyMethod& method) {
     const json options = m.get<json>("retarget", json::object());
-    if (Status status = readRetargetOptions(options, m.pathOf("retarget"), file_, method.retarget);
+    if (Status status = readRetargetOptions(options, m.pathOf("retarget"), file(), method.retarget);
         !status && ok())
-      status_ = status;
+      keep(status);
     std::string poses[2];
     for (int side = 0; side < 2; ++side) {
       const std::string key = side == 0 ? "sourcePose" : "targetPose";
@@ -285,9 +251,7 @@ class StudyReader {
     method.canonical = {{"rig", {{"weights", weights}, {"influences", method.influences}}}};
   }
 
-  std::string file_;
   StudyPaths paths_;
-  Status status_;
 };
 
 }  // namespace

@@ -1,8 +1,11 @@
 #include "rigforge/document/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "support/test_paths.hpp"
 
@@ -44,6 +47,24 @@ TEST(AtomicFile, ReadErrorsNameTheFile) {
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().toString().find("/nonexistent/file.bvh"), std::string::npos);
   EXPECT_FALSE(readFileBytes(testing::outputDir("atomic_read_folder")).ok());
+}
+
+TEST(AtomicFile, TemporariesOfKilledWritersAreRemovedAndThoseOfLiveOnesKept) {
+  const fs::path folder = testing::outputDir("atomic_abandoned");
+  const fs::path output = folder / "walk.glb";
+  // A process id that no longer runs: a child that has exited and been waited for.
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  waitpid(child, nullptr, 0);
+  const fs::path abandoned = folder / (".walk.glb.tmp-" + std::to_string(child) + "-17");
+  const fs::path live = folder / (".walk.glb.tmp-" + std::to_string(getpid()) + "-18");
+  const fs::path other = folder / (".run.glb.tmp-" + std::to_string(child) + "-19");
+  for (const fs::path& path : {abandoned, live, other}) std::ofstream(path) << "half";
+  EXPECT_EQ(removeAbandonedTemporaries(output.string()), 1);
+  EXPECT_FALSE(fs::exists(abandoned));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
 }
 
 }  // namespace

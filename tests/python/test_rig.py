@@ -196,7 +196,7 @@ def test_bad_arguments_raise_usage_errors(human, out):
         rigforge.rig(human, profile="klingon")
     with pytest.raises(rigforge.UsageError, match="up: expected auto, y, z, -z or x"):
         rigforge.rig(human, up="w")
-    with pytest.raises(rigforge.UsageError, match="expected config=FILE"):
+    with pytest.raises(rigforge.UsageError, match="expected a config file"):
         rigforge.rig(human, rigger="rignet")
     with pytest.raises(rigforge.UsageError, match="WeightsOptions.smooth_strength: expected a value in"):
         rigforge.WeightsOptions().smooth_strength = float("nan")

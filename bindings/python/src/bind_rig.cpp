@@ -28,6 +28,7 @@
 #include "rigforge/rig/humanoid_fitter.hpp"
 #include "rigforge/rig/native_rigger.hpp"
 #include "rigforge/rig/rig_report_json.hpp"
+#include "rigforge/rig/rigger_choice.hpp"
 #include "rigforge/rig/synthetic_damage.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/weights.hpp"
@@ -445,18 +446,9 @@ std::unique_ptr<AutoRigger> riggerOf(const RiggerChoice& rigger, const std::opti
     return std::make_unique<ExternalRigger>(*external);
   }
   const std::string& name = std::get<std::string>(rigger);
-  if (name == "native") return std::make_unique<NativeHumanoidRigger>(fit.value_or(HumanoidFitOptions{}));
-  if (fit) throwUsage("fit: applies to the native rigger only, found rigger '" + name + "'");
-  if (!config)
-    throwUsage("rigger " + name + ": expected config=FILE naming the external riggers, found none");
-  std::vector<ExternalRiggerConfig> riggers = unwrap(loadRiggerConfig(*config));
-  std::string known = "native";
-  for (ExternalRiggerConfig& candidate : riggers) {
-    if (candidate.name == name) return std::make_unique<ExternalRigger>(std::move(candidate));
-    known += ", " + candidate.name;
-  }
-  throw ErrorException{
-      makeError(ErrorCode::kUsage, "rigger: expected one of " + known + ", found '" + name + "'", *config)};
+  if (fit && name != "native")
+    throwUsage("fit: applies to the native rigger only, found rigger '" + name + "'");
+  return unwrap(makeRigger(name, config.value_or(""), fit.value_or(HumanoidFitOptions{})));
 }
 
 CharacterRig rigPython(const Character& character, const std::string& profile, const WeightsChoice& weights,

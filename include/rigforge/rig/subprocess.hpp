@@ -29,10 +29,6 @@ struct SubprocessOutcome {
 // the reason), a working folder that does not exist. A non-zero exit is an outcome, not an error.
 Result<SubprocessOutcome> runSubprocess(const SubprocessSpec& spec);
 
-// `argument` with every `{key}`-style placeholder `key` replaced by `value` (command templates of the
-// external riggers and the study methods).
-std::string substitutePlaceholder(std::string argument, const std::string& key, const std::string& value);
-
 // What a tool's stderr adds to an error or report: "; its stderr: <its last `keptBytes`, trailing newlines
 // removed>", or "" when it printed nothing.
 std::string stderrNote(const std::string& stderrText, size_t keptBytes);
