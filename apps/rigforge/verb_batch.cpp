@@ -186,7 +186,7 @@ Status runBatchVerb(const BatchVerbOptions& options) {
             << summary->failed << " failed in " << std::fixed << std::setprecision(1) << summary->seconds
             << " s; log " << summary->log << "\n";
   if (summary->failed > 0) {
-    return makeError(ErrorCode::kUsage,
+    return makeError(ErrorCode::kInvalidData,
                      std::to_string(summary->failed) + " of " + std::to_string(summary->results.size()) +
                          " jobs failed (each is named above and in the log)",
                      summary->log);
