@@ -139,11 +139,7 @@ Status submit(const BatchPlan& plan, const BatchVerbOptions& options) {
 
 Status runBatchVerb(const BatchVerbOptions& options) {
   BatchPaths paths;
-  if (!options.models.empty()) {
-    paths.models = options.models;
-  } else if (const char* models = std::getenv("RIGFORGE_MODELS_DIR"); models && *models) {
-    paths.models = models;
-  }
+  paths.models = modelsFolder(options.models);
   Result<BatchPlan> plan = loadBatch(options.manifest, paths);
   if (!plan) return plan.error();
   if (options.stage >= plan->stages)
@@ -177,6 +173,7 @@ Status runBatchVerb(const BatchVerbOptions& options) {
   const BatchPlan& planned = *plan;
   run.progress = [printer, &planned](const BatchProgress& progress, const BatchJobResult& result) {
     (*printer)(progress, result, planned);
+    return true;
   };
   Result<BatchRunSummary> summary = runBatch(*plan, run);
   printer.reset();

@@ -64,11 +64,7 @@ void printSummary(const StudyResults& results, const std::string& folder) {
 
 Status runStudyVerb(const StudyVerbOptions& options) {
   StudyPaths paths;
-  if (!options.models.empty()) {
-    paths.models = options.models;
-  } else if (const char* models = std::getenv("RIGFORGE_MODELS_DIR"); models && *models) {
-    paths.models = models;
-  }
+  paths.models = modelsFolder(options.models);
   Result<StudyDefinition> study = loadStudy(options.study, paths);
   if (!study) return study.error();
   StudyRunOptions run;

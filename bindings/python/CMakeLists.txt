@@ -24,7 +24,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(rigforge_python PRIVATE -O1)
 endif()
 target_link_libraries(rigforge_python PRIVATE rigforge::io rigforge::kinematics rigforge::ik rigforge::armature
-                                              rigforge::retarget rigforge::rig rigforge::eval rigforge::render rigforge::study
+                                              rigforge::retarget rigforge::rig rigforge::eval rigforge::render rigforge::study rigforge::batch
                                               rigforge_options)
 
 # Type stubs (_rigforge.pyi) from the built module's signatures and docstrings; importing it here also fails the

@@ -26,6 +26,7 @@ class RunBook {
     progress_.total = total;
   }
 
+  // Logs and counts a finished job and tells the progress callback, which may cancel the run.
   void finished(const BatchJobResult& result) {
     const BatchJob& job = plan_.jobs[static_cast<size_t>(result.job)];
     nlohmann::json line = {
@@ -59,8 +60,10 @@ class RunBook {
       const int remaining = progress_.total - ran - progress_.skipped;
       progress_.etaSeconds = remaining / progress_.jobsPerSecond;
     }
-    if (options_.progress) options_.progress(progress_, result);
+    if (options_.progress && !options_.progress(progress_, result)) cancelled_ = true;
   }
+
+  bool cancelled() const { return cancelled_; }
 
   double seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -73,6 +76,7 @@ class RunBook {
   std::chrono::steady_clock::time_point started_;
   std::mutex mutex_;
   BatchProgress progress_;
+  std::atomic<bool> cancelled_{false};
 };
 
 // Why a job cannot run yet: a dependency whose output is missing.
@@ -167,11 +171,12 @@ Result<BatchRunSummary> runBatch(const BatchPlan& plan, const BatchRunOptions& o
   std::vector<char> looked(plan.jobs.size(), 0);  // char: workers set entries concurrently
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   for (const std::vector<int>& jobs : stages) {
+    if (book.cancelled()) break;
     RetargetTargets targets;
     for (const int job : jobs) targets.expect(plan, plan.jobs[static_cast<size_t>(job)]);
     std::atomic<size_t> next{0};
     const auto work = [&] {
-      for (size_t i = next++; i < jobs.size(); i = next++) {
+      for (size_t i = next++; i < jobs.size() && !book.cancelled(); i = next++) {
         const BatchJob& job = plan.jobs[static_cast<size_t>(jobs[i])];
         BatchJobResult result = runOne(plan, job, options.force, hashes, targets);
         targets.release(job);
@@ -187,6 +192,7 @@ Result<BatchRunSummary> runBatch(const BatchPlan& plan, const BatchRunOptions& o
     work();
     for (std::thread& thread : threads) thread.join();
   }
+  if (book.cancelled()) return cancelledError("running the batch");
   for (size_t job = 0; job < results.size(); ++job) {
     if (!looked[job]) continue;
     BatchJobResult& result = results[job];

@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 
 namespace rigforge {
@@ -11,6 +12,13 @@ std::string substitutePlaceholder(std::string text, const std::string& key, cons
   for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
     text.replace(at, key.size(), value);
   return text;
+}
+
+std::string modelsFolder(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* models = std::getenv("RIGFORGE_MODELS_DIR"); models != nullptr && *models != '\0')
+    return models;
+  return "/usr/share/assimp/models";
 }
 
 std::string resolvePath(const std::string& written, const PathContext& context) {

@@ -17,5 +17,6 @@ void bindRig(pybind11::module_& module);         // rig, weights, their options 
 void bindEval(pybind11::module_& module);        // retarget, rig and IK metrics
 void bindRender(pybind11::module_& module);      // images, contact sheets, Character._repr_png_
 void bindStudy(pybind11::module_& module);       // study files, study runs and their results
+void bindBatch(pybind11::module_& module);       // batch manifests, runs and their status
 
 }  // namespace rigforge::python

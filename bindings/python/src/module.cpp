@@ -22,4 +22,5 @@ PYBIND11_MODULE(_rigforge, module) {
   rigforge::python::bindEval(module);
   rigforge::python::bindRender(module);
   rigforge::python::bindStudy(module);
+  rigforge::python::bindBatch(module);
 }

@@ -10,6 +10,7 @@
 
 #include "rigforge/batch/file_jobs.hpp"
 #include "rigforge/core/result.hpp"
+#include "rigforge/document/path_patterns.hpp"
 
 namespace rigforge {
 
@@ -57,7 +58,7 @@ struct BatchGroup {
 // Where placeholders in a manifest's paths point: {models} (Debian's assimp-testmodels, or
 // $RIGFORGE_MODELS_DIR) and {manifest} (the manifest's folder).
 struct BatchPaths {
-  std::string models = "/usr/share/assimp/models";
+  std::string models = modelsFolder();
   std::string manifest;  // empty: the folder of the file being read
 };
 

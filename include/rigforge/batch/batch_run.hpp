@@ -42,8 +42,9 @@ struct BatchProgress {
   double etaSeconds = -1.0;  // remaining jobs at that rate; negative until a job has run
 };
 
-// Called once per finished job, from the worker that ran it, one call at a time.
-using BatchProgressCallback = std::function<void(const BatchProgress&, const BatchJobResult&)>;
+// Called once per finished job, from the worker that ran it, one call at a time. Returning false cancels the
+// run: no further job starts, the jobs in flight finish (and are logged), and runBatch returns kCancelled.
+using BatchProgressCallback = std::function<bool(const BatchProgress&, const BatchJobResult&)>;
 
 // How to run.
 struct BatchRunOptions {
@@ -79,7 +80,8 @@ std::string batchJobRecordPath(const BatchJob& job);
 // atomically and then its record, so a run killed at any point loses at most the jobs in flight. Every
 // finished job appends one JSON line to the log (job, name, kind, stage, state, key, inputs, outputs,
 // seconds, metrics, warnings, error, shard, host, time). A failed job (a bad input, a dependency that was not
-// made, an exception) never stops the others. Errors: only when the log cannot be opened.
+// made, an exception) never stops the others. Errors: the log cannot be opened; the progress callback
+// cancelled (kCancelled; what finished is in the log and the outputs).
 Result<BatchRunSummary> runBatch(const BatchPlan& plan, const BatchRunOptions& options = {});
 
 }  // namespace rigforge

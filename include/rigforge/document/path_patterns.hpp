@@ -15,6 +15,10 @@ namespace rigforge {
 // `value` (also the command templates of the external riggers and the study methods).
 std::string substitutePlaceholder(std::string text, const std::string& key, const std::string& value);
 
+// Where a file's {models} placeholder points: `given` when not empty, else $RIGFORGE_MODELS_DIR when set,
+// else Debian's assimp-testmodels folder (/usr/share/assimp/models).
+std::string modelsFolder(const std::string& given = "");
+
 // What a file's paths are relative to: its placeholders and the folder of the file that wrote them.
 struct PathContext {
   std::vector<std::pair<std::string, std::string>> placeholders;  // {"{models}", "/usr/share/assimp/models"}

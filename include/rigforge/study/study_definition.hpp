@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rigforge/core/result.hpp"
+#include "rigforge/document/path_patterns.hpp"
 #include "rigforge/retarget/reference_pose.hpp"
 #include "rigforge/retarget/retarget_options.hpp"
 #include "rigforge/rig/weights_options.hpp"
@@ -95,7 +96,7 @@ struct StudyDefinition {
 // Where placeholders in a study file's paths point: {models} (Debian's assimp-testmodels, or
 // $RIGFORGE_MODELS_DIR) and {study} (the study file's folder).
 struct StudyPaths {
-  std::string models = "/usr/share/assimp/models";
+  std::string models = modelsFolder();
   std::string study;  // empty: the folder of the file being read
 };
 
