@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "rigforge/kinematics/forward_kinematics.hpp"
 
@@ -85,6 +86,26 @@ void distancesToBones(const BoneSet& bones, const Vec3& point, std::span<float> 
     distance[bone] = best;
     closest[bone] = bestPoint;
   }
+}
+
+int sharedJointOwner(const BoneSet& bones, const Vec3& point, int first, int second, float tolerance) {
+  for (const auto& [parent, child] : {std::pair{first, second}, std::pair{second, first}}) {
+    for (int in = bones.segmentBegin[parent]; in < bones.segmentBegin[parent + 1]; ++in) {
+      const BoneSegment& incoming = bones.segments[in];
+      for (int out = bones.segmentBegin[child]; out < bones.segmentBegin[child + 1]; ++out) {
+        const BoneSegment& outgoing = bones.segments[out];
+        const Vec3 joint = outgoing.start;
+        if ((incoming.end - joint).norm() > tolerance) continue;
+        // Strictly beyond the parent's end and behind the child's start: on a straight chain the plane
+        // through the joint is neither, and its points stay shared.
+        const Vec3 offset = point - joint;
+        const Vec3 parentDirection = (incoming.end - incoming.start).normalized();
+        const Vec3 childDirection = (outgoing.end - outgoing.start).normalized();
+        if (offset.dot(parentDirection) > tolerance && offset.dot(childDirection) < -tolerance) return child;
+      }
+    }
+  }
+  return -1;
 }
 
 }  // namespace rigforge

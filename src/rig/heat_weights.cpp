@@ -34,6 +34,7 @@ HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std
                             const BoneSet& bones, const TriangleBvh* bvh, const HeatOptions& options,
                             float diagonal, const ProgressCallback& progress) {
   const float epsilon = 1e-5f * diagonal;
+  const float jointTolerance = 1e-4f * diagonal;  // how near a bone's nearest point must be to a shared joint
   const double minDistance = std::max(static_cast<double>(options.minDistanceFraction) * diagonal, 1e-9);
   NearestBoneQuery query(bones, bvh, epsilon);
   HeatSources sources;
@@ -62,6 +63,18 @@ HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std
       if (query.visible(order[next], id)) sources.bones.push_back(order[next]);
     }
     source.boneCount = static_cast<int>(sources.bones.size()) - source.firstBone;
+    // Two bones tied at the joint they share (a heel, behind both the shin and the foot): the child takes the
+    // vertex, so a heel moves with its foot instead of half with the shin.
+    if (source.boneCount == 2) {
+      const int first = sources.bones[static_cast<size_t>(source.firstBone)];
+      const int second = sources.bones[static_cast<size_t>(source.firstBone) + 1];
+      const int owner = sharedJointOwner(bones, positions[v], first, second, jointTolerance);
+      if (owner >= 0) {
+        sources.bones.resize(static_cast<size_t>(source.firstBone));
+        sources.bones.push_back(owner);
+        source.boneCount = 1;
+      }
+    }
     const double d = std::max(static_cast<double>(nearest), minDistance);
     source.heat = options.heatConstant / (d * d);
     ++sources.sourceVertices;

@@ -30,13 +30,17 @@ struct TrunkFractions {
 };
 
 // Body proportions the placement uses, as fractions of the height.
-constexpr float kAnkleHeight = 0.045f;        // ankle joint above the floor
-constexpr float kHipBelowHips = 0.02f;        // hip joints below the pelvis joint
-constexpr float kToeFromTip = 0.058f;         // ball of the foot, along the foot from the toe tip
-constexpr float kShoulderBelowNeck = 0.035f;  // shoulder joints below the neck joint
-constexpr float kClavicleShare = 0.2f;        // clavicle start, from the neck towards the shoulder joint
-constexpr float kClavicleDrop = 0.02f;        // clavicle start below the neck joint
-constexpr float kClavicleSide = 0.01f;        // clavicle start at least this far to its own side of the neck
+constexpr float kAnkleHeight = 0.045f;         // ankle joint above the floor
+constexpr float kHipBelowHips = 0.02f;         // hip joints below the pelvis joint
+constexpr float kToeFromTip = 0.058f;          // ball of the foot, along the foot from the toe tip
+constexpr float kStubFootReach = 0.02f;        // a ball of the foot less far ahead of the ankle: a stub foot
+constexpr float kFootRegionHalfWidth = 0.06f;  // a foot's vertices lie this near the ankle sideways
+constexpr float kBallShareOfReach = 0.74f;     // the ball from the ankle towards the toe tip (a human foot's)
+constexpr float kBallShareOfAnkleHeight = 0.33f;  // the ball above the sole, as a share of the ankle's height
+constexpr float kShoulderBelowNeck = 0.035f;      // shoulder joints below the neck joint
+constexpr float kClavicleShare = 0.2f;            // clavicle start, from the neck towards the shoulder joint
+constexpr float kClavicleDrop = 0.02f;            // clavicle start below the neck joint
+constexpr float kClavicleSide = 0.01f;  // clavicle start at least this far to its own side of the neck
 
 constexpr float kSeamJump = 0.15f;           // surfaces this far apart along the surface are cut apart
 constexpr float kInsideSearchStep = 0.5f;    // voxels: lattice of the search for a point inside the mesh
@@ -267,6 +271,32 @@ void placeLimbs(const HumanoidLandmarks& marks, const std::array<ArmFit, 2>& arm
   }
 }
 
+// A stylized model's stub feet end their medial paths under the ankle, so the ball of the foot found along
+// the path lies under or behind it and the foot bone points down the shin's line. The ball is then placed
+// from the foot's own vertices: between the ankle and the foremost vertex, a third of the way up from the
+// sole. Returns a sentence for the report when a foot was placed so, else "".
+std::string placeStubFeetBalls(std::span<const Vec3> positions, float height, std::vector<Vec3>& joints) {
+  std::string placed;
+  for (const J foot : {J::kLeftFoot, J::kRightFoot}) {
+    const int ball = idx(foot) + 1;  // each foot's ToeBase follows it
+    const Vec3 ankle = joints[idx(foot)];
+    if (joints[ball].z() - ankle.z() >= kStubFootReach * height) continue;
+    float tipZ = ankle.z();
+    float soleY = ankle.y();
+    for (const Vec3& p : positions) {
+      if (p.y() > ankle.y() || std::abs(p.x() - ankle.x()) > kFootRegionHalfWidth * height) continue;
+      tipZ = std::max(tipZ, p.z());
+      soleY = std::min(soleY, p.y());
+    }
+    if (tipZ - ankle.z() < kStubFootReach * height) continue;
+    joints[ball] = Vec3(ankle.x(), soleY + kBallShareOfAnkleHeight * (ankle.y() - soleY),
+                        ankle.z() + kBallShareOfReach * (tipZ - ankle.z()));
+    placed = "stub feet (toe tips " + std::to_string(std::lround(100.0f * (tipZ - ankle.z()))) +
+             " cm ahead of the ankles): each ball of the foot placed from the foot's foremost vertex";
+  }
+  return placed;
+}
+
 // Joints outside the solid moved into it; returns how many moved.
 int moveIntoSolid(const SolidField& field, std::vector<Vec3>& joints) {
   int moved = 0;
@@ -352,6 +382,8 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   const std::array<ArmFit, 2> arms = fitArms(*solids, joints[idx(J::kNeck)], height);
   for (const ArmFit& each : arms) fit.detected.push_back(each.note);
   placeLimbs(marks, arms, joints);
+  if (std::string stub = placeStubFeetBalls(positions, height, joints); !stub.empty())
+    fit.detected.push_back(std::move(stub));
   if (const int moved = moveIntoSolid(solids->field, joints); moved > 0)
     fit.warnings.push_back(std::to_string(moved) + " joints fell outside the volume and were moved inside");
   if (options.symmetrize) fit.detected.push_back(symmetrize(joints, options, height));

@@ -12,6 +12,9 @@ namespace rigforge {
 
 namespace {
 
+// The foot's lengths (heel, ball, tip) relative to a human foot's.
+float footScale(const SyntheticHumanoidParams& p) { return p.footLength / 0.165f; }
+
 constexpr float kDegrees = 3.14159265358979323846f / 180.0f;
 
 using J = HumanoidJoint;
@@ -78,7 +81,7 @@ Status checkParams(const SyntheticHumanoidParams& p) {
     return makeError(ErrorCode::kUsage, "expected " + expected + ", found " + std::to_string(value), {},
                      "SyntheticHumanoidParams." + field);
   };
-  const std::array<std::pair<const char*, float>, 11> all{{{"height", p.height},
+  const std::array<std::pair<const char*, float>, 12> all{{{"height", p.height},
                                                            {"legRatio", p.legRatio},
                                                            {"armRatio", p.armRatio},
                                                            {"headSize", p.headSize},
@@ -88,6 +91,7 @@ Status checkParams(const SyntheticHumanoidParams& p) {
                                                            {"elbowBend", p.elbowBend},
                                                            {"legSpread", p.legSpread},
                                                            {"kneeBend", p.kneeBend},
+                                                           {"footLength", p.footLength},
                                                            {"voxelSize", p.voxelSize}}};
   for (const auto& [field, value] : all) {
     if (!std::isfinite(value)) return bad(field, value, "a finite value");
@@ -106,6 +110,8 @@ Status checkParams(const SyntheticHumanoidParams& p) {
   if (p.legSpread < 0.0f || p.legSpread > 30.0f)
     return bad("legSpread", p.legSpread, "a leg spread of 0–30°");
   if (p.kneeBend < 0.0f || p.kneeBend > 60.0f) return bad("kneeBend", p.kneeBend, "a knee bend of 0–60°");
+  if (p.footLength < 0.06f || p.footLength > 0.2f)
+    return bad("footLength", p.footLength, "a foot length of 0.06–0.2");
   if (p.voxelSize <= 0.0f) return bad("voxelSize", p.voxelSize, "a positive voxel size");
   return {};
 }
@@ -146,7 +152,7 @@ std::vector<Vec3> placeJoints(const SyntheticHumanoidParams& p, Vec3& leftHandEn
     j[idx(J::kLeftUpLeg) + l] = Vec3(side * 0.05f * H, hipY, 0);
     j[idx(J::kLeftLeg) + l] = j[idx(J::kLeftUpLeg) + l] + legLength * thighDir;
     j[idx(J::kLeftFoot) + l] = j[idx(J::kLeftLeg) + l] + legLength * shinDir;
-    j[idx(J::kLeftToeBase) + l] = j[idx(J::kLeftFoot) + l] + Vec3(0, -0.03f * H, 0.1f * H);
+    j[idx(J::kLeftToeBase) + l] = j[idx(J::kLeftFoot) + l] + Vec3(0, -0.03f * H, 0.1f * footScale(p) * H);
   }
   return j;
 }
@@ -200,8 +206,9 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
     const Vec3 ankle = j[idx(J::kLeftFoot) + l], toe = j[idx(J::kLeftToeBase) + l];
     capsule(hip + Vec3(0, 0.02f * H, 0), knee, 0.05f * g, 0.032f * g);
     capsule(knee, ankle, 0.034f * g, 0.021f * g);
-    capsule(ankle + Vec3(0, -0.02f * H, -0.03f * H), toe + Vec3(0, -0.003f * H, 0.035f * H), 0.024f * g,
-            0.018f * g, Vec3::UnitY(), 0.6f);
+    capsule(ankle + Vec3(0, -0.02f * H, -0.03f * footScale(p) * H),
+            toe + Vec3(0, -0.003f * H, 0.035f * footScale(p) * H), 0.024f * g, 0.018f * g, Vec3::UnitY(),
+            0.6f);
     ellipsoid(Vec3(side * 0.042f * H, j[idx(J::kLeftUpLeg)].y(), -0.035f * g),
               Vec3(0.05f, 0.055f, 0.045f) * g);
   }

@@ -1,6 +1,7 @@
 """Batches from Python: plan a manifest, run it, skip what is done, read its status, stop it part-way."""
 
 import json
+import shutil
 import subprocess
 
 import pytest
@@ -9,6 +10,9 @@ import rigforge
 
 
 def write_manifest(folder, jobs):
+    """The manifest in `folder`, with the outputs and logs of an earlier run of the test removed."""
+    for old in ("out", "glb", "library.batch"):
+        shutil.rmtree(folder / old, ignore_errors=True)
     path = folder / "library.json"
     path.write_text(json.dumps({"rigforge": "batch", "version": 1, "name": "library", "jobs": jobs}))
     return path

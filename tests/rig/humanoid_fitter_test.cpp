@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/native_rigger.hpp"
 #include "rigforge/rig/synthetic_damage.hpp"
@@ -133,6 +135,54 @@ TEST(NativeRigger, RigsASyntheticHumanoidWithNormalizedWeights) {
   EXPECT_GT(headVertices, 0) << "the top of the head follows the head joint";
   EXPECT_EQ(rig->report.rigger, "native");
   EXPECT_FALSE(rig->report.detected.empty());
+}
+
+// A stylized model's stub feet (heel to tip 8 % of the height, half a human foot) against a human foot: the
+// ball of the foot stays ahead of and below the ankle, so the foot bone runs along the sole, and the
+// bone-heat skin moves the soles with the feet (on a stub, the usual distance from the tip put the ball above
+// the ankle and left the soles two-thirds on the shins).
+TEST(HumanoidFitter, StubFeetGetAFootBoneAlongTheSoleAndSolesMoveWithTheFeet) {
+  for (const float footLength : {0.08f, 0.165f}) {
+    SyntheticHumanoidParams params = aPose();
+    params.footLength = footLength;
+    const SyntheticHumanoid truth = humanoid(params);
+    NativeHumanoidRigger rigger;
+    Result<RigResult> rig = rigger.rig(RigMesh{truth.mesh.positions, truth.mesh.indices}, AutoRigOptions{});
+    ASSERT_TRUE(rig) << rig.error().toString();
+    const std::vector<Mat4> model = computeModelMatrices(rig->skeleton, Pose::rest(rig->skeleton));
+    const float height = truth.height;
+    for (const char* side : {"Left", "Right"}) {
+      const int foot = rig->skeleton.findJoint(std::string(side) + "Foot");
+      const int toe = rig->skeleton.findJoint(std::string(side) + "ToeBase");
+      ASSERT_GE(foot, 0);
+      ASSERT_GE(toe, 0);
+      const Vec3 ankle = model[foot].block<3, 1>(0, 3);
+      const Vec3 ball = model[toe].block<3, 1>(0, 3);
+      EXPECT_GT(ball.z() - ankle.z(), 0.02f * height) << side << " foot " << footLength;
+      EXPECT_LT(ball.y(), ankle.y()) << side << " foot " << footLength;
+      EXPECT_LT((ball - truth.jointPositions[static_cast<int>(side[0] == 'L' ? HumanoidJoint::kLeftToeBase
+                                                                             : HumanoidJoint::kRightToeBase)])
+                    .norm(),
+                0.03f * height)
+          << side << " foot " << footLength;
+    }
+    // The soles (every vertex within 0.5 % of the height of the floor) belong to the feet: 0.935 (stub) and
+    // 0.946 of their weight, against 0.909 for the human foot before the heel went to the foot.
+    double soleWeight = 0.0;
+    double footWeight = 0.0;
+    const int perVertex = rig->influences.perVertex;
+    for (int v = 0; v < truth.mesh.vertexCount(); ++v) {
+      if (truth.mesh.positions[v].y() > 0.005f * height) continue;
+      for (int k = 0; k < perVertex; ++k) {
+        const float w = rig->influences.weights[v * perVertex + k];
+        const std::string& name = rig->skeleton.jointNames[rig->influences.joints[v * perVertex + k]];
+        soleWeight += w;
+        if (name.find("Foot") != std::string::npos || name.find("Toe") != std::string::npos) footWeight += w;
+      }
+    }
+    ASSERT_GT(soleWeight, 0.0);
+    EXPECT_GE(footWeight / soleWeight, 0.92) << "foot " << footLength;
+  }
 }
 
 }  // namespace

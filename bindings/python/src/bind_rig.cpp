@@ -793,6 +793,8 @@ void bindSynthetic(py::module_& module) {
       .def_readwrite("leg_spread", &SyntheticHumanoidParams::legSpread,
                      "float: degrees, each leg turned outward")
       .def_readwrite("knee_bend", &SyntheticHumanoidParams::kneeBend, "float: degrees, shin bent backward")
+      .def_readwrite("foot_length", &SyntheticHumanoidParams::footLength,
+                     "float: heel to toe tip / height (0.165 a human foot, 0.08 a stub)")
       .def_readwrite("voxel_size", &SyntheticHumanoidParams::voxelSize,
                      "float: marching-cubes spacing, metres (0.01 gives about 20k vertices)")
       .def("__repr__", [](const SyntheticHumanoidParams& p) {

@@ -27,6 +27,7 @@ struct SyntheticHumanoidParams {
   float elbowBend = 0.0f;      // forearm bent forward (+Z) from the upper arm's line
   float legSpread = 0.0f;      // each leg turned outward from vertical at the hip
   float kneeBend = 0.0f;       // shin bent backward from the thigh's line (the body is lowered to the floor)
+  float footLength = 0.165f;   // heel to toe tip / height (0.165 a human foot; 0.08 a stylized model's stub)
   float voxelSize = 0.01f;     // marching-cubes grid spacing, metres (0.004 gives about 250k triangles)
 };
 
