@@ -1,8 +1,5 @@
 #include "import_flags.hpp"
 
-#include <charconv>
-#include <cmath>
-
 #include "rigforge/core/length_unit.hpp"
 
 namespace rigforge::cli {
@@ -20,18 +17,12 @@ Result<ImportOptions> ImportFlags::toOptions() const {
   ImportOptions options;
   options.convertToMetresYUp = !keepUnits;
   if (!unit.empty()) {
-    if (const LengthUnit* named = findLengthUnit(unit)) {
-      options.metresPerUnit = named->metres;
-    } else {
-      float value = 0.0f;
-      const auto [end, ec] = std::from_chars(unit.data(), unit.data() + unit.size(), value);
-      if (ec != std::errc() || end != unit.data() + unit.size() || !std::isfinite(value) || value <= 0.0f) {
-        return makeError(
-            ErrorCode::kUsage,
-            "--unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" + unit +
-                "'");
-      }
-      options.metresPerUnit = value;
+    options.metresPerUnit = parseMetresPerUnit(unit);
+    if (!options.metresPerUnit) {
+      return makeError(
+          ErrorCode::kUsage,
+          "--unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" + unit +
+              "'");
     }
   }
   if (!up.empty()) {

@@ -16,6 +16,7 @@ Status runRig(const BatchGroup& group, const BatchJob& job, BatchJobResult& resu
   work.mesh = job.input;
   work.output = job.output;
   work.report = job.report;
+  work.import = group.import;
   work.options = group.rig;
   Result<CharacterRig> rigged = rigFile(work, **rigger);
   if (!rigged) return rigged.error();
@@ -35,6 +36,7 @@ Status runRetarget(const BatchPlan& plan, const BatchGroup& group, const BatchJo
   work.source = job.input;
   work.clip = job.clip;
   work.output = job.output;
+  work.import = group.import;
   work.options = group.retarget;
   work.save = group.save;
   Result<RetargetFileOutcome> outcome = retargetFile(work, **target);
@@ -50,6 +52,7 @@ Status runConvert(const BatchGroup& group, const BatchJob& job, BatchJobResult& 
   ConvertFileJob work;
   work.input = job.input;
   work.output = job.output;
+  work.import = group.import;
   work.conversion = group.conversion;
   work.save = group.save;
   Result<ConvertFileOutcome> outcome = convertFile(work);
@@ -80,7 +83,7 @@ Result<std::shared_ptr<const RetargetTarget>> RetargetTargets::acquire(const Bat
     entry.loading = true;
     lock.unlock();
     const BatchGroup& group = plan.manifest.groups[static_cast<size_t>(job.group)];
-    Result<RetargetTarget> loaded = loadRetargetTarget(job.character, {}, group.targetPose);
+    Result<RetargetTarget> loaded = loadRetargetTarget(job.character, group.import, group.targetPose);
     auto shared = std::make_shared<Loaded>(
         loaded ? Loaded(std::make_shared<const RetargetTarget>(std::move(*loaded))) : Loaded(loaded.error()));
     lock.lock();

@@ -5,6 +5,7 @@
 
 #include "rigforge/armature/chain_map_file.hpp"
 #include "rigforge/armature/name_profile.hpp"
+#include "rigforge/core/length_unit.hpp"
 #include "rigforge/document/atomic_file.hpp"
 #include "rigforge/document/path_patterns.hpp"
 #include "rigforge/document/strict_json_reader.hpp"
@@ -133,6 +134,39 @@ class ManifestReader : StrictJsonReader {
     return path;
   }
 
+  // The group's "import": the unit, up axis and conversion its files are read with, as the verbs' flags.
+  nlohmann::json readImport(JsonFieldReader& r, BatchGroup& group) {
+    std::string unit;
+    std::string up;
+    bool keepUnits = false;
+    child(r, "import", false, [&](JsonFieldReader& i) {
+      const json written = i.get<json>("unit", json());
+      if (written.is_number()) {
+        unit = std::to_string(written.get<double>());
+      } else if (written.is_string()) {
+        unit = written.get<std::string>();
+      } else if (!written.is_null()) {
+        fail(i.pathOf("unit"), "expected a unit name or metres per unit, found " + written.dump());
+      }
+      up = i.get<std::string>("up", "");
+      keepUnits = i.get<bool>("keepUnits", false);
+      if (!ok()) return;
+      if (!unit.empty()) {
+        group.import.metresPerUnit = parseMetresPerUnit(unit);
+        if (!group.import.metresPerUnit)
+          fail(
+              i.pathOf("unit"),
+              "expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found \"" + unit + "\"");
+      }
+      if (!up.empty()) {
+        group.import.up = parseUpAxis(up);
+        if (!group.import.up) fail(i.pathOf("up"), "expected y, z, -z or x, found \"" + up + "\"");
+      }
+      group.import.convertToMetresYUp = !keepUnits;
+    });
+    return {{"unit", unit}, {"up", up}, {"keepUnits", keepUnits}};
+  }
+
   void readRig(JsonFieldReader& r, BatchGroup& group, const BatchManifest& manifest) {
     group.kind = BatchJobKind::kRig;
     group.inputs = inputs(r, "meshes", false, manifest);
@@ -145,6 +179,7 @@ class ManifestReader : StrictJsonReader {
     group.rig.normalize = r.get<bool>("normalize", false);
     group.rigReport = r.get<bool>("report", false);
     group.rigger = r.get<std::string>("rigger", "native");
+    const json import = readImport(r, group);
     group.riggerConfig = optionFile(r, "config", group);
     keep(r.status());
     if (!ok()) return;
@@ -173,6 +208,7 @@ class ManifestReader : StrictJsonReader {
                        {"profile", profileName},       {"up", up},
                        {"force", group.rig.rig.force}, {"normalize", group.rig.normalize},
                        {"report", group.rigReport},    {"rigger", group.rigger}};
+    group.canonical["import"] = import;
   }
 
   void readRetarget(JsonFieldReader& r, BatchGroup& group, const BatchManifest& manifest) {
@@ -185,6 +221,7 @@ class ManifestReader : StrictJsonReader {
                                   r.get<std::string>("targetPose", "auto")};
     const std::string map = optionFile(r, "map", group);
     const float fps = r.get<float>("fps", 0.0f);
+    const json import = readImport(r, group);
     keep(r.status());
     if (!ok()) return;
     keep(readRetargetOptions(options, r.pathOf("options"), file(), group.retarget.retarget));
@@ -208,7 +245,8 @@ class ManifestReader : StrictJsonReader {
     group.canonical = {{"options", toJson(group.retarget.retarget)},
                        {"sourcePose", poses[0]},
                        {"targetPose", poses[1]},
-                       {"fps", fps}};
+                       {"fps", fps},
+                       {"import", import}};
   }
 
   void readConvert(JsonFieldReader& r, BatchGroup& group, const BatchManifest& manifest) {
@@ -219,6 +257,7 @@ class ManifestReader : StrictJsonReader {
     group.conversion.scale = r.get<float>("scale", 1.0f);
     group.conversion.fps = r.get<float>("fps", 0.0f);
     group.save.bvh.rotationOrder = r.get<std::string>("rotationOrder", "ZXY");
+    const json import = readImport(r, group);
     keep(r.status());
     if (!ok()) return;
     if (!(group.conversion.scale > 0.0f))
@@ -235,7 +274,8 @@ class ManifestReader : StrictJsonReader {
     group.canonical = {{"clip", group.conversion.clip},
                        {"scale", group.conversion.scale},
                        {"fps", group.conversion.fps},
-                       {"rotationOrder", group.save.bvh.rotationOrder}};
+                       {"rotationOrder", group.save.bvh.rotationOrder},
+                       {"import", import}};
   }
 
   BatchPaths paths_;

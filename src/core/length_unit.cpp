@@ -1,6 +1,7 @@
 #include "rigforge/core/length_unit.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 
 namespace rigforge {
@@ -27,6 +28,15 @@ const LengthUnit* findLengthUnit(std::string_view name) {
     if (unit.name == name) return &unit;
   }
   return nullptr;
+}
+
+std::optional<float> parseMetresPerUnit(std::string_view text) {
+  if (const LengthUnit* named = findLengthUnit(text)) return named->metres;
+  float value = 0.0f;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value <= 0.0f)
+    return std::nullopt;
+  return value;
 }
 
 const LengthUnit* lengthUnitOfSize(float metresPerUnit) {

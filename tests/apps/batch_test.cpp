@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "cli_run.hpp"
+#include "rigforge/io/character_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace rigforge {
@@ -83,6 +84,34 @@ TEST(BatchVerb, AFailedJobIsNamedAndTheRunExitsOneAfterTheOthers) {
   EXPECT_NE(run.err.find("1 of 2 jobs failed"), std::string::npos) << run.err;
   EXPECT_TRUE(fs::exists(folder + "/glb/01_03.glb"));
   EXPECT_FALSE(fs::exists(folder + "/glb/broken.glb"));
+}
+
+TEST(BatchVerb, AGroupsImportSettingsReadItsFilesAsTheVerbsFlagsWould) {
+  const std::string folder = testing::outputDir("batch_verb_import");
+  const std::string manifest = writeManifest(folder, R"({"rigforge": "batch", "version": 1, "jobs": [
+    {"name": "detected", "convert": {"inputs": ["{models}/BVH/01_03.bvh"], "output": "detected/{input}.glb"}},
+    {"name": "metres", "convert": {"inputs": ["{models}/BVH/01_03.bvh"], "output": "metres/{input}.glb",
+                                   "import": {"unit": "m"}}},
+    {"name": "numeric", "convert": {"inputs": ["{models}/BVH/01_03.bvh"], "output": "numeric/{input}.glb",
+                                    "import": {"unit": 0.0564, "up": "y"}}}]})");
+  const testing::CliRun run = testing::runCli({"batch", manifest, "--models", testing::modelPath("")});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto height = [&](const std::string& file) {
+    Result<Character> loaded = loadCharacter(folder + "/" + file);
+    EXPECT_TRUE(loaded.ok()) << file;
+    const int thigh = loaded ? loaded->skeletons[0].findJoint("LeftUpLeg") : -1;
+    EXPECT_GE(thigh, 0) << file;
+    return thigh >= 0 ? loaded->skeletons[0].restPose[static_cast<size_t>(thigh)].translation.norm() : 0.0f;
+  };
+  // CMU's BVH is detected as scaled inches (0.0564 m per unit); read as metres it is 1 / 0.0564 times taller.
+  EXPECT_NEAR(height("metres/01_03.glb") / height("detected/01_03.glb"), 1.0f / 0.0564f, 0.05f);
+  EXPECT_NEAR(height("numeric/01_03.glb") / height("detected/01_03.glb"), 1.0f, 1e-3f);
+  const testing::CliRun bad = testing::runCli(
+      {"batch", writeManifest(folder, R"({"rigforge": "batch", "version": 1, "jobs": [{"name": "c",
+         "convert": {"inputs": ["{models}/BVH/01_03.bvh"], "output": "o/{input}.glb", "import": {"unit": "furlong"}}}]})"),
+       "--models", testing::modelPath("")});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("/jobs/0/convert/import/unit: expected m, cm"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -20,11 +20,11 @@ namespace {
 std::optional<float> metresPerUnitOf(const std::optional<std::variant<float, std::string>>& unit) {
   if (!unit) return std::nullopt;
   if (const std::string* name = std::get_if<std::string>(&*unit)) {
-    const LengthUnit* named = findLengthUnit(*name);
-    if (named == nullptr)
+    const std::optional<float> metres = parseMetresPerUnit(*name);
+    if (!metres)
       throwUsage("unit: expected m, cm, mm, dm, inch, ft, cmu or a positive number of metres, found '" +
                  *name + "'");
-    return named->metres;
+    return metres;
   }
   const float value = std::get<float>(*unit);
   if (!std::isfinite(value) || value <= 0.0f)

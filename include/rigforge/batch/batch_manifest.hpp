@@ -45,6 +45,9 @@ struct BatchGroup {
   // retarget
   CharacterRetargetOptions retarget;  // the chain map (`map`) loaded once, when the manifest names one
   ReferencePoseChoice targetPose;
+  // every kind: how its files are read (the verbs' --unit, --up, --keep-units), the characters of a retarget
+  // included
+  ImportOptions import;
   // retarget and convert
   SaveOptions save;
   CharacterConversion conversion;  // convert only
@@ -86,6 +89,8 @@ struct BatchManifest {
 //                            "fps"}},
 //      {"name", "convert": {"inputs": [...], "output": "out/{input}.bvh", "clip", "scale", "fps",
 //                           "rotationOrder"}}]}
+// and in any group's object "import": {"unit": "cm" | metres per unit, "up": "y" | "z" | "-z" | "x",
+// "keepUnits": false}, how its files are read (default: detected).
 // Every key is checked with its JSON path ("/jobs/1/retarget/options/ik/solver: …"); unknown keys, a
 // duplicate group name and an `outputsOf` naming no earlier group are errors. Files are not looked at here
 // (planBatch expands the inputs), except the chain map and the riggers' config, read once.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -18,6 +19,10 @@ std::span<const LengthUnit> lengthUnits();
 
 // The unit called `name` ("in" also names the inch), or nullptr.
 const LengthUnit* findLengthUnit(std::string_view name);
+
+// Metres per unit for what a user writes: a unit's name ("cm", "inch", "cmu") or a positive number of metres
+// ("0.0254"); nullopt for anything else.
+std::optional<float> parseMetresPerUnit(std::string_view text);
 
 // The unit whose size is `metresPerUnit` to a relative 1e-4, or nullptr.
 const LengthUnit* lengthUnitOfSize(float metresPerUnit);
