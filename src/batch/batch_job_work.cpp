@@ -68,7 +68,7 @@ std::string RetargetTargets::keyOf(const BatchJob& job) {
   return std::to_string(job.group) + "\n" + job.character;
 }
 
-void RetargetTargets::expect(const BatchPlan&, const BatchJob& job) {
+void RetargetTargets::expect(const BatchJob& job) {
   if (job.kind != BatchJobKind::kRetarget) return;
   const std::lock_guard lock(mutex_);
   ++entries_[keyOf(job)].remaining;

@@ -20,7 +20,7 @@ namespace rigforge::batch {
 class RetargetTargets {
  public:
   // How many jobs of the run will use the target of `job` (its group and character).
-  void expect(const BatchPlan& plan, const BatchJob& job);
+  void expect(const BatchJob& job);
   // The target of `job`, loading it once (other workers wait for the first).
   Result<std::shared_ptr<const RetargetTarget>> acquire(const BatchPlan& plan, const BatchJob& job);
   // `job` no longer needs its target.

@@ -173,7 +173,7 @@ Result<BatchRunSummary> runBatch(const BatchPlan& plan, const BatchRunOptions& o
   for (const std::vector<int>& jobs : stages) {
     if (book.cancelled()) break;
     RetargetTargets targets;
-    for (const int job : jobs) targets.expect(plan, plan.jobs[static_cast<size_t>(job)]);
+    for (const int job : jobs) targets.expect(plan.jobs[static_cast<size_t>(job)]);
     std::atomic<size_t> next{0};
     const auto work = [&] {
       for (size_t i = next++; i < jobs.size() && !book.cancelled(); i = next++) {
