@@ -5,11 +5,12 @@
 #      scripts/check-headers.sh) and every CTest test: each GoogleTest (glTF-Validator and Blender checks
 #      included), the Python module's pytest files, the add-on's headless Blender runs and the layer check
 #      (scripts/check-layers.py);
-#   2. one clang build with AddressSanitizer + UndefinedBehaviorSanitizer at -O1 (test sources at -O0): every
-#      GoogleTest again except the Blender imports (they test Blender reading files the first stage already
-#      wrote), the editor app's end-to-end runs (its editor layer is tested there) and the whole-pipeline tests
-#      listed in tests/sanitizer-long-tests.txt (scripts/test-sanitizer-long.sh runs those under the
-#      sanitizers), then each libFuzzer target for a short fixed time from its seed corpus
+#   2. one clang build of the libraries with AddressSanitizer + UndefinedBehaviorSanitizer at -O1 (test sources at
+#      -O0), without the programs: every GoogleTest of the library layers again except the whole-pipeline tests
+#      listed in tests/sanitizer-long-tests.txt; the tests of the command-line tool (labelled "cli"), the editor
+#      app's end-to-end runs and the Python module are the first stage's (scripts/test-sanitizer-long.sh builds
+#      the tool into this tree and runs its tests and the listed ones under the sanitizers), then each libFuzzer
+#      target for a short fixed time from its seed corpus
 #      (RIGFORGE_FUZZ_SECONDS, 5 s each, two at a time): a smoke run of each harness on its corpus and random
 #      mutations, the libraries not instrumented for coverage here; scripts/fuzz-long.sh builds a
 #      coverage-guided tree and runs them for hours.
@@ -17,6 +18,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 fuzz_seconds=${RIGFORGE_FUZZ_SECONDS:-5}
+echo "== setup ($(date +%T)) =="
 bash "$root/scripts/setup.sh"
 
 echo "== release build (warnings are errors) ($(date +%T)) =="
@@ -27,12 +29,12 @@ ctest --test-dir "$root/build/release" --output-on-failure --parallel "$(nproc)"
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer build (clang, -O1, tests -O0) ($(date +%T)) =="
 bash "$root/scripts/build.sh" build/sanitize -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" \
   -DCMAKE_CXX_COMPILER=clang++ -DRIGFORGE_SANITIZE=ON -DRIGFORGE_BUILD_FUZZ=ON -DRIGFORGE_FUZZ_COVERAGE=OFF -DRIGFORGE_BUILD_BENCH=OFF \
-  -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_STUDIO=OFF -DRIGFORGE_BUILD_PYTHON=OFF
+  -DRIGFORGE_HEADER_CHECK=OFF -DRIGFORGE_BUILD_APPS=OFF -DRIGFORGE_BUILD_STUDIO=OFF -DRIGFORGE_BUILD_PYTHON=OFF
 echo "-- sanitizer tests ($(date +%T))"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build/sanitize" --output-on-failure --parallel "$(nproc)" --timeout 1200 \
-  --exclude-regex "^BlenderImport\\.|$(bash "$root/scripts/sanitizer-long-tests.sh")"
+  --exclude-regex "$(bash "$root/scripts/sanitizer-long-tests.sh")"
 
 echo "== fuzz smoke runs (${fuzz_seconds} s each, $(nproc) at a time) ($(date +%T)) =="
 # One fuzzer for RIGFORGE_FUZZ_SECONDS from a copy of its seed corpus, its last lines into $2.

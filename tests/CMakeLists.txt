@@ -39,15 +39,19 @@ target_link_libraries(rigforge_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest
 target_precompile_headers(rigforge_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <string>
                           <vector> <memory> <functional>)
 
-# rigforge_add_tests(LAYER <libraries...> [OWN_EXECUTABLE <stems...>]) builds every tests/LAYER/*_test.cpp
-# into one executable, test_LAYER (one link per layer instead of one per file), and registers each test case
-# with CTest, labelled LAYER. A stem listed after OWN_EXECUTABLE gets an executable of its own
-# (test_LAYER_STEM), for tests that need a different environment.
+# rigforge_add_tests(LAYER <libraries...> [OWN_EXECUTABLE <stems...>] [CLI_EXECUTABLE <stems...>] [CLI]) builds
+# every tests/LAYER/*_test.cpp into one executable, test_LAYER (one link per layer instead of one per file), and
+# registers each test case with CTest, labelled LAYER. A stem listed after OWN_EXECUTABLE gets an executable of its
+# own (test_LAYER_STEM), for tests that need a different environment; one listed after CLI_EXECUTABLE too, for
+# tests that run the command-line tool as a process (RIGFORGE_CLI_EXE is its path). Those, and every test of a
+# layer marked CLI (it links the tool's code), are labelled "cli" instead and built only with the apps: a build
+# without them (the sanitizer stage of scripts/test.sh) leaves them out; scripts/test-sanitizer-long.sh runs them
+# under the sanitizers.
 # Mesa's llvmpipe leaks a few bytes per GL context from frames LeakSanitizer cannot symbolize, so executables
-# that render run without leak detection (ASan and UBSan still apply): the render layer and OWN_EXECUTABLE
-# stems named "render" or "demo".
+# that render run without leak detection (ASan and UBSan still apply): the render layer and stems named "render"
+# or "demo" (or ending so).
 function(rigforge_add_test_executable target layer)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} rigforge_test_support GTest::gtest_main GTest::gmock
                                           rigforge_options rigforge_test_options)
@@ -57,23 +61,40 @@ function(rigforge_add_test_executable target layer)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/${layer})
   endif()
   if(RIGFORGE_SANITIZE AND (layer STREQUAL "render" OR target MATCHES "_(render|demo)$"))
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer}
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${ARG_LABEL}
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   else()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${layer})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${ARG_LABEL})
   endif()
 endfunction()
 
 function(rigforge_add_tests layer)
-  cmake_parse_arguments(ARG "" "" "OWN_EXECUTABLE" ${ARGN})
+  cmake_parse_arguments(ARG "CLI" "" "OWN_EXECUTABLE;CLI_EXECUTABLE" ${ARGN})
+  if(ARG_CLI AND NOT TARGET rigforge)
+    return()
+  endif()
+  set(label ${layer})
+  if(ARG_CLI)
+    set(label cli)
+  endif()
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
-  foreach(stem IN LISTS ARG_OWN_EXECUTABLE)
+  foreach(stem IN LISTS ARG_OWN_EXECUTABLE ARG_CLI_EXECUTABLE)
     set(source ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/${stem}_test.cpp)
     list(REMOVE_ITEM test_sources ${source})
-    rigforge_add_test_executable(test_${layer}_${stem} ${layer} SOURCES ${source}
-                                 LIBRARIES ${ARG_UNPARSED_ARGUMENTS})
+    if(stem IN_LIST ARG_CLI_EXECUTABLE)
+      if(TARGET rigforge)
+        rigforge_add_test_executable(test_${layer}_${stem} ${layer} SOURCES ${source}
+                                     LIBRARIES ${ARG_UNPARSED_ARGUMENTS} LABEL cli)
+        target_compile_definitions(test_${layer}_${stem} PRIVATE RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
+        add_dependencies(test_${layer}_${stem} rigforge)
+      endif()
+    else()
+      rigforge_add_test_executable(test_${layer}_${stem} ${layer} SOURCES ${source}
+                                   LIBRARIES ${ARG_UNPARSED_ARGUMENTS} LABEL ${label})
+    endif()
   endforeach()
-  rigforge_add_test_executable(test_${layer} ${layer} SOURCES ${test_sources} LIBRARIES ${ARG_UNPARSED_ARGUMENTS})
+  rigforge_add_test_executable(test_${layer} ${layer} SOURCES ${test_sources} LIBRARIES ${ARG_UNPARSED_ARGUMENTS}
+                               LABEL ${label})
 endfunction()
 
 rigforge_add_tests(core rigforge::core)
@@ -88,21 +109,19 @@ rigforge_add_tests(rig rigforge::rig rigforge::io)
 rigforge_add_tests(editor rigforge::editor rigforge::kinematics)
 rigforge_add_tests(render rigforge::render rigforge::io)
 rigforge_add_tests(eval rigforge::eval rigforge::io)
-# The study runs draw contact sheets (Mesa), so they have an executable of their own named like the render tests.
-rigforge_add_tests(study rigforge::study rigforge::io rigforge::rig rigforge::render OWN_EXECUTABLE run_render)
-target_compile_definitions(test_study_run_render PRIVATE RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
-add_dependencies(test_study_run_render rigforge)
-rigforge_add_tests(batch rigforge::batch rigforge::io rigforge::rig OWN_EXECUTABLE run)
-target_compile_definitions(test_batch_run PRIVATE RIGFORGE_CLI_EXE="$<TARGET_FILE:rigforge>")
-add_dependencies(test_batch_run rigforge)
+# The study runs draw contact sheets (Mesa), so their executable is named like the render tests.
+rigforge_add_tests(study rigforge::study rigforge::io rigforge::rig rigforge::render CLI_EXECUTABLE run_render)
+rigforge_add_tests(batch rigforge::batch rigforge::io rigforge::rig CLI_EXECUTABLE run)
 # A real Slurm: the test starts a single-node cluster, submits batches as job arrays, cancels and resumes one
 # (exit 77, skipped with its reason, where the daemons cannot run).
-add_test(NAME BatchSlurm.ArraysRunCancelAndResumeOnASingleNodeCluster
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_cluster_test.sh $<TARGET_FILE:rigforge> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_BINARY_DIR}/test-output/BatchSlurm ${RIGFORGE_MODELS_DIR})
-set_tests_properties(BatchSlurm.ArraysRunCancelAndResumeOnASingleNodeCluster PROPERTIES LABELS batch
-                     SKIP_RETURN_CODE 77 TIMEOUT 900)
-rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo)
+if(TARGET rigforge)
+  add_test(NAME BatchSlurm.ArraysRunCancelAndResumeOnASingleNodeCluster
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_cluster_test.sh $<TARGET_FILE:rigforge>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/BatchSlurm ${RIGFORGE_MODELS_DIR})
+  set_tests_properties(BatchSlurm.ArraysRunCancelAndResumeOnASingleNodeCluster PROPERTIES LABELS cli
+                       SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+rigforge_add_tests(apps rigforge_cli OWN_EXECUTABLE render demo CLI)
 # The editor end to end: each test runs rigforge-studio with a script on an Xvfb display of its own.
 if(TARGET rigforge-studio)
   rigforge_add_tests(studio rigforge::io rigforge::render rigforge::armature)
