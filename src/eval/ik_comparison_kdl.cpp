@@ -78,8 +78,10 @@ Result<IkSolverStats> measureKdl(KdlSolver which, const IkBenchChain& bench, IkT
   if (which == KdlSolver::kLma) {
     Eigen::Matrix<double, 6, 1> weights;
     weights << 1.0, 1.0, 1.0, 0.0, 0.0, 0.0;
-    // LMA's eps bounds E = |L·Δx|², the squared position error.
-    lma = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, weights, tolerance * tolerance);
+    // LMA stops when |L·Δx| < eps (its CartToJnt compares the norm of the weighted error, though its header
+    // speaks of E = |L·Δx|²): eps is the position tolerance itself. (Given its square, KDL solved 1 000×
+    // closer than the tolerance the other solvers stop at, and the comparison was not at equal accuracy.)
+    lma = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, weights, tolerance);
   } else {
     KDL::JntArray lower(variables), upper(variables);
     for (unsigned int v = 0; v < variables; ++v) {

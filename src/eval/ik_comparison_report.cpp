@@ -56,23 +56,27 @@ IkComparison runIkComparison(const IkComparisonOptions& options) {
 
 std::string ikComparisonToTable(const IkComparison& comparison) {
   std::string text;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-11s %6s  %-18s %8s %9s %8s %11s %11s %9s\n", "set", "joints", "solver",
-                "success", "mean it", "p95 it", "µs/solve", "error (m)", "×KDL LMA");
+  char line[384];
+  std::snprintf(line, sizeof line, "%-11s %6s  %-18s %8s %9s %8s %11s %10s %10s %10s %9s\n", "set", "joints",
+                "solver", "success", "mean it", "p95 it", "µs/solve", "err p50 m", "err p95 m", "err max m",
+                "×KDL LMA");
   text += line;
   for (const IkSolverStats& row : comparison.rows) {
-    std::snprintf(line, sizeof line, "%-11s %6d  %-18s %7.1f%% %9.1f %8.0f %11.2f %11.2e %9.1f\n",
+    std::snprintf(line, sizeof line,
+                  "%-11s %6d  %-18s %7.1f%% %9.1f %8.0f %11.2f %10.1e %10.1e %10.1e %9.1f\n",
                   toString(row.set), row.joints, row.solver.c_str(), 100.0 * row.successRate,
-                  row.meanIterations, row.p95Iterations, row.microsecondsPerSolve, row.meanError,
-                  row.ratioToKdlLma);
+                  row.meanIterations, row.p95Iterations, row.microsecondsPerSolve, row.medianError,
+                  row.p95Error, row.maxError, row.ratioToKdlLma);
     text += line;
   }
-  std::snprintf(
-      line, sizeof line,
-      "tolerance %.0e × chain reach, %d iterations at most (KDL LMA 500, NR_JL 100), %d cases per set, "
-      "time of the fastest of %d repetitions; ×KDL LMA = KDL LMA's µs ÷ the row's µs\n",
-      comparison.options.measure.toleranceFraction, comparison.options.measure.maxIterations,
-      comparison.options.casesPerSet, comparison.options.measure.repetitions);
+  std::snprintf(line, sizeof line,
+                "tolerance %.0e × chain reach for every solver (KDL's included), %d iterations at most (KDL "
+                "LMA 500, NR_JL "
+                "100), %d cases per set, time of the fastest of %d repetitions; err = final effector "
+                "distance to the target "
+                "(unreachable: beyond the closest point); ×KDL LMA = KDL LMA's µs ÷ the row's µs\n",
+                comparison.options.measure.toleranceFraction, comparison.options.measure.maxIterations,
+                comparison.options.casesPerSet, comparison.options.measure.repetitions);
   text += line;
   for (const std::string& skipped : comparison.skipped) text += "skipped: " + skipped + "\n";
   return text;
@@ -90,6 +94,9 @@ std::string ikComparisonToJson(const IkComparison& comparison) {
                     {"p95Iterations", row.p95Iterations},
                     {"microsecondsPerSolve", row.microsecondsPerSolve},
                     {"meanError", row.meanError},
+                    {"medianError", row.medianError},
+                    {"p95Error", row.p95Error},
+                    {"maxError", row.maxError},
                     {"ratioToKdlLma", row.ratioToKdlLma}});
   }
   const IkComparisonOptions& options = comparison.options;

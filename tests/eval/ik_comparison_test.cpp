@@ -59,6 +59,10 @@ TEST(IkComparisonHarness, SuccessIsCountedAgainstTheTolerance) {
   EXPECT_EQ(stats->solves, 4);
   EXPECT_DOUBLE_EQ(stats->successRate, 0.5);
   EXPECT_NEAR(stats->meanError, (0.02 + 0.015) / 4, 1e-4);
+  // Errors 0, 0, 0.015, 0.02: the median is the upper middle one, p95 and max the largest.
+  EXPECT_NEAR(stats->medianError, 0.015, 1e-4);
+  EXPECT_NEAR(stats->p95Error, 0.02, 1e-4);
+  EXPECT_NEAR(stats->maxError, 0.02, 1e-4);
   EXPECT_EQ(stats->meanIterations, 0.0);
   options.maxIterations = 200;
   stats = measureSolver(SolverKind::kDampedLeastSquares, chain, IkTargetSet::kReachable, cases, options);
@@ -115,8 +119,9 @@ TEST(IkComparisonReport, JsonAndTableHaveEveryRow) {
   const nlohmann::json json = nlohmann::json::parse(ikComparisonToJson(comparison));
   ASSERT_EQ(json["rows"].size(), comparison.rows.size());
   for (const nlohmann::json& row : json["rows"]) {
-    for (const char* key : {"solver", "set", "joints", "solves", "successRate", "meanIterations",
-                            "p95Iterations", "microsecondsPerSolve", "meanError", "ratioToKdlLma"}) {
+    for (const char* key :
+         {"solver", "set", "joints", "solves", "successRate", "meanIterations", "p95Iterations",
+          "microsecondsPerSolve", "meanError", "medianError", "p95Error", "maxError", "ratioToKdlLma"}) {
       EXPECT_TRUE(row.contains(key)) << key;
     }
     EXPECT_EQ(row["joints"], 3);

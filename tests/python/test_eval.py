@@ -184,6 +184,8 @@ def test_ik_measurements():
     assert stats.success_rate > 0.9 and math.isfinite(stats.mean_error)
     kdl = rigforge.measure_ik_solver("kdl-lma", joints=5, cases=40)
     assert kdl.solver == "kdl-lma" and kdl.success_rate > 0.9
+    for each in (stats, kdl):
+        assert 0.0 <= each.median_error <= each.p95_error <= each.max_error
     tracking = rigforge.measure_ik_solver("dls", joints=10, target_set="tracking", cases=20)
     assert tracking.target_set == "tracking"
     with pytest.raises(rigforge.UsageError, match="solver: expected jacobian-transpose, .*kdl-nr-jl, found 'magic'"):

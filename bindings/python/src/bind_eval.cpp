@@ -12,10 +12,10 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "errors.hpp"
+#include "json_values.hpp"
 #include "names.hpp"
 #include "progress.hpp"
 #include "rig_inputs.hpp"
-#include "json_values.hpp"
 #include "rig_options.hpp"
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/eval/ik_comparison.hpp"
@@ -532,6 +532,9 @@ void bindIkComparison(py::module_& module) {
       .def_readonly("microseconds_per_solve", &IkSolverStats::microsecondsPerSolve,
                     "float: fastest repetition")
       .def_readonly("mean_error", &IkSolverStats::meanError, "float: metres")
+      .def_readonly("median_error", &IkSolverStats::medianError, "float: metres")
+      .def_readonly("p95_error", &IkSolverStats::p95Error, "float: metres")
+      .def_readonly("max_error", &IkSolverStats::maxError, "float: metres")
       .def_readonly("ratio_to_kdl_lma", &IkSolverStats::ratioToKdlLma,
                     "float: KDL LMA µs ÷ this solver's (0: not run)")
       .def("__repr__", [](const IkSolverStats& s) {

@@ -51,6 +51,9 @@ struct IkSolverStats {
   double p95Iterations = 0.0;
   double microsecondsPerSolve = 0.0;  // steady_clock, the fastest repetition over all cases, per solve
   double meanError = 0.0;      // final effector distance to the target (unreachable: beyond the closest), m
+  double medianError = 0.0;    // the same distance's median over the solves, m
+  double p95Error = 0.0;       // its 95th percentile, m
+  double maxError = 0.0;       // its largest value, m
   double ratioToKdlLma = 0.0;  // KDL LMA's µs per solve ÷ this solver's on the same set (0 when not run)
 };
 
