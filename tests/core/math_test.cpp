@@ -48,6 +48,28 @@ TEST(Math, FromMatrixRoundTrip) {
   }
 }
 
+TEST(Math, FromMatrixOfNearlyUniformScalesGivesTheSvdPolarRotation) {
+  // Parents whose scales are uniform but for float noise, as Assimp's decompositions give them, make composed
+  // matrices that are orthogonal within 10⁻⁶ after their column scales are divided out: the rotation must be
+  // the polar factor of the double-precision SVD, to float precision, and the shear reported near zero.
+  std::mt19937 random(21);
+  std::uniform_real_distribution<float> noise(-1e-6f, 1e-6f);
+  for (int trial = 0; trial < 200; ++trial) {
+    Transform parent = randomTransform(random, true);
+    parent.scale += Vec3(noise(random), noise(random), noise(random));
+    const Transform child = randomTransform(random, true);
+    const Mat4 product = parent.matrix() * child.matrix();
+    float shear = -1.0f;
+    const Transform composed = Transform::fromMatrix(product, &shear);
+    EXPECT_LT(shear, 1e-5f);
+    Eigen::Matrix3d linear = product.topLeftCorner<3, 3>().cast<double>();
+    for (int axis = 0; axis < 3; ++axis) linear.col(axis).normalize();
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(linear, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Quaterniond polar(Eigen::Matrix3d(svd.matrixU() * svd.matrixV().transpose()));
+    EXPECT_LT(composed.rotation.cast<double>().angularDistance(polar), 1e-6) << "trial " << trial;
+  }
+}
+
 TEST(Math, FromMatrixReportsShear) {
   Mat4 sheared = Mat4::Identity();
   sheared(0, 1) = 0.5f;
@@ -67,6 +89,19 @@ TEST(Math, CompositionMatchesMatrixProductForUniformParentScale) {
   std::mt19937 random(7);
   for (int trial = 0; trial < 100; ++trial) {
     const Transform parent = randomTransform(random, true);
+    const Transform child = randomTransform(random, trial % 2 == 0);
+    const Mat4 composed = (parent * child).matrix();
+    EXPECT_LT((composed - parent.matrix() * child.matrix()).cwiseAbs().maxCoeff(), 1e-4f)
+        << "trial " << trial;
+  }
+}
+
+TEST(Math, CompositionWithAParentScaleUniformButForFloatNoiseMatchesTheMatrixProduct) {
+  std::mt19937 random(9);
+  std::uniform_real_distribution<float> noise(-1e-6f, 1e-6f);
+  for (int trial = 0; trial < 100; ++trial) {
+    Transform parent = randomTransform(random, true);
+    parent.scale += Vec3(noise(random), noise(random), noise(random));
     const Transform child = randomTransform(random, trial % 2 == 0);
     const Mat4 composed = (parent * child).matrix();
     EXPECT_LT((composed - parent.matrix() * child.matrix()).cwiseAbs().maxCoeff(), 1e-4f)

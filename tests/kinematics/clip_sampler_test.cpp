@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "support/test_math.hpp"
@@ -78,6 +79,31 @@ TEST(ClipSampler, LinearRotationMatchesExactSlerpForNearAndFarKeys) {
     const Quat sampled = samplePose(skeleton, clip, u).local[0].rotation;
     EXPECT_LT(angleBetween(sampled, slerpShortest(a, b, u)), 1e-5f) << "trial " << trial;
     EXPECT_NEAR(sampled.norm(), 1.0f, 1e-6f);
+  }
+}
+
+TEST(ClipSampler, LinearRotationIsExactToFloatPrecisionAtEveryKeyDistance) {
+  // Key pairs from 0.05° to 175° apart, across every switch between series lengths and the trigonometric
+  // fallback: each sample within a few float ulps of the double-precision slerp.
+  const Skeleton skeleton = twoJoints();
+  std::mt19937 random(17);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int step = 0; step < 120; ++step) {
+    const float degrees = 0.05f * std::pow(3500.0f, static_cast<float>(step) / 119.0f);
+    const Quat a = testing::randomRotation(random, 3.1f);
+    const Eigen::Vector3f axis =
+        Eigen::Vector3f(unit(random), unit(random), unit(random)) - Eigen::Vector3f::Constant(0.5f);
+    const Quat b = a * Quat(Eigen::AngleAxisf(degrees * kHalfPi / 90.0f, axis.normalized()));
+    AnimationClip clip;
+    clip.tracksFor(0).rotation.times = {0.0f, 1.0f};
+    clip.tracksFor(0).rotation.values = {a, step % 2 == 0 ? b : Quat(-b.coeffs())};
+    for (const float u : {0.013f, 0.25f, 0.5f, 0.77f, 0.999f}) {
+      const Quat sampled = samplePose(skeleton, clip, u).local[0].rotation;
+      const Eigen::Quaterniond exact = a.cast<double>().slerp(u, b.cast<double>());
+      const double sameSign = sampled.cast<double>().dot(exact) < 0.0 ? -1.0 : 1.0;
+      EXPECT_LT((sameSign * sampled.cast<double>().coeffs() - exact.coeffs()).cwiseAbs().maxCoeff(), 3e-7)
+          << degrees << "° apart, u " << u;
+    }
   }
 }
 

@@ -15,9 +15,9 @@ using Mat4 = Eigen::Matrix4f;
 // A rigid transform with scale, stored as translation, unit quaternion and per-axis scale and applied as
 // T·R·S to column vectors (glTF's convention). This is how joints store local rest and pose transforms.
 struct Transform {
-  Vec3 translation = Vec3::Zero();    // in the parent's space, metres
-  Quat rotation = Quat::Identity();   // unit quaternion
-  Vec3 scale = Vec3::Ones();          // per-axis scale factors, applied before the rotation
+  Vec3 translation = Vec3::Zero();   // in the parent's space, metres
+  Quat rotation = Quat::Identity();  // unit quaternion
+  Vec3 scale = Vec3::Ones();         // per-axis scale factors, applied before the rotation
 
   static Transform identity() { return {}; }
 
@@ -32,8 +32,9 @@ struct Transform {
   Vec3 apply(const Vec3& point) const { return translation + rotation * scale.cwiseProduct(point); }
 };
 
-// Composition parent·child. Exact when `parent.scale` is uniform; with non-uniform parent scale the result is
-// the TRS closest to the matrix product (the same limitation as glTF's TRS nodes).
+// Composition parent·child. Exact when `parent.scale` is uniform (to within 10⁻⁵ of its size: float noise of
+// decomposed matrices counts as uniform); with non-uniform parent scale the result is the TRS closest to the
+// matrix product (the same limitation as glTF's TRS nodes).
 Transform operator*(const Transform& parent, const Transform& child);
 
 // True when every component is finite.
