@@ -37,26 +37,16 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
   }
   if (frames * nc > 0) metrics.effectorErrorMean = errorSum / static_cast<double>(frames * nc);
 
-  // Rotation divergence of matched joints: baked against imitated model rotations.
-  const Skeleton& target = retargeter.target();
-  std::vector<Transform> imitated(nt);
-  std::vector<Transform> baked(nt);
+  // Rotation divergence of matched joints: baked against imitated model rotations (the same joints every
+  // frame).
   double angleSum = 0.0;
-  size_t angles = 0;
-  for (size_t f = 0; f < frames; ++f) {
-    computeWorldTransforms(target.parents,
-                           std::span<const Transform>(record.imitatedLocal.data() + f * nt, nt), imitated);
-    computeWorldTransforms(target.parents, std::span<const Transform>(record.finalLocal.data() + f * nt, nt),
-                           baked);
-    for (size_t j = 0; j < nt; ++j) {
-      if (!retargeter.correspondences()[j].source.valid()) continue;
-      const double angle = imitated[j].rotation.angularDistance(baked[j].rotation);
-      angleSum += angle;
-      ++angles;
-      metrics.rotationDivergenceMax = std::max(metrics.rotationDivergenceMax, angle);
-    }
+  for (size_t f = 0; f < record.rotationDivergenceMean.size(); ++f) {
+    angleSum += record.rotationDivergenceMean[f];
+    metrics.rotationDivergenceMax =
+        std::max(metrics.rotationDivergenceMax, static_cast<double>(record.rotationDivergenceMax[f]));
   }
-  if (angles > 0) metrics.rotationDivergenceMean = angleSum / static_cast<double>(angles);
+  if (!record.rotationDivergenceMean.empty())
+    metrics.rotationDivergenceMean = angleSum / static_cast<double>(record.rotationDivergenceMean.size());
 
   // Feet: sliding before/after, penetration.
   std::vector<std::uint8_t> anyContact(frames, 0);
@@ -98,7 +88,8 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
     metrics.sourceFootSlidingCm = sourceSliding / static_cast<double>(nf);
   }
   metrics.contactFrames = static_cast<int>(std::count(anyContact.begin(), anyContact.end(), std::uint8_t{1}));
-  metrics.boneLengthChangeMax = maxBoneLengthChange(target, record.finalPositions, retargeter.targetPelvis());
+  metrics.boneLengthChangeMax =
+      maxBoneLengthChange(retargeter.target(), record.finalPositions, retargeter.targetPelvis());
   metrics.jitter = meanAcceleration(record.finalPositions, record.joints, record.times);
   return metrics;
 }

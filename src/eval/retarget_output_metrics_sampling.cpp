@@ -47,9 +47,8 @@ SampledMotion sampleMotion(const MeasureSetup& setup, const ClipFootContacts& co
   Pose outputPose = Pose::rest(setup.outputSkeleton);
   std::vector<Transform> sourceWorld(ns);
   std::vector<Transform> outputWorld(no);
-  const auto lowestOf = [&](int joint) {
-    return lowestHullPoint(setup.hull, joint, outputWorld, setup.outputUp);
-  };
+  HullHeights heights;
+  const auto lowestOf = [&](int joint) { return heights.lowest(setup.hull, joint); };
   double angleSum = 0.0;
   size_t angles = 0;
   metrics.divergenceDeg.assign(frames, 0.0f);
@@ -59,6 +58,7 @@ SampledMotion sampleMotion(const MeasureSetup& setup, const ClipFootContacts& co
     outputSampler.sample(times[f], outputPose);
     computeWorldTransforms(setup.sourceSkeleton.parents, sourcePose.local, sourceWorld);
     computeWorldTransforms(setup.outputSkeleton.parents, outputPose.local, outputWorld);
+    heights.measure(outputWorld, setup.outputUp);
     for (size_t j = 0; j < ns; ++j) motion.sourcePositions[f * ns + j] = sourceWorld[j].translation;
     for (size_t j = 0; j < no; ++j) motion.outputPositions[f * no + j] = outputWorld[j].translation;
     float lowest = std::numeric_limits<float>::max();

@@ -9,11 +9,10 @@ namespace {
 
 bool rotationDiffers(const Quat& a, const Quat& b) { return 1.0f - std::abs(a.dot(b)) > 1e-6f; }
 
-}  // namespace
-
-AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> locals,
-                       std::span<const float> times, const std::string& name, int skeletonIndex,
-                       BakedTracks tracks) {
+// bakeClip over any storage: `localAt(f, j)` is joint j's local transform at frame f.
+template <typename LocalAt>
+AnimationClip bakeFrames(const Skeleton& skeleton, LocalAt&& localAt, std::span<const float> times,
+                         const std::string& name, int skeletonIndex, BakedTracks tracks) {
   AnimationClip clip;
   clip.name = name;
   clip.skeleton = skeletonIndex;
@@ -26,7 +25,7 @@ AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> loca
     bool moves = every;
     bool scales = every;
     for (size_t f = 0; f < frames; ++f) {
-      const Transform& local = locals[f * joints + j];
+      const Transform local = localAt(f, j);
       rotates = rotates || rotationDiffers(local.rotation, rest.rotation);
       moves = moves || (local.translation - rest.translation).norm() > 1e-6f;
       scales = scales || (local.scale - rest.scale).norm() > 1e-6f;
@@ -37,15 +36,15 @@ AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> loca
     const std::vector<float> keyTimes(times.begin(), times.end());
     if (moves) {
       joint.translation.times = keyTimes;
-      for (size_t f = 0; f < frames; ++f)
-        joint.translation.values.push_back(locals[f * joints + j].translation);
+      joint.translation.values.reserve(frames);
+      for (size_t f = 0; f < frames; ++f) joint.translation.values.push_back(localAt(f, j).translation);
     }
     if (rotates) {
       joint.rotation.times = keyTimes;
       joint.rotation.values.reserve(frames);
-      Quat previous = locals[j].rotation;
+      Quat previous = frames > 0 ? localAt(0, j).rotation : Quat::Identity();
       for (size_t f = 0; f < frames; ++f) {
-        Quat value = locals[f * joints + j].rotation.normalized();
+        Quat value = localAt(f, j).rotation.normalized();
         if (value.dot(previous) < 0.0f) value.coeffs() = -value.coeffs();
         joint.rotation.values.push_back(value);
         previous = value;
@@ -53,11 +52,29 @@ AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> loca
     }
     if (scales) {
       joint.scale.times = keyTimes;
-      for (size_t f = 0; f < frames; ++f) joint.scale.values.push_back(locals[f * joints + j].scale);
+      joint.scale.values.reserve(frames);
+      for (size_t f = 0; f < frames; ++f) joint.scale.values.push_back(localAt(f, j).scale);
     }
     clip.tracks.push_back(std::move(joint));
   }
   return clip;
+}
+
+}  // namespace
+
+AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> locals,
+                       std::span<const float> times, const std::string& name, int skeletonIndex,
+                       BakedTracks tracks) {
+  const size_t joints = static_cast<size_t>(skeleton.jointCount());
+  return bakeFrames(
+      skeleton, [&](size_t f, size_t j) -> const Transform& { return locals[f * joints + j]; }, times, name,
+      skeletonIndex, tracks);
+}
+
+AnimationClip bakeClip(const Skeleton& skeleton, const PoseFrames& frames, std::span<const float> times,
+                       const std::string& name, int skeletonIndex, BakedTracks tracks) {
+  return bakeFrames(
+      skeleton, [&](size_t f, size_t j) { return frames.local(f, j); }, times, name, skeletonIndex, tracks);
 }
 
 }  // namespace rigforge

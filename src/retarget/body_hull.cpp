@@ -140,10 +140,26 @@ BodyHull makeBodyHull(const Character& character, int skeletonIndex, std::span<c
   return hull;
 }
 
-float lowestHullPoint(const BodyHull& hull, int joint, std::span<const Transform> world, const Vec3& up) {
+void HullHeights::measure(std::span<const Transform> world, const Vec3& up) {
+  axes_.resize(world.size());
+  for (size_t j = 0; j < world.size(); ++j) {
+    const Transform& transform = world[j];
+    axes_[j] << transform.scale.cwiseProduct(transform.rotation.conjugate() * up),
+        transform.translation.dot(up);
+  }
+}
+
+float HullHeights::lowest(const BodyHull& hull, int joint) const {
   float lowest = std::numeric_limits<float>::max();
-  for (const BodyHull::Point& point : hull.pointsOf(joint))
-    lowest = std::min(lowest, place(point, world).dot(up));
+  for (const BodyHull::Point& point : hull.pointsOf(joint)) {
+    float height = 0.0f;
+    for (size_t i = 0; i < 4; ++i) {
+      if (point.weights[i] <= 0.0f) continue;
+      const Vec4& axis = axes_[static_cast<size_t>(point.joints[i])];
+      height += point.weights[i] * (axis.w() + axis.head<3>().dot(point.local[i]));
+    }
+    lowest = std::min(lowest, height);
+  }
   return lowest;
 }
 

@@ -189,6 +189,7 @@ Status readRetargetOptions(const json& object, const std::string& path, const st
       read.bake.fps = bake.get<float>("fps", read.bake.fps);
       read.bake.clipName = bake.get<std::string>("clipName", read.bake.clipName);
       read.bake.keepTargetClips = bake.get<bool>("keepTargetClips", read.bake.keepTargetClips);
+      read.bake.recordPoses = bake.get<bool>("recordPoses", read.bake.recordPoses);
     });
   });
   if (!status) return status;
@@ -244,7 +245,8 @@ json toJson(const RetargetOptions& options) {
           {"bake",
            {{"fps", options.bake.fps},
             {"clipName", options.bake.clipName},
-            {"keepTargetClips", options.bake.keepTargetClips}}}};
+            {"keepTargetClips", options.bake.keepTargetClips},
+            {"recordPoses", options.bake.recordPoses}}}};
 }
 
 }  // namespace rigforge

@@ -41,7 +41,7 @@ void holdAtHeight(Vec3& goal, const Vec3& up, float height, float weight) {
 // Contacts on the source's feet (detected even when they are not pinned, so that sliding is reported
 // either way); the source's floor is where its feet stand in them.
 void Retargeter::mapFloor(RunContext& context, RetargetRecord& record) const {
-  const size_t frames = context.frames, nt = context.nt, nc = context.nc, nf = context.nf;
+  const size_t frames = context.frames, nc = context.nc, nf = context.nf;
   std::vector<Vec3> ankles(frames);
   for (size_t k = 0; k < nf; ++k) {
     for (size_t f = 0; f < frames; ++f) ankles[f] = context.sourceAnkles[f * nf + k];
@@ -56,7 +56,7 @@ void Retargeter::mapFloor(RunContext& context, RetargetRecord& record) const {
     if (options_.contacts.mapFloor && nf > 0)
       record.lifts[f] = std::max(0.0f, record.floorHeight - (context.bodyLowest[f] + offset));
     const Vec3 shift = (offset + record.lifts[f]) * context.targetUp;
-    raisePelvis(record.imitatedLocal[f * nt + static_cast<size_t>(targetPelvis_)], shift);
+    raisePelvis(context.imitated.translations[f], shift);
     for (size_t c = 0; c < nc; ++c) {
       record.freeTargets[f * nc + c] += shift;
       context.chainRoots[f * nc + c] += shift;

@@ -40,12 +40,14 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   if (Status status = solveFrames(context, record); !status) return status.error();
   smoothCorrections(context, record);
   if (Status status = recordBakedPoses(context, record); !status) return status.error();
-  for (const Transform& local : record.finalLocal) {
-    if (!isFinite(local))
-      return makeError(ErrorCode::kInvalidData, "expected finite retargeted poses, found NaN", clip.name);
+  if (!context.baked.finite())
+    return makeError(ErrorCode::kInvalidData, "expected finite retargeted poses, found NaN", clip.name);
+  if (options_.bake.recordPoses) {
+    record.imitatedLocal = context.imitated.toTransforms();
+    record.finalLocal = context.baked.toTransforms();
   }
   result.clip =
-      bakeClip(bakeTarget_, record.finalLocal, context.times,
+      bakeClip(bakeTarget_, context.baked, context.times,
                options_.bake.clipName.empty() ? clip.name : options_.bake.clipName, targetSkeletonIndex);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!reportProgress(progress, 1.0f, "baking")) return cancelledError("baking");
@@ -103,9 +105,10 @@ Status Retargeter::startRun(const AnimationClip& clip, RunContext& context, Reta
   record.joints = static_cast<int>(nt);
   record.chains = static_cast<int>(nc);
   record.times = context.times;
-  record.imitatedLocal.resize(frames * nt);
-  record.finalLocal.resize(frames * nt);
+  context.imitated = PoseFrames::repeat(target_.restPose, targetPelvis_, frames);
   record.finalPositions.resize(frames * nt);
+  record.rotationDivergenceMean.resize(frames, 0.0f);
+  record.rotationDivergenceMax.resize(frames, 0.0f);
   record.freeTargets.resize(frames * nc);
   record.goals.resize(frames * nc);
   record.effectors.resize(frames * nc);
@@ -129,11 +132,11 @@ Status Retargeter::imitateFrames(const AnimationClip& clip, RunContext& context,
   return {};
 }
 
-// Steps 1-4 for one frame: the imitated target pose (in record.imitatedLocal), the source limb vectors, the
+// Steps 1-4 for one frame: the imitated target pose (in context.imitated), the source limb vectors, the
 // chain roots and the free (rescaled) effector targets.
 void Retargeter::imitateFrame(size_t f, ClipSampler& sampler, RunContext& context,
                               RetargetRecord& record) const {
-  const size_t nt = context.nt, nc = context.nc;
+  const size_t nc = context.nc;
   sampler.sample(context.times[f], context.sourcePose);
   computeWorldTransforms(source_.parents, context.sourcePose.local, context.sourceWorld);
   for (size_t j = 0; j < context.ns; ++j) context.sourceModel[j] = context.sourceWorld[j].rotation;
@@ -153,8 +156,7 @@ void Retargeter::imitateFrame(size_t f, ClipSampler& sampler, RunContext& contex
         (parent.rotation.conjugate() * (root - parent.translation)).cwiseQuotient(parent.scale);
   }
   computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
-  std::copy(context.targetPose.local.begin(), context.targetPose.local.end(),
-            record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>(f * nt));
+  context.imitated.store(f, context.targetPose);
   for (size_t c = 0; c < nc; ++c) {
     const RetargetChain& chain = chains_[c];
     const Vec3 vector =
@@ -163,14 +165,15 @@ void Retargeter::imitateFrame(size_t f, ClipSampler& sampler, RunContext& contex
     context.sourceVectors[f * nc + c] = vector;
     const Vec3& chainRoot = context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation;
     context.chainRoots[f * nc + c] = chainRoot;
-    record.freeTargets[f * nc + c] =
-        rescaleEffectorTarget(chainRoot, vector, chain.sourceLength, chain.targetLength, options_.limbScaleOf(chain.label));
+    record.freeTargets[f * nc + c] = rescaleEffectorTarget(
+        chainRoot, vector, chain.sourceLength, chain.targetLength, options_.limbScaleOf(chain.label));
   }
 }
 
 // For one imitated frame, what the contacts need: the source's ankles and the lowest joints of its feet and
 // hands, and the target's clearances (ankle and wrist over their lowest hull points) and lowest body point.
 void Retargeter::measureExtremities(size_t f, RunContext& context, RetargetRecord& record) const {
+  context.heights.measure(context.targetWorld, context.targetUp);
   const size_t nf = context.nf, nh = context.nh;
   const Vec3& sourceUp = context.sourceUp;
   float lowest = std::numeric_limits<float>::max();
@@ -199,29 +202,45 @@ void Retargeter::measureExtremities(size_t f, RunContext& context, RetargetRecor
     context.handClearance[f * nh + k] = clearanceOf(hand.targetWrist, hand.targetJoints, context);
   }
   float body = std::numeric_limits<float>::max();
-  for (int joint : bodyJoints_)
-    body = std::min(body, lowestHullPoint(hull_, joint, context.targetWorld, context.targetUp));
+  for (int joint : bodyJoints_) body = std::min(body, context.heights.lowest(hull_, joint));
   context.bodyLowest[f] = body;
 }
 
 // Positions of what is baked, for the record: joints, the lowest hull point of the body and of each foot,
-// and the chain effectors.
+// and the chain effectors; and how far the baked model rotations of matched joints turned from the imitated
+// ones.
 Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record) const {
   const size_t nt = context.nt, nc = context.nc, nf = context.nf;
   const Vec3& up = context.targetUp;
+  std::copy(target_.restPose.begin(), target_.restPose.end(), context.targetPose.local.begin());
+  Pose imitatedPose = context.targetPose;
+  std::vector<Transform> imitatedWorld(nt);
+  std::vector<float> jointLowest(nt);  // per joint: its lowest hull point along up, this frame
   for (size_t f = 0; f < context.frames; ++f) {
     if (!context.reportFrame(f, 0.62f, 0.88f, "baking")) return cancelledError("baking");
-    const std::span<const Transform> local(record.finalLocal.data() + f * nt, nt);
-    computeWorldTransforms(target_.parents, local, context.targetWorld);
+    context.baked.load(f, context.targetPose);
+    computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
+    context.imitated.load(f, imitatedPose);
+    computeWorldTransforms(target_.parents, imitatedPose.local, imitatedWorld);
+    double angleSum = 0.0;
+    float angleMax = 0.0f;
+    int angles = 0;
+    for (size_t j = 0; j < nt; ++j) {
+      if (!correspondences_[j].source.valid()) continue;
+      const float angle = imitatedWorld[j].rotation.angularDistance(context.targetWorld[j].rotation);
+      angleSum += angle;
+      angleMax = std::max(angleMax, angle);
+      ++angles;
+    }
+    record.rotationDivergenceMean[f] = angles > 0 ? static_cast<float>(angleSum / angles) : 0.0f;
+    record.rotationDivergenceMax[f] = angleMax;
     for (size_t j = 0; j < nt; ++j) record.finalPositions[f * nt + j] = context.targetWorld[j].translation;
-    float lowest = std::numeric_limits<float>::max();
-    for (size_t j = 0; j < nt; ++j)
-      lowest = std::min(lowest, lowestHullPoint(hull_, static_cast<int>(j), context.targetWorld, up));
-    record.lowestPoints[f] = lowest;
+    context.heights.measure(context.targetWorld, up);
+    for (size_t j = 0; j < nt; ++j) jointLowest[j] = context.heights.lowest(hull_, static_cast<int>(j));
+    record.lowestPoints[f] = *std::min_element(jointLowest.begin(), jointLowest.end());
     for (size_t k = 0; k < nf; ++k) {
       float sole = std::numeric_limits<float>::max();
-      for (int joint : feet_[k].targetJoints)
-        sole = std::min(sole, lowestHullPoint(hull_, joint, context.targetWorld, up));
+      for (int joint : feet_[k].targetJoints) sole = std::min(sole, jointLowest[static_cast<size_t>(joint)]);
       record.soleHeights[f * nf + k] = sole;
     }
     for (size_t c = 0; c < nc; ++c)
@@ -231,22 +250,22 @@ Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record)
   return {};
 }
 
-// Moves the pelvis (its local transform `pelvis`) by `shift`, target model space.
-void Retargeter::raisePelvis(Transform& pelvis, const Vec3& shift) const {
+// Moves the pelvis (its local translation `pelvis`) by `shift`, target model space.
+void Retargeter::raisePelvis(Vec3& pelvis, const Vec3& shift) const {
   const int pelvisParent = target_.parents[static_cast<size_t>(targetPelvis_)];
   if (pelvisParent == kNoParent) {
-    pelvis.translation += shift;
+    pelvis += shift;
   } else {
     const Transform& parent = targetRestWorld_[static_cast<size_t>(pelvisParent)];
-    pelvis.translation += (parent.rotation.conjugate() * shift).cwiseQuotient(parent.scale);
+    pelvis += (parent.rotation.conjugate() * shift).cwiseQuotient(parent.scale);
   }
 }
 
-// Height of `top` over the lowest hull point of `joints` in the current target pose.
+// Height of `top` over the lowest hull point of `joints` in the current target pose (context.heights
+// measured).
 float Retargeter::clearanceOf(int top, const std::vector<int>& joints, const RunContext& context) const {
   float lowest = std::numeric_limits<float>::max();
-  for (int joint : joints)
-    lowest = std::min(lowest, lowestHullPoint(hull_, joint, context.targetWorld, context.targetUp));
+  for (int joint : joints) lowest = std::min(lowest, context.heights.lowest(hull_, joint));
   return context.targetWorld[static_cast<size_t>(top)].translation.dot(context.targetUp) - lowest;
 }
 

@@ -6,6 +6,8 @@
 #include "ik_cleanup.hpp"
 #include "joint_imitation.hpp"
 #include "rigforge/core/progress.hpp"
+#include "rigforge/kinematics/pose_frames.hpp"
+#include "rigforge/retarget/body_hull.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 
 namespace rigforge {
@@ -27,9 +29,12 @@ struct Retargeter::RunContext {
   std::vector<Transform> sourceWorld;
   std::vector<Quat> sourceModel;
   std::vector<Quat> sourceDelta;
-  Pose targetPose;
+  Pose targetPose;      // rest translations and scales, but the pelvis's: frames load into it
+  PoseFrames imitated;  // per frame, after steps 1-3 (and the floor's lift of step 6)
+  PoseFrames baked;     // per frame, what is baked: the imitated poses after steps 5 and 7
   std::vector<Transform> targetWorld;
   std::vector<Quat> targetModel;
+  HullHeights heights;               // of the current target pose (targetWorld) along targetUp
   ImitationJob imitation;            // steps 1-2, bound to the poses above
   std::vector<Vec3> sourceVectors;   // frames × chains: source limb vectors in target model space
   std::vector<float> clearance;      // frames × feet: ankle height over the foot's lowest hull point, metres

@@ -8,19 +8,17 @@
 
 namespace rigforge {
 
-// Step 5 for every frame, from its imitated pose into record.finalLocal.
+// Step 5 for every frame, from its imitated pose (context.imitated) into context.baked.
 Status Retargeter::solveFrames(RunContext& context, RetargetRecord& record) const {
-  const size_t nt = context.nt;
   context.ik.reset();
+  context.baked = context.imitated;
+  std::copy(target_.restPose.begin(), target_.restPose.end(), context.targetPose.local.begin());
   for (size_t f = 0; f < context.frames; ++f) {
     if (!context.reportFrame(f, 0.33f, 0.62f, "solving")) return cancelledError("solving");
-    std::copy(record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>(f * nt),
-              record.imitatedLocal.begin() + static_cast<std::ptrdiff_t>((f + 1) * nt),
-              context.targetPose.local.begin());
+    context.imitated.load(f, context.targetPose);
     computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
     solveFrame(f, context, record);
-    std::copy(context.targetPose.local.begin(), context.targetPose.local.end(),
-              record.finalLocal.begin() + static_cast<std::ptrdiff_t>(f * nt));
+    context.baked.store(f, context.targetPose);
   }
   return {};
 }
@@ -37,7 +35,8 @@ void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& recor
     if (!spine && chain.foot < 0) {
       Vec3 goal = rescaleEffectorTarget(
           context.targetWorld[static_cast<size_t>(chain.targetJoints.front())].translation,
-          context.sourceVectors[f * nc + c], chain.sourceLength, chain.targetLength, options_.limbScaleOf(chain.label));
+          context.sourceVectors[f * nc + c], chain.sourceLength, chain.targetLength,
+          options_.limbScaleOf(chain.label));
       if (chain.hand >= 0) {
         const size_t k = static_cast<size_t>(chain.hand);
         if (options_.contacts.enabled)
@@ -65,28 +64,26 @@ void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) 
       const size_t j = static_cast<size_t>(joint);
       for (size_t f = 0; f < frames; ++f)
         corrections[f] =
-            record.finalLocal[f * nt + j].rotation * record.imitatedLocal[f * nt + j].rotation.conjugate();
+            context.baked.rotations[f * nt + j] * context.imitated.rotations[f * nt + j].conjugate();
       smoothRotations(corrections, scratch, options_.smoothing.sigma);
       for (size_t f = 0; f < frames; ++f)
-        record.finalLocal[f * nt + j].rotation =
-            (corrections[f] * record.imitatedLocal[f * nt + j].rotation).normalized();
+        context.baked.rotations[f * nt + j] =
+            (corrections[f] * context.imitated.rotations[f * nt + j]).normalized();
     }
   }
   for (size_t k = 0; k < nf; ++k) {
     const RetargetChain& chain = chains_[static_cast<size_t>(feet_[k].chain)];
     for (size_t f = 0; f < frames; ++f) {
       if (record.feet[k].weight[f] <= 0.0f) continue;
-      std::copy(record.finalLocal.begin() + static_cast<std::ptrdiff_t>(f * nt),
-                record.finalLocal.begin() + static_cast<std::ptrdiff_t>((f + 1) * nt),
-                context.targetPose.local.begin());
+      context.baked.load(f, context.targetPose);
       computeWorldTransforms(target_.parents, context.targetPose.local, context.targetWorld);
       context.ik.reset();
       context.ik.solve(feet_[k].chain, context.targetPose,
                        record.goals[f * nc + static_cast<size_t>(feet_[k].chain)],
                        parentModel(chain.targetJoints.front(), context));
       for (int joint : chain.targetJoints)
-        record.finalLocal[f * nt + static_cast<size_t>(joint)] =
-            context.targetPose.local[static_cast<size_t>(joint)];
+        context.baked.rotations[f * nt + static_cast<size_t>(joint)] =
+            context.targetPose.local[static_cast<size_t>(joint)].rotation;
     }
   }
 }

@@ -78,7 +78,9 @@ struct FloorRun {
   int skeleton = 0;
 };
 
-FloorRun retargetOnto(const Character& source, const Character& target, const RetargetOptions& options = {}) {
+// The baked local poses are kept in the record (frameOf reads them).
+FloorRun retargetOnto(const Character& source, const Character& target, RetargetOptions options = {}) {
+  options.bake.recordPoses = true;
   Result<RetargetSide> sourceSide = prepareRetargetSide(source, 0, &source.clips[0], {}, "source");
   EXPECT_TRUE(sourceSide.ok()) << sourceSide.error().toString();
   Result<RetargetSide> targetSide = prepareRetargetSide(target, -1, nullptr, {}, "target");
@@ -131,8 +133,8 @@ TEST(RetargetFloor, WithoutIkTheBodyStillStandsOnTheTargetsFloor) {
   EXPECT_EQ(run.retargeter.feet().size(), 2u);
   const std::vector<float> gaps = plantedFootGaps(bcn, run);
   ASSERT_GT(gaps.size(), 100u);
-  // Measured: 3.0 cm (the imitated legs are not bent onto the floor; BCN's are longer than CMU's scaled ones),
-  // 103 cm before.
+  // Measured: 3.0 cm (the imitated legs are not bent onto the floor; BCN's are longer than CMU's scaled
+  // ones), 103 cm before.
   EXPECT_LT(std::abs(quantile(gaps, 0.5)), 0.05f) << "median planted-foot gap";
   const RetargetRecord& record = run.result.record;
   for (size_t i = 0; i < record.goals.size(); ++i) EXPECT_TRUE(record.goals[i].allFinite());

@@ -46,8 +46,7 @@ def test_the_record_is_a_set_of_read_only_views(walk, walk_onto_bcn):
     assert frames == walk.clips[0].max_key_count
     assert record.effectors.shape == (frames, chains, 3) and record.goals.shape == (frames, chains, 3)
     assert record.final_positions.shape == (frames, record.joints, 3)
-    assert record.final_rotations.shape == (frames, record.joints, 4)
-    np.testing.assert_allclose(np.linalg.norm(record.final_rotations, axis=2), 1.0, atol=1e-5)
+    assert record.final_rotations.size == 0, "local poses are kept only when asked"
     for array in (record.effectors, record.times, record.final_positions, record.sole_heights):
         assert not array.flags.writeable and not array.flags.owndata
     errors = record.effector_errors
@@ -63,6 +62,24 @@ def test_the_record_is_a_set_of_read_only_views(walk, walk_onto_bcn):
     # The record outlives the result it came from.
     times = rigforge.retarget(walk, walk).record.times
     assert times.shape == (frames,) and np.all(np.diff(times) > 0)
+
+
+def test_the_record_keeps_local_poses_when_asked(walk, bcn, walk_onto_bcn):
+    options = rigforge.RetargetOptions()
+    options.bake.record_poses = True
+    result = rigforge.retarget(walk, bcn, options=options)
+    record = result.record
+    for poses in (record.imitated_rotations, record.final_rotations):
+        assert poses.shape == (record.frames, record.joints, 4)
+        np.testing.assert_allclose(np.linalg.norm(poses, axis=2), 1.0, atol=1e-5)
+    assert record.final_translations.shape == (record.frames, record.joints, 3)
+    np.testing.assert_array_equal(record.final_positions, walk_onto_bcn.record.final_positions)
+    timed = ("secondsPerFrame",)
+    kept = {name: value for name, value in result.metrics.as_dict().items() if name not in timed}
+    assert kept == {name: value for name, value in walk_onto_bcn.metrics.as_dict().items() if name not in timed}
+    divergence = record.rotation_divergence_max
+    assert divergence.shape == (record.frames,) and divergence.max() == pytest.approx(
+        result.metrics.rotation_divergence_max, rel=1e-6)
 
 
 def test_the_baked_clip_plays_what_the_record_says(walk_onto_bcn):

@@ -191,10 +191,13 @@ TEST(Retargeter, MissingArmAndTailLeaveTheirJointsAtRest) {
   withTail.tail = true;
   const Pairing setup = analyse(makeHumanoid(oneArm), makeHumanoid(withTail));
   const AnimationClip clip = makeMotion(setup.source, 60, 23);
+  RetargetOptions options = transferOnly();
+  options.bake.recordPoses = true;
   const RetargetResult result =
       *Retargeter::create(setup.source, setup.sourceAnalysis, setup.target, setup.targetAnalysis,
-                          pairsByLabel(setup.sourceAnalysis, setup.targetAnalysis), transferOnly())
+                          pairsByLabel(setup.sourceAnalysis, setup.targetAnalysis), options)
            ->run(clip);
+  ASSERT_EQ(result.record.finalLocal.size(), static_cast<size_t>(60 * result.record.joints));
   for (const char* name : {"Tail1", "Tail3", "LeftArm", "LeftForeArm"}) {
     const int joint = humanoidJoint(withTail, name);
     ASSERT_GE(joint, 0) << name;
@@ -216,9 +219,13 @@ TEST(Retargeter, IsDeterministic) {
   const AnimationClip clip = makeMotion(setup.source, 60, 29);
   const RetargetResult a = retarget(setup, clip);
   const RetargetResult b = retarget(setup, clip);
-  ASSERT_EQ(a.record.finalLocal.size(), b.record.finalLocal.size());
-  for (size_t i = 0; i < a.record.finalLocal.size(); ++i) {
-    EXPECT_EQ(a.record.finalLocal[i].rotation.coeffs(), b.record.finalLocal[i].rotation.coeffs());
+  ASSERT_EQ(a.clip.tracks.size(), b.clip.tracks.size());
+  ASSERT_FALSE(a.clip.tracks.empty());
+  for (size_t t = 0; t < a.clip.tracks.size(); ++t) {
+    ASSERT_EQ(a.clip.tracks[t].rotation.values.size(), b.clip.tracks[t].rotation.values.size());
+    for (size_t k = 0; k < a.clip.tracks[t].rotation.values.size(); ++k)
+      EXPECT_EQ(a.clip.tracks[t].rotation.values[k].coeffs(), b.clip.tracks[t].rotation.values[k].coeffs());
+    EXPECT_EQ(a.clip.tracks[t].translation.values, b.clip.tracks[t].translation.values);
   }
 }
 

@@ -50,6 +50,8 @@ py::array framesView(const std::vector<Vec3>& values, int frames, py::handle own
 // A frames × joints × N view of one part of Transform records: `offset` bytes into each Transform.
 py::array transformPartView(const std::vector<Transform>& values, int frames, std::size_t offset, int columns,
                             py::handle owner) {
+  // Poses not kept (options.bake.recordPoses off) are an empty (0, 0, columns) array.
+  if (values.empty()) frames = 0;
   const py::ssize_t joints = frames == 0 ? 0 : static_cast<py::ssize_t>(values.size()) / frames;
   const char* base = values.empty() ? nullptr : reinterpret_cast<const char*>(values.data()) + offset;
   py::array view(py::dtype::of<float>(), {static_cast<py::ssize_t>(frames), joints, py::ssize_t{columns}},
@@ -142,7 +144,9 @@ void bindOptions(py::module_& module) {
       .def_readwrite("fps", &BakeOptions::fps,
                      "> 0: resample at this rate; 0: keys at the source's frame times")
       .def_readwrite("clip_name", &BakeOptions::clipName, "empty: the source clip's name")
-      .def_readwrite("keep_target_clips", &BakeOptions::keepTargetClips, "keep the target's own clips too");
+      .def_readwrite("keep_target_clips", &BakeOptions::keepTargetClips, "keep the target's own clips too")
+      .def_readwrite("record_poses", &BakeOptions::recordPoses,
+                     "also keep every frame's local poses in the record (imitated_local_*, final_local_*)");
 
   py::class_<RetargetOptions>(
       module, "RetargetOptions",
@@ -228,33 +232,50 @@ void bindRecord(py::module_& module) {
           },
           "(F,) seconds")
       .def_property_readonly(
+          "rotation_divergence_mean",
+          [](py::object self) {
+            const RetargetRecord& r = self.cast<RetargetRecord&>();
+            return viewOf(r.rotationDivergenceMean.data(), r.rotationDivergenceMean.size(), 0, sizeof(float),
+                          self, false);
+          },
+          "(F,) radians: mean angle between the imitated and the baked model rotations of matched joints")
+      .def_property_readonly(
+          "rotation_divergence_max",
+          [](py::object self) {
+            const RetargetRecord& r = self.cast<RetargetRecord&>();
+            return viewOf(r.rotationDivergenceMax.data(), r.rotationDivergenceMax.size(), 0, sizeof(float),
+                          self, false);
+          },
+          "(F,) radians: the largest of those angles")
+      .def_property_readonly(
           "imitated_translations",
           [](py::object self) {
             const RetargetRecord& r = self.cast<RetargetRecord&>();
             return transformPartView(r.imitatedLocal, r.frames, offsetof(Transform, translation), 3, self);
           },
-          "(F, J, 3) local translations after joint-angle imitation (steps 1–3)")
+          "(F, J, 3) local translations after joint-angle imitation (steps 1–3); empty unless "
+          "bake.record_poses")
       .def_property_readonly(
           "imitated_rotations",
           [](py::object self) {
             const RetargetRecord& r = self.cast<RetargetRecord&>();
             return transformPartView(r.imitatedLocal, r.frames, offsetof(Transform, rotation), 4, self);
           },
-          "(F, J, 4) local rotations x, y, z, w after imitation")
+          "(F, J, 4) local rotations x, y, z, w after imitation; empty unless bake.record_poses")
       .def_property_readonly(
           "final_translations",
           [](py::object self) {
             const RetargetRecord& r = self.cast<RetargetRecord&>();
             return transformPartView(r.finalLocal, r.frames, offsetof(Transform, translation), 3, self);
           },
-          "(F, J, 3) local translations baked")
+          "(F, J, 3) local translations baked; empty unless bake.record_poses")
       .def_property_readonly(
           "final_rotations",
           [](py::object self) {
             const RetargetRecord& r = self.cast<RetargetRecord&>();
             return transformPartView(r.finalLocal, r.frames, offsetof(Transform, rotation), 4, self);
           },
-          "(F, J, 4) local rotations x, y, z, w baked")
+          "(F, J, 4) local rotations x, y, z, w baked; empty unless bake.record_poses")
       .def_property_readonly(
           "final_positions",
           [](py::object self) {

@@ -6,6 +6,7 @@
 #include "rigforge/core/animation.hpp"
 #include "rigforge/core/math.hpp"
 #include "rigforge/core/skeleton.hpp"
+#include "rigforge/kinematics/pose_frames.hpp"
 
 namespace rigforge {
 
@@ -22,5 +23,8 @@ enum class BakedTracks {
 AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> locals,
                        std::span<const float> times, const std::string& name, int skeletonIndex,
                        BakedTracks tracks = BakedTracks::kMoving);
+// The same from compact frames (one per entry of `times`).
+AnimationClip bakeClip(const Skeleton& skeleton, const PoseFrames& frames, std::span<const float> times,
+                       const std::string& name, int skeletonIndex, BakedTracks tracks = BakedTracks::kMoving);
 
 }  // namespace rigforge

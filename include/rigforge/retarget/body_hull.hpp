@@ -43,8 +43,17 @@ struct BodyHull {
 BodyHull makeBodyHull(const Character& character, int skeletonIndex, std::span<const Transform> pose,
                       const Vec3& up = Vec3::UnitY());
 
-// The lowest height along `up` (model space, metres) of joint `joint`'s hull points, skinned by the model
-// transforms `world` (one per joint).
-float lowestHullPoint(const BodyHull& hull, int joint, std::span<const Transform> world, const Vec3& up);
+// Heights along an up axis of hull points skinned by one pose: `measure` keeps, per joint of the pose's model
+// transforms, its height (translation·up) and the up axis in its scaled frame (S·Rᵀ·up), so that a point's
+// height is one dot product per influence (Σ wᵢ·(hᵢ + lᵢ·aᵢ)) rather than a rotation; `lowest` is then the
+// lowest height (model space, metres) of a joint's hull points. No allocation after the first measure.
+class HullHeights {
+ public:
+  void measure(std::span<const Transform> world, const Vec3& up);
+  float lowest(const BodyHull& hull, int joint) const;
+
+ private:
+  std::vector<Vec4> axes_;  // per joint: (S·Rᵀ·up, translation·up)
+};
 
 }  // namespace rigforge

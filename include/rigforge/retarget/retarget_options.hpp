@@ -85,6 +85,7 @@ struct BakeOptions {
   float fps = 0.0f;              // > 0: resample at this rate; 0: keys at the source's frame times
   std::string clipName;          // empty: the source clip's name
   bool keepTargetClips = false;  // keep the target's own clips beside the new one
+  bool recordPoses = false;  // also keep every frame's local poses in the record (imitatedLocal, finalLocal)
 };
 
 // Every choice of the retargeting pipeline, one struct per step, defaults suited to humanoids.

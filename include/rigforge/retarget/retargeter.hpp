@@ -57,25 +57,31 @@ struct RetargetHand {
 // Arrays are frame-major: entry [f · count + i].
 struct RetargetRecord {
   int frames = 0;
-  int joints = 0;                        // target joints
-  int chains = 0;                        // IK chains
-  std::vector<float> times;              // per frame, seconds
-  std::vector<Transform> imitatedLocal;  // frames × joints: after steps 1–3 (joint-angle imitation)
-  std::vector<Transform> finalLocal;     // frames × joints: what was baked
-  std::vector<Vec3> finalPositions;      // frames × joints: target model positions of the baked poses
-  std::vector<Vec3> freeTargets;         // frames × chains: rescaled effector targets before pinning
-  std::vector<Vec3> goals;               // frames × chains: the targets the IK solved for (pinned, clamped)
-  std::vector<Vec3> effectors;           // frames × chains: effector positions of the baked poses
-  std::vector<Vec3> sourceAnkles;        // frames × feet: source ankle positions mapped into target space
-  std::vector<FootContactTrack> feet;    // per foot, from the source
-  std::vector<FootContactTrack> hands;   // per hand, from the source
-  std::vector<float> soleHeights;   // frames × feet: lowest body-hull point of each baked foot, along up
-  std::vector<float> lowestPoints;  // per frame: lowest body-hull point of the whole baked body, along up
-  std::vector<float> lifts;         // per frame: metres the body was raised to keep it above the floor
-  Vec3 up = Vec3::UnitY();          // target model up
-  float floorHeight = 0.0f;         // target floor along up (its soles at rest), metres
-  float targetHeight = 1.0f;        // target body height, metres
-  double seconds = 0.0;             // wall time of the retarget (steps 1–8, not loading), seconds
+  int joints = 0;            // target joints
+  int chains = 0;            // IK chains
+  std::vector<float> times;  // per frame, seconds
+  // frames × joints, only with options.bake.recordPoses (80 B per joint and frame): the local poses after
+  // steps 1–3 (joint-angle imitation) and what was baked (result.clip holds the latter either way).
+  std::vector<Transform> imitatedLocal;
+  std::vector<Transform> finalLocal;
+  std::vector<Vec3> finalPositions;  // frames × joints: target model positions of the baked poses
+  // Per frame: the mean and the largest angle between the imitated and the baked model rotations of the
+  // target joints matched to a source joint (how far IK and smoothing turned them), radians.
+  std::vector<float> rotationDivergenceMean;
+  std::vector<float> rotationDivergenceMax;
+  std::vector<Vec3> freeTargets;        // frames × chains: rescaled effector targets before pinning
+  std::vector<Vec3> goals;              // frames × chains: the targets the IK solved for (pinned, clamped)
+  std::vector<Vec3> effectors;          // frames × chains: effector positions of the baked poses
+  std::vector<Vec3> sourceAnkles;       // frames × feet: source ankle positions mapped into target space
+  std::vector<FootContactTrack> feet;   // per foot, from the source
+  std::vector<FootContactTrack> hands;  // per hand, from the source
+  std::vector<float> soleHeights;       // frames × feet: lowest body-hull point of each baked foot, along up
+  std::vector<float> lowestPoints;      // per frame: lowest body-hull point of the whole baked body, along up
+  std::vector<float> lifts;             // per frame: metres the body was raised to keep it above the floor
+  Vec3 up = Vec3::UnitY();              // target model up
+  float floorHeight = 0.0f;             // target floor along up (its soles at rest), metres
+  float targetHeight = 1.0f;            // target body height, metres
+  double seconds = 0.0;                 // wall time of the retarget (steps 1–8, not loading), seconds
 };
 
 struct RetargetResult {
@@ -149,7 +155,7 @@ class Retargeter {
   void imitateFrame(size_t frame, ClipSampler& sampler, RunContext& context, RetargetRecord& record) const;
   void measureExtremities(size_t frame, RunContext& context, RetargetRecord& record) const;
   void solveFrame(size_t frame, RunContext& context, RetargetRecord& record) const;
-  void raisePelvis(Transform& pelvis, const Vec3& shift) const;
+  void raisePelvis(Vec3& pelvis, const Vec3& shift) const;
   float clearanceOf(int top, const std::vector<int>& joints, const RunContext& context) const;
   Quat parentModel(int joint, const RunContext& context) const;
 
