@@ -15,13 +15,21 @@ set(RIGFORGE_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/rigforge CACHE INTERN
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no link-time optimization (a long link for little gain here) and no stripping.
 pybind11_add_module(rigforge_python MODULE NO_EXTRAS ${sources})
-set_target_properties(rigforge_python PROPERTIES OUTPUT_NAME _rigforge UNITY_BUILD OFF
-                                                 LIBRARY_OUTPUT_DIRECTORY ${RIGFORGE_PYTHON_PACKAGE_DIR})
+set_target_properties(rigforge_python PROPERTIES OUTPUT_NAME _rigforge LIBRARY_OUTPUT_DIRECTORY
+                                                 ${RIGFORGE_PYTHON_PACKAGE_DIR})
 target_compile_definitions(rigforge_python PRIVATE RIGFORGE_VERSION="${PROJECT_VERSION}")
 # The bindings are wrappers around library calls (built at -O2): -O1 compiles them in 20 % less time (bind_rig.cpp:
 # 38 s at -O2, 31 s at -O1) without slowing what they call.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(rigforge_python PRIVATE -O1)
+endif()
+# The bindings are a unity build like the layers (batches of 8): pybind11's and Eigen's templates are then
+# instantiated once per batch, not once per file (four bindings: 15 s together against 33 s apart). With that
+# much of pybind11 in one file GCC 12 reports maybe-uninitialized members of Eigen's fixed-size vectors inside
+# pybind11's type casters (Eigen/src/Core/PlainObjectBase.h, a false positive of its middle end), so that
+# warning is off for the bindings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(rigforge_python PRIVATE -Wno-maybe-uninitialized)
 endif()
 target_link_libraries(rigforge_python PRIVATE rigforge::io rigforge::kinematics rigforge::ik rigforge::armature
                                               rigforge::retarget rigforge::rig rigforge::eval rigforge::render rigforge::study rigforge::batch

@@ -82,4 +82,9 @@ pybind11::array_t<typename EigenVector::Scalar> copyOfVectors(const std::vector<
   return out;
 }
 
+// A new numpy int array of `values`.
+inline pybind11::array_t<int> intsOf(const std::vector<int>& values) {
+  return copyOf(values.data(), {static_cast<pybind11::ssize_t>(values.size())});
+}
+
 }  // namespace rigforge::python

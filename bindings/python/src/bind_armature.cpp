@@ -79,18 +79,12 @@ std::vector<py::object> canonicalTexts(const std::vector<std::optional<Canonical
   return out;
 }
 
-std::string reprOf(py::handle value) { return py::repr(value).cast<std::string>(); }
-
 std::string fixed(double value, int decimals = 3) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(decimals);
   out << value;
   return out.str();
-}
-
-py::array_t<int> intsOf(const std::vector<int>& values) {
-  return copyOf(values.data(), {static_cast<py::ssize_t>(values.size())});
 }
 
 // The built-in profile `profile` points to (they live as long as the library), or None.

@@ -29,10 +29,6 @@ auto listOf(std::vector<Item> Owner::*member) {
   return [member](py::object self) { return referencesTo(self.cast<Owner&>().*member, self); };
 }
 
-py::array_t<int> intsOf(const std::vector<int>& values) {
-  return copyOf(values.data(), {static_cast<py::ssize_t>(values.size())});
-}
-
 void bindTransform(py::module_& module) {
   py::class_<Transform>(
       module, "Transform",

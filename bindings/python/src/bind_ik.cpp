@@ -78,8 +78,6 @@ ConstraintKind constraintKindOf(const std::string& name) {
   return parseName(name, parseConstraintKind, "kind", "one of ball-socket, hinge or twist");
 }
 
-std::string reprOf(py::handle value) { return py::repr(value).cast<std::string>(); }
-
 std::string number(double value) {
   std::ostringstream out;
   out << value;

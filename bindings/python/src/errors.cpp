@@ -93,6 +93,8 @@ void bindErrors(py::module_& module) {
   });
 }
 
+std::string reprOf(pybind11::handle value) { return pybind11::repr(value).cast<std::string>(); }
+
 void throwUsage(std::string message) {
   throw ErrorException{makeError(ErrorCode::kUsage, std::move(message))};
 }

@@ -35,6 +35,9 @@ inline void check(const Status& status) {
 // Throws a kUsage error with `message` (an argument the caller got wrong).
 [[noreturn]] void throwUsage(std::string message);
 
+// Python's repr of `value`, for naming what was found in a usage error.
+std::string reprOf(pybind11::handle value);
+
 // Issues each sentence through Python's warnings module as a rigforge.Warning. Needs the GIL.
 void warnEach(const std::vector<std::string>& sentences);
 
