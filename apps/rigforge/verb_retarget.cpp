@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -188,8 +189,11 @@ void printReport(const std::vector<SourceOutcome>& outcomes, bool json) {
          << m.footSlidingAfterCm << " after (" << m.contactFrames << " contact frames)\n"
          << "  planted feet on the floor within " << 100.0 * m.plantedFootGapMedian << " cm (median), "
          << 100.0 * m.plantedFootGapMax << " cm (max); hands on the floor " << m.handContactFrames
-         << " frames; body raised up to " << 100.0 * m.liftMax << " cm\n"
-         << "  floor penetration (whole body) max " << 100.0 * m.floorPenetrationMax
+         << " frames; body raised up to " << 100.0 * m.liftMax << " cm, resting on the floor "
+         << m.bodyRestFrames << " frames\n"
+         << "  limbs turned to stay above the floor in " << m.limbSwivelFrames << " frames (up to "
+         << std::setprecision(0) << m.limbSwivelMax * 180.0 / std::numbers::pi << " deg)\n"
+         << std::setprecision(2) << "  floor penetration (whole body) max " << 100.0 * m.floorPenetrationMax
          << " cm, bone length change max " << std::scientific << std::setprecision(1) << m.boneLengthChangeMax
          << " m\n";
     std::cout << line.str();

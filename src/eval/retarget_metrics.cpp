@@ -82,6 +82,16 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
   }
   metrics.handContactFrames = static_cast<int>(std::count(anyHand.begin(), anyHand.end(), std::uint8_t{1}));
   for (float lift : record.lifts) metrics.liftMax = std::max(metrics.liftMax, static_cast<double>(lift));
+  metrics.bodyRestFrames = record.body.contactFrames();
+  for (size_t f = 0; f < frames; ++f) {
+    bool swivelled = false;
+    for (size_t c = 0; c < nc; ++c) {
+      const double angle = std::abs(record.swivels[f * nc + c]);
+      swivelled = swivelled || angle > 0.0;
+      metrics.limbSwivelMax = std::max(metrics.limbSwivelMax, angle);
+    }
+    metrics.limbSwivelFrames += swivelled ? 1 : 0;
+  }
   if (nf > 0) {
     metrics.footSlidingBeforeCm = before / static_cast<double>(nf);
     metrics.footSlidingAfterCm = after / static_cast<double>(nf);
@@ -112,6 +122,9 @@ nlohmann::json toJson(const RetargetMetrics& m) {
           {"plantedFootGapMax", m.plantedFootGapMax},
           {"handContactFrames", m.handContactFrames},
           {"liftMax", m.liftMax},
+          {"bodyRestFrames", m.bodyRestFrames},
+          {"limbSwivelFrames", m.limbSwivelFrames},
+          {"limbSwivelMax", m.limbSwivelMax},
           {"boneLengthChangeMax", m.boneLengthChangeMax},
           {"jitter", m.jitter}};
 }

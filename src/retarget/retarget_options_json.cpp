@@ -125,6 +125,7 @@ void readContacts(JsonFieldReader& r, ContactOptions& c) {
   c.minDuration = r.get<float>("minDuration", c.minDuration);
   c.blendTime = r.get<float>("blendTime", c.blendTime);
   c.clampToFloor = r.get<bool>("clampToFloor", c.clampToFloor);
+  c.lowerToReach = r.get<bool>("lowerToReach", c.lowerToReach);
   c.mapFloor = r.get<bool>("mapFloor", c.mapFloor);
 }
 
@@ -240,6 +241,7 @@ json toJson(const RetargetOptions& options) {
             {"minDuration", c.minDuration},
             {"blendTime", c.blendTime},
             {"clampToFloor", c.clampToFloor},
+            {"lowerToReach", c.lowerToReach},
             {"mapFloor", c.mapFloor}}},
           {"smoothing", {{"enabled", options.smoothing.enabled}, {"sigma", options.smoothing.sigma}}},
           {"bake",

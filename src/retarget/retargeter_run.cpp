@@ -80,12 +80,19 @@ Status Retargeter::startRun(const AnimationClip& clip, RunContext& context, Reta
   context.sourceFootLowest.resize(frames * nf);
   context.sourceHandLowest.resize(frames * nh);
   context.bodyLowest.resize(frames);
+  context.restingPoints.resize(frames);
   context.sourceAnkles.resize(frames * nf);
   context.chainRoots.resize(frames * nc);
   context.handPins.resize(frames * nh);
   std::vector<IkCleanup::ChainSpec> specs;
   for (const RetargetChain& chain : chains_) specs.push_back({chain.targetJoints, kindOf(chain.label)});
   if (Status status = context.ik.bind(target_, specs, options_.ik); !status) return status;
+  context.guards.resize(nc);
+  for (size_t c = 0; c < nc; ++c) {
+    const LimbKind kind = kindOf(chains_[c].label);
+    if (kind == LimbKind::kArm || kind == LimbKind::kLeg)
+      context.guards[c].bind(hull_, target_.parents, chains_[c].targetJoints);
+  }
 
   ImitationJob& imitation = context.imitation;
   imitation.sourceModel = context.sourceModel;
@@ -116,6 +123,7 @@ Status Retargeter::startRun(const AnimationClip& clip, RunContext& context, Reta
   record.soleHeights.resize(frames * nf);
   record.lowestPoints.resize(frames);
   record.lifts.resize(frames, 0.0f);
+  record.swivels.resize(frames * nc, 0.0f);
   record.up = context.targetUp;
   record.targetHeight = targetHeight_;
   return {};
@@ -204,6 +212,10 @@ void Retargeter::measureExtremities(size_t f, RunContext& context, RetargetRecor
   float body = std::numeric_limits<float>::max();
   for (int joint : bodyJoints_) body = std::min(body, context.heights.lowest(hull_, joint));
   context.bodyLowest[f] = body;
+  float resting = std::numeric_limits<float>::max();
+  for (int joint : restingJoints_) resting = std::min(resting, context.heights.lowest(hull_, joint));
+  const Vec3& pelvis = context.targetWorld[static_cast<size_t>(targetPelvis_)].translation;
+  context.restingPoints[f] = pelvis - (pelvis.dot(context.targetUp) - resting) * context.targetUp;
 }
 
 // Positions of what is baked, for the record: joints, the lowest hull point of the body and of each foot,

@@ -5,6 +5,7 @@
 
 #include "ik_cleanup.hpp"
 #include "joint_imitation.hpp"
+#include "limb_floor_guard.hpp"
 #include "rigforge/core/progress.hpp"
 #include "rigforge/kinematics/pose_frames.hpp"
 #include "rigforge/retarget/body_hull.hpp"
@@ -43,11 +44,14 @@ struct Retargeter::RunContext {
   std::vector<float> sourceFootLowest;  // frames × feet: each source foot's lowest joint along up
   std::vector<Vec3> sourceHandLowest;   // frames × hands: source wrist moved down to its hand's lowest joint
   std::vector<float> bodyLowest;        // per frame: lowest hull point of the target's body joints (imitated)
-  std::vector<Vec3> sourceAnkles;       // frames × feet, source model space
-  std::vector<Vec3> chainRoots;         // frames × chains: target chain root positions after imitation
-  std::vector<Vec3> handPins;           // frames × hands: where a hand resting on the floor is held
-  float sourceFloor = 0.0f;             // source floor height along the source's up, metres
+  std::vector<Vec3> restingPoints;  // per frame: the pelvis moved down to its resting joints' lowest point
+  std::vector<Vec3> sourceAnkles;   // frames × feet, source model space
+  std::vector<Vec3> chainRoots;     // frames × chains: target chain root positions after imitation
+  std::vector<Vec3> handPins;       // frames × hands: where a hand resting on the floor is held
+  float sourceFloor = 0.0f;         // source floor height along the source's up, metres
+  float floorOffset = 0.0f;         // metres along the target's up that mapFloor moved the imitated body by
   IkCleanup ik;
+  std::vector<LimbFloorGuard> guards;          // per chain: bound for arms and legs, unused for the others
   const ProgressCallback* progress = nullptr;  // the run's callback, never null once the run started
 
   // Reports frame `f` of a pass that covers `begin`–`end` of the run, on every 64th frame only (the frame

@@ -260,21 +260,40 @@ std::vector<RetargetHand> findHands(std::vector<RetargetChain>& chains, const Sk
   return hands;
 }
 
-// The body raised off the floor with the pelvis: every target joint that is no hand or foot (an arm's or a
-// leg's effector or below).
-std::vector<int> bodyJoints(const std::vector<RetargetChain>& chains, const Skeleton& target) {
-  std::vector<bool> limbEnd(static_cast<size_t>(target.jointCount()), false);
+// The joints that the pelvis raises off the floor (`lift`) and that tell when the body rests on it (`rest`),
+// among the pelvis and the joints below it (what the pelvis moves). The arms are guarded by their own IK
+// (LimbFloorGuard) and hands and feet have their own contacts: `lift` is every such joint but an arm's and a
+// foot's (a leg's effector and below); `rest` leaves out the legs below their roots too (a standing shin
+// reaches down to the ankle), keeping the torso, the head and the thighs: what a body sits, lies or kneels
+// on.
+struct BodyJointSets {
+  std::vector<int> lift;
+  std::vector<int> rest;
+};
+
+BodyJointSets bodyJoints(const std::vector<RetargetChain>& chains, const Skeleton& target, int pelvis) {
+  const size_t n = static_cast<size_t>(target.jointCount());
+  std::vector<bool> left(n, true), lowerLeg(n, false);
+  for (int joint : withDescendants(target, pelvis)) left[static_cast<size_t>(joint)] = false;
   for (const RetargetChain& chain : chains) {
     const LimbKind kind = kindOf(chain.label);
-    if (kind != LimbKind::kArm && kind != LimbKind::kLeg) continue;
-    for (int joint : withDescendants(target, chain.targetJoints.back()))
-      limbEnd[static_cast<size_t>(joint)] = true;
+    if (kind == LimbKind::kArm) {
+      for (int joint : withDescendants(target, chain.targetJoints.front()))
+        left[static_cast<size_t>(joint)] = true;
+    } else if (kind == LimbKind::kLeg) {
+      for (int joint : withDescendants(target, chain.targetJoints.back()))
+        left[static_cast<size_t>(joint)] = true;
+      for (size_t i = 1; i < chain.targetJoints.size(); ++i)
+        lowerLeg[static_cast<size_t>(chain.targetJoints[i])] = true;
+    }
   }
-  std::vector<int> body;
-  for (int j = 0; j < target.jointCount(); ++j) {
-    if (!limbEnd[static_cast<size_t>(j)]) body.push_back(j);
+  BodyJointSets sets;
+  for (size_t j = 0; j < n; ++j) {
+    if (left[j]) continue;
+    sets.lift.push_back(static_cast<int>(j));
+    if (!lowerLeg[j]) sets.rest.push_back(static_cast<int>(j));
   }
-  return body;
+  return sets;
 }
 
 // The lowest target foot joint at rest along `up` (0 without feet).
@@ -336,7 +355,9 @@ Result<Retargeter> Retargeter::create(const Skeleton& source, const ArmatureAnal
   r.chains_.insert(r.chains_.end(), mapping.limbChains.begin(), mapping.limbChains.end());
   r.feet_ = findFeet(r.chains_, *chains, targetRest, options);
   r.hands_ = findHands(r.chains_, source, target);
-  r.bodyJoints_ = bodyJoints(r.chains_, target);
+  BodyJointSets body = bodyJoints(r.chains_, target, r.targetPelvis_);
+  r.bodyJoints_ = std::move(body.lift);
+  r.restingJoints_ = std::move(body.rest);
   const Vec3 targetUp = snappedUp(targetAnalysis.frame);
   r.targetJointFloor_ = jointFloor(r.feet_, targetRest, targetUp);
   if (r.hull_.jointCount() != target.jointCount()) {

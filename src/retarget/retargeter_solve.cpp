@@ -24,7 +24,8 @@ Status Retargeter::solveFrames(RunContext& context, RetargetRecord& record) cons
 }
 
 // IK cleanup of one frame, spine first (it moves the arms' roots): chains other than the spine and the feet
-// get their goals here, from their roots after the spine moved, pulled to a hand's pin while it rests.
+// get their goals here, from their roots after the spine moved, pulled to a hand's pin while it rests; arms
+// and legs are then kept above the floor.
 void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& record) const {
   const size_t nc = context.nc, nh = context.nh;
   for (size_t c = 0; c < nc; ++c) {
@@ -46,10 +47,20 @@ void Retargeter::solveFrame(size_t f, RunContext& context, RetargetRecord& recor
       }
       record.goals[f * nc + c] = goal;
     }
-    if (options_.ik.enabled)
+    if (options_.ik.enabled) {
       context.ik.solve(static_cast<int>(c), context.targetPose, record.goals[f * nc + c],
                        parentModel(chain.targetJoints.front(), context));
+      guardLimb(f, c, context, record);
+    }
   }
+}
+
+// After a limb's solve, the limb turned about its root-to-effector line where it went through the floor.
+void Retargeter::guardLimb(size_t f, size_t c, RunContext& context, RetargetRecord& record) const {
+  if (!options_.contacts.clampToFloor) return;
+  const float angle =
+      context.guards[c].apply(context.targetPose, context.targetWorld, context.targetUp, record.floorHeight);
+  if (angle != 0.0f) record.swivels[f * context.nc + c] = angle;
 }
 
 // Step 7: the IK corrections (final rotation against imitated rotation) of every chain joint smoothed over
@@ -81,6 +92,7 @@ void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) 
       context.ik.solve(feet_[k].chain, context.targetPose,
                        record.goals[f * nc + static_cast<size_t>(feet_[k].chain)],
                        parentModel(chain.targetJoints.front(), context));
+      guardLimb(f, static_cast<size_t>(feet_[k].chain), context, record);
       for (int joint : chain.targetJoints)
         context.baked.rotations[f * nt + static_cast<size_t>(joint)] =
             context.targetPose.local[static_cast<size_t>(joint)].rotation;

@@ -10,6 +10,8 @@
 #include "rigforge/kinematics/skinning.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
+#include "rigforge/rig/character_rigging.hpp"
+#include "rigforge/rig/native_rigger.hpp"
 #include "support/skinned_humanoid.hpp"
 #include "support/test_paths.hpp"
 
@@ -163,27 +165,94 @@ TEST(RetargetFloor, PlantedFeetStandOnTheTargetsFloor) {
   EXPECT_LT(std::abs(gaps.back()), 0.01f);
 }
 
-// The boxer falls and gets up: hands and body reach the floor. On targets with longer and shorter arms than
-// the source's the hands are held on the floor and the body is raised off it. Measured: 4.6 cm (long arms)
-// and 5.0 cm (short arms) at worst, a kneeling knee the IK bends below the floor after the body was raised;
-// 99 % of frames within 4 cm (before: hands and fingers 22–26 cm under the floor).
-TEST(RetargetFloor, AFallKeepsTheBodyAboveTheFloor) {
+// The joints the retargeter lowers onto the floor while the body rests: the pelvis and what hangs from it but
+// the arms and the feet (a leg's effector and below).
+std::set<int> bodyJoints(const Retargeter& retargeter) {
+  const Skeleton& skeleton = retargeter.target();
+  const size_t n = skeleton.parents.size();
+  std::vector<bool> cut(n, false);
+  for (const RetargetChain& chain : retargeter.chains()) {
+    const LimbKind kind = kindOf(chain.label);
+    if (kind == LimbKind::kArm) cut[static_cast<size_t>(chain.targetJoints.front())] = true;
+    if (kind == LimbKind::kLeg) cut[static_cast<size_t>(chain.targetJoints.back())] = true;
+  }
+  std::vector<bool> body(n, false);
+  std::set<int> joints;
+  for (size_t j = 0; j < n; ++j) {  // parents before children
+    const int parent = skeleton.parents[j];
+    const bool below = static_cast<int>(j) == retargeter.targetPelvis() ||
+                       (parent != kNoParent && body[static_cast<size_t>(parent)]);
+    body[j] = below && !cut[j];
+    if (body[j]) joints.insert(static_cast<int>(j));
+  }
+  return joints;
+}
+
+// The boxer falls, sits on the floor and gets up: hands and body reach the floor. On targets with longer and
+// shorter arms than the source's the hands are held on the floor, the body rests on it (lowered onto it as
+// well as raised off it), and the arms and legs turn about their root-to-effector lines where they would go
+// through it. Measured (every 5th frame, skinned): the whole body at worst 0.89 and 1.03 cm under the floor
+// (before the limbs were guarded: 4.6 and 5.0 cm); on the 372 frames the body rests, its lowest vertex (arms
+// and feet aside) median −0.1 cm, 90 % below −0.04 cm, at worst 2.3 cm above (the leg's IK lifting a shin the
+// lowering had put down). Before, the sitting boxer's seat stayed 5.2 cm (median) above the floor on the
+// long-armed target, whose imitated forearms, under the floor, raised the body.
+TEST(RetargetFloor, AFallSitsOnTheFloorAndKeepsTheBodyAboveIt) {
   const Character boxer = loadFile("BVH/Boxing_Toes.bvh");
   for (float arms : {0.35f, 0.28f}) {
     const Character target = skinnedHumanoid(arms);
     const FloorRun run = retargetOnto(boxer, target);
-    const RetargetMetrics metrics = computeRetargetMetrics(run.retargeter, run.result.record);
+    const RetargetRecord& record = run.result.record;
+    const RetargetMetrics metrics = computeRetargetMetrics(run.retargeter, record);
     EXPECT_GT(metrics.handContactFrames, 100) << "arm ratio " << arms;
     EXPECT_GT(metrics.liftMax, 0.0) << "arm ratio " << arms;
+    EXPECT_GT(metrics.bodyRestFrames, 300) << "arm ratio " << arms;
+    EXPECT_LT(metrics.bodyRestFrames, 500) << "arm ratio " << arms;
+    EXPECT_GT(metrics.limbSwivelFrames, 0) << "arm ratio " << arms;
     const float floor = lowestVertex(target, run.skeleton, target.skeletons[0].restPose);
-    std::vector<float> depths;
-    for (int f = 0; f < run.result.record.frames; f += 5)
-      depths.push_back(
-          std::max(0.0f, floor - lowestVertex(target, run.skeleton, frameOf(run.result.record, f))));
-    std::sort(depths.begin(), depths.end());
-    EXPECT_LT(quantile(depths, 0.99), 0.045f) << "arm ratio " << arms;
-    EXPECT_LT(depths.back(), 0.06f) << "arm ratio " << arms;
+    const std::set<int> body = bodyJoints(run.retargeter);
+    float deepest = 0.0f;
+    std::vector<float> seated;
+    for (int f = 0; f < record.frames; f += 5) {
+      deepest = std::max(deepest, floor - lowestVertex(target, run.skeleton, frameOf(record, f)));
+      if (record.body.contact[static_cast<size_t>(f)])
+        seated.push_back(lowestVertex(target, run.skeleton, frameOf(record, f), body) - floor);
+    }
+    EXPECT_LT(deepest, 0.012f) << "arm ratio " << arms;
+    ASSERT_GT(seated.size(), 50u) << "arm ratio " << arms;
+    std::sort(seated.begin(), seated.end());
+    EXPECT_LT(std::abs(quantile(seated, 0.5)), 0.005f) << "arm ratio " << arms;
+    EXPECT_LT(quantile(seated, 0.9), 0.01f) << "arm ratio " << arms;
+    EXPECT_GT(seated.front(), -0.012f) << "arm ratio " << arms;
+    EXPECT_LT(seated.back(), 0.03f) << "arm ratio " << arms;
   }
+}
+
+// HUMAN.blend rigged by RigForge walks CMU 01_03 with its planted feet out of reach of its legs at the
+// height the root motion gives its pelvis: the pelvis is lowered there. Measured: planted feet's lowest
+// vertex median 0.05 cm off the floor (2.7 cm when the pelvis is not lowered, when the pins give way along
+// the legs instead).
+TEST(RetargetFloor, ThePelvisIsLoweredWherePlantedFeetAreOutOfTheLegsReach) {
+  const Character walk = firstFrames(loadFile("BVH/01_03.bvh"), 900);
+  Result<Character> human = loadCharacter(testing::modelPath("BLEND/HUMAN.blend"));
+  ASSERT_TRUE(human.ok()) << human.error().toString();
+  NativeHumanoidRigger rigger;
+  Result<CharacterRig> rigged = rigCharacter(*human, rigger, {});
+  ASSERT_TRUE(rigged.ok()) << rigged.error().toString();
+  const Character& target = rigged->character;
+  const FloorRun lowered = retargetOnto(walk, target);
+  const std::vector<float> gaps = plantedFootGaps(target, lowered);
+  ASSERT_GT(gaps.size(), 100u);
+  EXPECT_LT(std::abs(quantile(gaps, 0.5)), 0.01f);
+  EXPECT_GT(gaps.front(), -0.01f) << "no planted foot under the floor";
+  float lowest = 0.0f;
+  for (float lift : lowered.result.record.lifts) lowest = std::min(lowest, lift);
+  EXPECT_LT(lowest, -0.01f) << "the pelvis was lowered";
+
+  RetargetOptions options;
+  options.contacts.lowerToReach = false;
+  const std::vector<float> given = plantedFootGaps(target, retargetOnto(walk, target, options));
+  ASSERT_GT(given.size(), 100u);
+  EXPECT_GT(quantile(given, 0.5), 0.015f) << "without lowering the pins give way";
 }
 
 }  // namespace

@@ -130,6 +130,8 @@ void bindOptions(py::module_& module) {
       .def_readwrite("blend_time", &ContactOptions::blendTime, "seconds of blending into and out of each pin")
       .def_readwrite("clamp_to_floor", &ContactOptions::clampToFloor,
                      "no hand or foot below the target's floor")
+      .def_readwrite("lower_to_reach", &ContactOptions::lowerToReach,
+                     "lower the pelvis where a planted foot's pin is beyond the leg's reach")
       .def_readwrite("map_floor", &ContactOptions::mapFloor,
                      "put the source's floor on the target's (its soles at rest) for a skinned target");
 
@@ -324,6 +326,15 @@ void bindRecord(py::module_& module) {
           "(F, feet, 3) source ankle positions mapped into target space")
       .def_readonly("feet", &RetargetRecord::feet, "list[ContactTrack], one per foot, detected on the source")
       .def_readonly("hands", &RetargetRecord::hands, "list[ContactTrack], one per hand")
+      .def_readonly("body", &RetargetRecord::body,
+                    "ContactTrack of the body resting on the floor (sitting, lying, kneeling)")
+      .def_property_readonly(
+          "swivels",
+          [](py::object self) {
+            const RetargetRecord& r = self.cast<RetargetRecord&>();
+            return perFrameView(r.swivels, r.frames, self);
+          },
+          "(F, C) radians each arm or leg turned about its root-to-effector line to stay above the floor")
       .def_property_readonly(
           "sole_heights",
           [](py::object self) {
@@ -344,7 +355,7 @@ void bindRecord(py::module_& module) {
             const RetargetRecord& r = self.cast<RetargetRecord&>();
             return viewOf(r.lifts.data(), r.lifts.size(), 0, sizeof(float), self, false);
           },
-          "(F,) metres the body was raised to stay above the floor")
+          "(F,) metres the body was raised off the floor (negative: lowered onto it while it rests there)")
       .def_readonly("up", &RetargetRecord::up, "(3,) target model up")
       .def_readonly("floor_height", &RetargetRecord::floorHeight,
                     "target floor along up (its soles at rest), metres")
@@ -382,6 +393,11 @@ void bindResults(py::module_& module) {
                     "frames with a hand held on the floor")
       .def_readonly("lift_max", &RetargetMetrics::liftMax,
                     "most the body was raised to stay above the floor, metres")
+      .def_readonly("body_rest_frames", &RetargetMetrics::bodyRestFrames,
+                    "frames with the body resting on the floor (sitting, lying, kneeling)")
+      .def_readonly("limb_swivel_frames", &RetargetMetrics::limbSwivelFrames,
+                    "frames with an arm or a leg turned to stay above the floor")
+      .def_readonly("limb_swivel_max", &RetargetMetrics::limbSwivelMax, "the largest such turn, radians")
       .def_readonly("bone_length_change_max", &RetargetMetrics::boneLengthChangeMax,
                     "largest bone length change, metres (~0)")
       .def_readonly("jitter", &RetargetMetrics::jitter, "mean joint acceleration, metres per second²")

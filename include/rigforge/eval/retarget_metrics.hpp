@@ -26,6 +26,9 @@ struct RetargetMetrics {
   double plantedFootGapMax = 0.0;
   int handContactFrames = 0;         // frames with a hand held on the floor
   double liftMax = 0.0;              // most the body was raised to stay above the floor
+  int bodyRestFrames = 0;            // frames with the body resting on the floor (sitting, lying, kneeling)
+  int limbSwivelFrames = 0;          // frames with an arm or a leg turned to stay above the floor
+  double limbSwivelMax = 0.0;        // the largest such turn, radians
   double boneLengthChangeMax = 0.0;  // ~0
   double jitter = 0.0;               // mean joint acceleration, metres per second²
 };

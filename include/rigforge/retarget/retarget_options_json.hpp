@@ -17,7 +17,7 @@ namespace rigforge {
 //           "tolerance", "orientationTolerance", "minProgress"}, "warmStart", "spine",
 //           "keepEffectorOrientation", "byKind": {"leg": {"solver", "settings"}}},
 //    "contacts": {"enabled", "heightOn", "heightOff", "speedOn", "speedOff", "minDuration", "blendTime",
-//                 "clampToFloor", "mapFloor"},
+//                 "clampToFloor", "lowerToReach", "mapFloor"},
 //    "smoothing": {"enabled", "sigma"}, "bake": {"fps", "clipName", "keepTargetClips"}}
 
 // Reads `object` over `options` (absent keys keep their value). A wrong type, an unknown name or an unknown

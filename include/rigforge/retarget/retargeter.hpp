@@ -75,13 +75,16 @@ struct RetargetRecord {
   std::vector<Vec3> sourceAnkles;       // frames × feet: source ankle positions mapped into target space
   std::vector<FootContactTrack> feet;   // per foot, from the source
   std::vector<FootContactTrack> hands;  // per hand, from the source
-  std::vector<float> soleHeights;       // frames × feet: lowest body-hull point of each baked foot, along up
-  std::vector<float> lowestPoints;      // per frame: lowest body-hull point of the whole baked body, along up
-  std::vector<float> lifts;             // per frame: metres the body was raised to keep it above the floor
-  Vec3 up = Vec3::UnitY();              // target model up
-  float floorHeight = 0.0f;             // target floor along up (its soles at rest), metres
-  float targetHeight = 1.0f;            // target body height, metres
-  double seconds = 0.0;                 // wall time of the retarget (steps 1–8, not loading), seconds
+  FootContactTrack body;  // the body resting on the floor (sitting, lying, kneeling), from the imitated poses
+  std::vector<float> swivels;  // frames × chains: radians an arm or a leg turned to keep it above the floor
+  std::vector<float> soleHeights;   // frames × feet: lowest body-hull point of each baked foot, along up
+  std::vector<float> lowestPoints;  // per frame: lowest body-hull point of the whole baked body, along up
+  std::vector<float> lifts;   // per frame: metres the body was raised off the floor (negative: lowered onto
+                              // it while it rests there)
+  Vec3 up = Vec3::UnitY();    // target model up
+  float floorHeight = 0.0f;   // target floor along up (its soles at rest), metres
+  float targetHeight = 1.0f;  // target body height, metres
+  double seconds = 0.0;       // wall time of the retarget (steps 1–8, not loading), seconds
 };
 
 struct RetargetResult {
@@ -146,6 +149,7 @@ class Retargeter {
   Status imitateFrames(const AnimationClip& clip, RunContext& context, RetargetRecord& record) const;
   void mapFloor(RunContext& context, RetargetRecord& record) const;
   void pinFeet(RunContext& context, RetargetRecord& record) const;
+  void lowerToReach(RunContext& context, RetargetRecord& record) const;
   void pinHands(RunContext& context, RetargetRecord& record) const;
   Status solveFrames(RunContext& context, RetargetRecord& record) const;
   void smoothCorrections(RunContext& context, RetargetRecord& record) const;
@@ -155,6 +159,7 @@ class Retargeter {
   void imitateFrame(size_t frame, ClipSampler& sampler, RunContext& context, RetargetRecord& record) const;
   void measureExtremities(size_t frame, RunContext& context, RetargetRecord& record) const;
   void solveFrame(size_t frame, RunContext& context, RetargetRecord& record) const;
+  void guardLimb(size_t frame, size_t chain, RunContext& context, RetargetRecord& record) const;
   void raisePelvis(Vec3& pelvis, const Vec3& shift) const;
   float clearanceOf(int top, const std::vector<int>& joints, const RunContext& context) const;
   Quat parentModel(int joint, const RunContext& context) const;
@@ -181,8 +186,9 @@ class Retargeter {
   std::vector<RetargetChain> chains_;
   std::vector<RetargetFoot> feet_;
   std::vector<RetargetHand> hands_;
-  BodyHull hull_;                  // target body points and floor (bare skeleton's when none was given)
-  std::vector<int> bodyJoints_;    // target joints raised off the floor with the pelvis: all but hands, feet
+  BodyHull hull_;                   // target body points and floor (bare skeleton's when none was given)
+  std::vector<int> bodyJoints_;     // target joints the pelvis raises off the floor: all but arms and feet
+  std::vector<int> restingJoints_;  // those of them a body rests on the floor with: torso, head, thighs
   float targetJointFloor_ = 0.0f;  // lowest target foot joint at rest along up: where the source's floor maps
 };
 
