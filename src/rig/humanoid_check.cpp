@@ -183,6 +183,17 @@ HumanoidCue insideCue(const SolidField& field, std::span<const Vec3> joints) {
           std::to_string(inside) + " of " + std::to_string(total) + " joints and bone midpoints inside"};
 }
 
+// The weighted geometric mean of the cues (limbs and head count twice).
+float scoreOf(const std::vector<HumanoidCue>& cues) {
+  double weighted = 0.0, weights = 0.0;
+  for (const HumanoidCue& cue : cues) {
+    const float weight = cue.name == "limbs" || cue.name == "head" ? kCountWeight : kShapeWeight;
+    weighted += weight * std::log(std::max(cue.score, kLowestCue));
+    weights += weight;
+  }
+  return float(std::exp(weighted / weights));
+}
+
 }  // namespace
 
 std::string HumanoidConfidence::found() const {
@@ -203,12 +214,14 @@ std::string HumanoidConfidence::refusal() const {
          formatCue(": humanoid confidence %.2f below %.2f", score, kHumanoidThreshold) + summary().substr(4);
 }
 
-Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
-                                          std::span<const std::uint32_t> indices,
-                                          std::span<const Vec3> joints, const HumanoidCheckOptions& options) {
+Result<HumanoidCheck> HumanoidCheck::build(std::span<const Vec3> positions,
+                                           std::span<const std::uint32_t> indices,
+                                           const HumanoidCheckOptions& options) {
   Result<SolidField> built = buildSolidField(positions, indices, options.resolution, options.closingRadius);
   if (!built) return built.error();
-  const SolidField& field = *built;
+  HumanoidCheck check;
+  check.field_ = std::make_shared<const SolidField>(std::move(*built));
+  const SolidField& field = *check.field_;
   if (field.mainComponent < 0) {
     return makeError(ErrorCode::kInvalidData,
                      "expected a closed or nearly closed body, found no solid volume");
@@ -221,7 +234,7 @@ Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
     high = high.cwiseMax(cellCentre(field, cell));
   }
   const Vec3 extent = high - low + Vec3::Constant(field.grid.voxelSize);
-  const float height = extent.y();
+  const float height = check.height_ = extent.y();
   int seed = -1;
   for (int pass = 0; pass < 2 && seed < 0; ++pass) {
     for (int cell = 0; cell < field.grid.cellCount(); ++cell) {
@@ -234,7 +247,7 @@ Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
   const Vec3 centre = cellCentre(field, seed);
   const VoxelDistances geodesic = voxelShortestPaths(field, seed);
 
-  HumanoidConfidence confidence;
+  HumanoidConfidence& confidence = check.mesh_;
   for (const int peak : prominentPeaks(field, geodesic.distance, options.prominence * height)) {
     const Vec3 tip = cellCentre(field, peak);
     const float h = (tip.y() - low.y()) / height;
@@ -250,7 +263,7 @@ Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
   confidence.cues.push_back({"limbs", std::pow(0.6f, float(wrongLimbs)),
                              countPhrase(confidence.legs, "leg-like") + " and " +
                                  countPhrase(confidence.arms, "arm-like extremities")});
-  confidence.cues.push_back(headCue(confidence, joints, height));
+  confidence.cues.push_back(headCue(confidence, {}, height));
   const float width = extent.x() / height, depth = extent.z() / height;
   const float widthScore = width < 0.15f ? rampScore(width, 0.15f, 0.05f) : rampScore(width, 1.25f, 1.7f);
   confidence.cues.push_back({"proportions", widthScore * rampScore(depth, 0.45f, 0.9f),
@@ -264,17 +277,33 @@ Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
   const float mainShare = float(field.componentCells[field.mainComponent]) / float(std::max(1, solidCells));
   confidence.cues.push_back({"one body", rampScore(mainShare, 0.9f, 0.6f),
                              formatCue("%.0f%% of the solid in its largest piece", 100.0 * mainShare)});
-  if (joints.size() == static_cast<size_t>(kHumanoidJointCount))
-    confidence.cues.push_back(insideCue(field, joints));
+  confidence.score = scoreOf(confidence.cues);
+  return check;
+}
 
-  double weighted = 0.0, weights = 0.0;
-  for (const HumanoidCue& cue : confidence.cues) {
-    const float weight = cue.name == "limbs" || cue.name == "head" ? kCountWeight : kShapeWeight;
-    weighted += weight * std::log(std::max(cue.score, kLowestCue));
-    weights += weight;
+float HumanoidCheck::bestWithJoints() const {
+  std::vector<HumanoidCue> cues = mesh_.cues;
+  cues.push_back({"joints inside", 1.0f, ""});
+  return scoreOf(cues);
+}
+
+HumanoidConfidence HumanoidCheck::withJoints(std::span<const Vec3> joints) const {
+  HumanoidConfidence confidence = mesh_;
+  if (joints.size() != static_cast<size_t>(kHumanoidJointCount)) return confidence;
+  for (HumanoidCue& cue : confidence.cues) {
+    if (cue.name == "head") cue = headCue(confidence, joints, height_);
   }
-  confidence.score = float(std::exp(weighted / weights));
+  confidence.cues.push_back(insideCue(*field_, joints));
+  confidence.score = scoreOf(confidence.cues);
   return confidence;
+}
+
+Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
+                                          std::span<const std::uint32_t> indices,
+                                          std::span<const Vec3> joints, const HumanoidCheckOptions& options) {
+  Result<HumanoidCheck> check = HumanoidCheck::build(positions, indices, options);
+  if (!check) return check.error();
+  return check->withJoints(joints);
 }
 
 }  // namespace rigforge

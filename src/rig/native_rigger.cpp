@@ -19,20 +19,24 @@ Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOp
   const auto start = std::chrono::steady_clock::now();
   if (!reportProgress(options.progress, 0.0f, "fitting the skeleton"))
     return cancelledError("fitting the skeleton");
+  // The mesh alone first: what no fitted skeleton could make humanoid enough is refused before the fit
+  // (which takes seconds on a solid that fills its box).
+  Result<HumanoidCheck> check = HumanoidCheck::build(mesh.positions, mesh.indices);
+  if (!check) return check.error();
+  if (check->bestWithJoints() < kHumanoidThreshold && !options.force)
+    return makeError(ErrorCode::kInvalidData, check->meshOnly().refusal() + "; --force rigs anyway");
   Result<HumanoidFit> fit = fitHumanoid(mesh.positions, mesh.indices, fitOptions_);
-  Result<HumanoidConfidence> humanoid = assessHumanoid(
-      mesh.positions, mesh.indices, fit ? std::span<const Vec3>(fit->joints) : std::span<const Vec3>());
-  if (!humanoid) return humanoid.error();
-  const bool refused = humanoid->score < kHumanoidThreshold;
+  HumanoidConfidence humanoid = fit ? check->withJoints(fit->joints) : check->meshOnly();
+  const bool refused = humanoid.score < kHumanoidThreshold;
   if (refused && (!options.force || !fit)) {
     return makeError(
         ErrorCode::kInvalidData,
-        humanoid->refusal() + (fit ? "; --force rigs anyway" : "; the fitter: " + fit.error().message));
+        humanoid.refusal() + (fit ? "; --force rigs anyway" : "; the fitter: " + fit.error().message));
   }
   if (!fit) {
     return makeError(fit.error().code,
-                     fit.error().message + " (the humanoid check found " + humanoid->found() +
-                         ", confidence " + humanoid->summary() + ")",
+                     fit.error().message + " (the humanoid check found " + humanoid.found() +
+                         ", confidence " + humanoid.summary() + ")",
                      fit.error().file, fit.error().location);
   }
   Result<Skeleton> skeleton = humanoidSkeleton(fit->joints);
@@ -55,9 +59,9 @@ Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOp
   result.report.warnings = std::move(fit->warnings);
   if (refused) {
     result.report.warnings.insert(result.report.warnings.begin(),
-                                  "rigged as forced although " + humanoid->refusal());
+                                  "rigged as forced although " + humanoid.refusal());
   }
-  result.report.humanoid = std::move(*humanoid);
+  result.report.humanoid = std::move(humanoid);
   for (std::string& sentence : weights->report.sentences())
     result.report.warnings.push_back(std::move(sentence));
   result.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -17,40 +17,51 @@ VoxelDistances voxelShortestPaths(const SolidField& field, int source, std::span
 
   struct Neighbour {
     int offset[3];
+    int step;  // the same as a change of cell index
     float length;
   };
+  const int sx = grid.dims.x(), sy = grid.dims.y(), sz = grid.dims.z(), sxy = sx * sy;
   std::vector<Neighbour> neighbours;
   for (int z = -1; z <= 1; ++z) {
     for (int y = -1; y <= 1; ++y) {
       for (int x = -1; x <= 1; ++x) {
         if (x == 0 && y == 0 && z == 0) continue;
-        neighbours.push_back({{x, y, z}, grid.voxelSize * std::sqrt(float(x * x + y * y + z * z))});
+        neighbours.push_back(
+            {{x, y, z}, x + sx * y + sxy * z, grid.voxelSize * std::sqrt(float(x * x + y * y + z * z))});
       }
     }
   }
   const auto weight = [&](int cell) { return cellWeight.empty() ? 1.0f : cellWeight[cell]; };
   using Entry = std::pair<float, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<Entry> storage;
+  storage.reserve(static_cast<size_t>(cells) / 4);
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue(std::greater<Entry>{},
+                                                                            std::move(storage));
   result.distance[source] = 0.0f;
   queue.push({0.0f, source});
-  const int sx = grid.dims.x(), sxy = grid.dims.x() * grid.dims.y();
+  const auto relax = [&](int cell, float cost, int next, float length) {
+    if (!field.inMain(next)) return;
+    const float candidate = cost + length * 0.5f * (weight(cell) + weight(next));
+    if (candidate < result.distance[next] && candidate <= maxCost) {
+      result.distance[next] = candidate;
+      result.parent[next] = cell;
+      queue.push({candidate, next});
+    }
+  };
   while (!queue.empty()) {
     const auto [cost, cell] = queue.top();
     queue.pop();
     if (cost > result.distance[cell]) continue;
-    const int x = cell % sx, y = (cell / sx) % grid.dims.y(), z = cell / sxy;
+    const int x = cell % sx, y = (cell / sx) % sy, z = cell / sxy;
+    if (x > 0 && y > 0 && z > 0 && x + 1 < sx && y + 1 < sy && z + 1 < sz) {
+      // Inside the grid's border every neighbour exists: no bounds to check.
+      for (const Neighbour& n : neighbours) relax(cell, cost, cell + n.step, n.length);
+      continue;
+    }
     for (const Neighbour& n : neighbours) {
       const int nx = x + n.offset[0], ny = y + n.offset[1], nz = z + n.offset[2];
-      if (nx < 0 || ny < 0 || nz < 0 || nx >= grid.dims.x() || ny >= grid.dims.y() || nz >= grid.dims.z())
-        continue;
-      const int next = nx + sx * ny + sxy * nz;
-      if (!field.inMain(next)) continue;
-      const float candidate = cost + n.length * 0.5f * (weight(cell) + weight(next));
-      if (candidate < result.distance[next] && candidate <= maxCost) {
-        result.distance[next] = candidate;
-        result.parent[next] = cell;
-        queue.push({candidate, next});
-      }
+      if (nx >= 0 && ny >= 0 && nz >= 0 && nx < sx && ny < sy && nz < sz)
+        relax(cell, cost, cell + n.step, n.length);
     }
   }
   return result;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "non_humanoid_shapes.hpp"
+#include "rigforge/core/humanoid_joint.hpp"
 #include "rigforge/rig/character_rigging.hpp"
 #include "rigforge/rig/mesh_prepare.hpp"
 #include "rigforge/rig/native_rigger.hpp"
@@ -77,6 +78,32 @@ TEST(HumanoidCheck, BonesOutsideTheBodyLowerTheScore) {
   EXPECT_LT(outside->score, inside->score);
 }
 
+// A fitted skeleton can lower the score or raise it by its one more cue, never above bestWithJoints: the
+// bound the native rigger refuses by before it fits.
+TEST(HumanoidCheck, NoSkeletonScoresAboveTheBoundOfTheMeshAlone) {
+  SyntheticHumanoidParams params = aPose();
+  params.voxelSize = 0.015f;
+  Result<SyntheticHumanoid> humanoid = generateHumanoid(params);
+  ASSERT_TRUE(humanoid);
+  Result<HumanoidCheck> check = HumanoidCheck::build(humanoid->mesh.positions, humanoid->mesh.indices);
+  ASSERT_TRUE(check) << check.error().toString();
+  std::vector<Vec3> low = humanoid->jointPositions;  // the head between the shoulders
+  low[static_cast<size_t>(HumanoidJoint::kHead)].y() = low[static_cast<size_t>(HumanoidJoint::kLeftArm)].y();
+  std::vector<Vec3> away = humanoid->jointPositions;
+  for (Vec3& joint : away) joint += Vec3(2.0f, 0.0f, 0.0f);
+  const float bound = check->bestWithJoints();
+  EXPECT_GE(bound, check->meshOnly().score);
+  for (const std::vector<Vec3>* joints : {&humanoid->jointPositions, &low, &away}) {
+    const HumanoidConfidence with = check->withJoints(*joints);
+    EXPECT_LE(with.score, bound + 1e-6f) << with.summary();
+    Result<HumanoidConfidence> once =
+        assessHumanoid(humanoid->mesh.positions, humanoid->mesh.indices, *joints);
+    ASSERT_TRUE(once);
+    EXPECT_EQ(once->score, with.score);
+  }
+  EXPECT_LT(check->withJoints(low).score, check->withJoints(humanoid->jointPositions).score);
+}
+
 struct NonHumanoid {
   const char* name;
   IsoSurface shape;
@@ -111,6 +138,8 @@ TEST(HumanoidCheck, TheRiggerRefusesNonHumanoidsNamingWhatItFound) {
     EXPECT_NE(rig.error().message.find("expected a humanoid (one head, two arms, two legs), found"),
               std::string::npos)
         << rig.error().message;
+    // Refused by the mesh alone, before a skeleton was fitted (a solid box took 14 s in the fitter).
+    EXPECT_EQ(rig.error().message.find("the fitter"), std::string::npos) << rig.error().message;
   }
 }
 

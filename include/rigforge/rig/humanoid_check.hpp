@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,8 +51,30 @@ struct HumanoidCheckOptions {
   std::uint32_t seed = 7;      // of those samples
 };
 
-// Judges a mesh in RigForge's frame (metres, +Y up, facing +Z, left +X) and, when `joints` holds a fitted
-// skeleton (kHumanoidJointCount positions, same space; may be empty), its bones. Errors: no solid volume.
+struct SolidField;
+
+// The humanoid check in two steps, so that a mesh can be refused before a skeleton is fitted to it: `build`
+// judges the mesh alone (its solid, extremities, proportions, symmetry and pieces) in RigForge's frame
+// (metres, +Y up, facing +Z, left +X); `withJoints` adds what a fitted skeleton (kHumanoidJointCount
+// positions, same space) shows, on the solid `build` made. A fitted skeleton can only lower the head's cue
+// and adds one more, so `bestWithJoints` bounds every score `withJoints` can give.
+class HumanoidCheck {
+ public:
+  // Errors: no solid volume.
+  static Result<HumanoidCheck> build(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                                     const HumanoidCheckOptions& options = {});
+
+  const HumanoidConfidence& meshOnly() const { return mesh_; }
+  float bestWithJoints() const;
+  HumanoidConfidence withJoints(std::span<const Vec3> joints) const;
+
+ private:
+  HumanoidConfidence mesh_;
+  std::shared_ptr<const SolidField> field_;
+  float height_ = 0.0f;  // of the main solid, metres
+};
+
+// Both steps at once: the mesh alone when `joints` is empty, else with them.
 Result<HumanoidConfidence> assessHumanoid(std::span<const Vec3> positions,
                                           std::span<const std::uint32_t> indices,
                                           std::span<const Vec3> joints = {},
