@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "bitmap_font.hpp"
@@ -65,19 +66,41 @@ Result<ClipTiming> timingOf(const Character& character, const std::string& clipN
   return timing;
 }
 
-// A grid that covers the figure's floor area with some room, in round metres, on y = 0 or lower when the
-// figure reaches below (a file whose origin is at the hips).
-GroundGrid gridAround(const Eigen::AlignedBox3f& bounds) {
+// A grid that covers the figures' floor area with some room, in round metres, at height `floor`.
+GroundGrid gridAround(const Eigen::AlignedBox3f& bounds, float floor) {
   GroundGrid grid;
   const Vec3 sizes = bounds.sizes();
   const float reach = 0.5f * std::max({sizes.x(), sizes.z(), 0.5f * sizes.y(), 0.1f});
   grid.halfExtent = 1.4f * reach + 0.25f;
   grid.spacing = grid.halfExtent > 8.0f ? 2.0f : grid.halfExtent > 3.0f ? 1.0f : 0.5f;
-  grid.centre =
-      Vec3(std::round(bounds.center().x() / grid.spacing) * grid.spacing, std::min(0.0f, bounds.min().y()),
-           std::round(bounds.center().z() / grid.spacing) * grid.spacing);
+  grid.centre = Vec3(std::round(bounds.center().x() / grid.spacing) * grid.spacing, floor,
+                     std::round(bounds.center().z() / grid.spacing) * grid.spacing);
   grid.axisLength = std::max(0.25f, 0.5f * sizes.y());
   return grid;
+}
+
+// How far (a share of the figure's height over the frames drawn) a rest pose's floor may lie from the
+// figure's lowest point and still be the floor its clip stands on.
+constexpr float kRestFloorReach = 0.25f;
+
+// The floor a character stands on: with meshes, the lowest vertex of its rest pose (the floor the retargeter
+// puts planted feet on, so that a foot above it or through it shows), unless that lies farther than
+// kRestFloorReach from the figure (`bounds`, over the frames drawn): a rest pose that hangs where a BVH's
+// offsets put it (its hips at the origin) is not where its motion stands. Otherwise, and for a bare
+// skeleton, y = 0, or lower where the figure reaches below.
+float floorOf(const Character& character, const Eigen::AlignedBox3f& bounds) {
+  const float drawn = std::min(0.0f, bounds.min().y());
+  if (character.meshes.empty()) return drawn;
+  Result<std::unique_ptr<CharacterPoser>> rest = CharacterPoser::create(character, {});
+  if (!rest) return drawn;
+  float lowest = std::numeric_limits<float>::max();
+  for (const SceneMesh& mesh : (*rest)->pose(0.0f).meshes) {
+    for (const Vec3& p : mesh.positions) {
+      if (p.allFinite()) lowest = std::min(lowest, p.y());
+    }
+  }
+  if (lowest == std::numeric_limits<float>::max()) return drawn;
+  return std::abs(bounds.min().y() - lowest) <= kRestFloorReach * bounds.sizes().y() ? lowest : drawn;
 }
 
 void extend(Eigen::AlignedBox3f& box, const Scene& scene) {
@@ -208,15 +231,25 @@ Result<RgbaImage> renderContactSheet(std::span<const SheetSubject> subjects,
     return timings[subject].start + static_cast<float>(frame) / timings[0].fps;
   };
   Eigen::AlignedBox3f bounds;
+  std::vector<Eigen::AlignedBox3f> subjectBounds(subjects.size());
   for (int frame : frames) {
-    for (int s = 0; s < subjectCount; ++s) extend(bounds, posers[s]->pose(timeOf(s, frame)));
+    for (int s = 0; s < subjectCount; ++s) extend(subjectBounds[s], posers[s]->pose(timeOf(s, frame)));
+  }
+  for (const Eigen::AlignedBox3f& box : subjectBounds) {
+    if (!box.isEmpty()) bounds.extend(box);
   }
   if (bounds.isEmpty()) bounds = Eigen::AlignedBox3f(Vec3(-0.5f, 0.0f, -0.5f), Vec3(0.5f, 1.0f, 0.5f));
-  const GroundGrid grid = gridAround(bounds);
+  // Each subject on its own floor, one grid size for all.
+  std::vector<GroundGrid> grids;
   Eigen::AlignedBox3f framed = bounds;
-  framed.extend(Vec3(bounds.center().x(), grid.centre.y(), bounds.center().z()));
-  const Camera camera = frameBounds(
-      options.view, framed, static_cast<float>(options.cellWidth) / options.cellHeight, grid.halfExtent);
+  for (int s = 0; s < subjectCount; ++s) {
+    const Eigen::AlignedBox3f& box = subjectBounds[s].isEmpty() ? bounds : subjectBounds[s];
+    grids.push_back(gridAround(bounds, floorOf(*subjects[s].character, box)));
+    framed.extend(Vec3(bounds.center().x(), grids.back().centre.y(), bounds.center().z()));
+  }
+  const Camera camera =
+      frameBounds(options.view, framed, static_cast<float>(options.cellWidth) / options.cellHeight,
+                  grids.front().halfExtent);
 
   Result<std::unique_ptr<OffscreenTarget>> target =
       OffscreenTarget::create(options.cellWidth, options.cellHeight, options.samples);
@@ -233,7 +266,7 @@ Result<RgbaImage> renderContactSheet(std::span<const SheetSubject> subjects,
     for (int s = 0; s < subjectCount; ++s) {
       Scene scene = posers[s]->pose(timeOf(s, frames[i]));
       addMarkers(subjects[s], timeOf(s, frames[i]), scene);
-      scene.grid = grid;
+      scene.grid = grids[s];
       (*target)->bind();
       (*renderer)->draw(scene, camera, options.cellWidth, options.cellHeight);
       RgbaImage cell = (*target)->read();

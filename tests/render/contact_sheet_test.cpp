@@ -188,6 +188,58 @@ TEST_F(ContactSheetTest, StickFigureGlbFromTheDemoShowsItsMeshAndWeights) {
   EXPECT_GT(blue, 4 * red);  // everything else is not
 }
 
+// A character with a mesh stands on the floor of its rest pose, wherever that is: here its rest pose is
+// raised 0.5 m, so the grid is drawn there, under its feet, and the same figure moved up by its clip floats
+// visibly above it (the floor used to be y = 0 or the lowest point drawn).
+TEST_F(ContactSheetTest, ACharacterIsDrawnOnTheFloorOfItsRestPose) {
+  Character character = *cmu_;
+  character.clips.clear();
+  character.skeletons[0].restPose[0].translation = Vec3(0.0f, 1.4f, 0.0f);  // feet about 0.5 m up
+  ASSERT_TRUE(addStickFigure(character, 0).ok());
+  ContactSheetOptions options;
+  options.cellWidth = 200;
+  options.cellHeight = 200;
+  options.frames = "0";
+  const SheetSubject standing{&character, "", "", {}};
+  Character floating = character;
+  AnimationClip lift;
+  lift.name = "lift";
+  JointTracks root;
+  root.joint = 0;
+  root.translation.times = {0.0f, 1.0f};
+  root.translation.values = {Vec3(0.0f, 1.7f, 0.0f), Vec3(0.0f, 1.7f, 0.0f)};  // 0.3 m above the rest pose
+  lift.tracks.push_back(root);
+  floating.clips.push_back(lift);
+  const SheetSubject raised{&floating, "", "", {}};
+  // Rows (from the top of the cell) of the lowest bone pixel and of the red X axis on the floor; the axes'
+  // origin, where red and green blend to yellow, is left out.
+  const auto rows = [&](const SheetSubject& subject) {
+    Result<RgbaImage> sheet = renderContactSheet({&subject, 1}, options);
+    EXPECT_TRUE(sheet.ok()) << sheet.error().toString();
+    int greenColumn = -1, greenCount = 0;
+    for (int x = 0; x < 200; ++x) {
+      int count = 0;
+      for (int y = 20; y < 200; ++y) count += testing::isGreenish(pixelAt(*sheet, x, y)) ? 1 : 0;
+      if (count > greenCount) greenCount = count, greenColumn = x;
+    }
+    int lowestBone = -1, axis = -1;
+    for (int y = 20; y < 200; ++y) {
+      for (int x = 0; x < 200; ++x) {
+        const testing::Rgb c = pixelAt(*sheet, x, y);
+        if (testing::isReddish(c)) axis = std::max(axis, y);
+        if (isBone(c) && std::abs(x - greenColumn) > 3) lowestBone = std::max(lowestBone, y);
+      }
+    }
+    return std::pair<int, int>(lowestBone, axis);
+  };
+  const auto [feet, floor] = rows(standing);
+  ASSERT_GT(feet, 0);
+  ASSERT_GT(floor, 0);
+  EXPECT_LT(std::abs(floor - feet), 6) << "the standing figure's feet on the grid";
+  const auto [raisedFeet, raisedFloor] = rows(raised);
+  EXPECT_GT(raisedFloor - raisedFeet, 15) << "the lifted figure above the grid";
+}
+
 TEST_F(ContactSheetTest, HeatMapOfARealSkinIsRedOnTheBoneAndBlueFarAway) {
   Result<Character> character = loadCharacter(testing::modelPath("X/BCN_Epileptic.X"));
   ASSERT_TRUE(character.ok()) << character.error().toString();
