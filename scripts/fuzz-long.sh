@@ -5,7 +5,8 @@
 # Usage: scripts/fuzz-long.sh [SECONDS] [TARGET...]   e.g. scripts/fuzz-long.sh 600 fuzz_bvh fuzz_gltf
 # Each run's log is build/fuzz-long/<target>.log; its last lines (executions, exec/s, cov, ft, corpus size)
 # are the figures for docs/RELIABILITY.md. Crashing inputs are kept as build/fuzz-long/<target>-crash-*.
-# Leaks inside libassimp are suppressed (tests/lsan.supp), as in the test suite.
+# Leaks inside libassimp are suppressed (tests/lsan.supp), as in the test suite. An input times out after 120 s
+# of wall time: the runs are niced, and on a machine busy with builds an input of 3 s took 44 s.
 # Exits non-zero when a target found a crash.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -31,7 +32,7 @@ for name in "${targets[@]}"; do
   mkdir -p "$work"
   cp -r "$root/fuzz/corpus/${name#fuzz_}"/. "$work"/ 2>/dev/null || true
   echo "-- $name for $seconds s (log: $out/$name.log)"
-  if ! LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" nice -n 10 "$fuzzer" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -timeout=30 \
+  if ! LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" nice -n 10 "$fuzzer" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -timeout=120 \
       -print_final_stats=1 -artifact_prefix="$out/$name-" "$work" >"$out/$name.log" 2>&1; then
     failed=1
     echo "   $name FAILED: see $out/$name.log" >&2
