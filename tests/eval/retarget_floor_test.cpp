@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/eval/retarget_metrics.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "rigforge/kinematics/pose_clip.hpp"
 #include "rigforge/kinematics/skinning.hpp"
 #include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
@@ -253,6 +256,83 @@ TEST(RetargetFloor, ThePelvisIsLoweredWherePlantedFeetAreOutOfTheLegsReach) {
   const std::vector<float> given = plantedFootGaps(target, retargetOnto(walk, target, options));
   ASSERT_GT(given.size(), 100u);
   EXPECT_GT(quantile(given, 0.5), 0.015f) << "without lowering the pins give way";
+}
+
+// A generated humanoid that kneels and gets up again (30 fps, 3 s): from standing it lowers its hips, turns
+// each shin back onto the floor about the knee and each foot back along it, holds the kneel from 1.0 to 1.5 s
+// and rises. The turns are world rotations about +X (the body's left), eased in and out.
+Character kneelingHumanoid() {
+  Character character = skinnedHumanoid(0.31f);
+  const Skeleton& skeleton = character.skeletons[0];
+  const size_t joints = skeleton.parents.size();
+  std::vector<Quat> restWorld(joints);
+  for (size_t j = 0; j < joints; ++j) {
+    const int parent = skeleton.parents[j];
+    restWorld[j] = parent == kNoParent
+                       ? skeleton.restPose[j].rotation
+                       : restWorld[static_cast<size_t>(parent)] * skeleton.restPose[j].rotation;
+  }
+  std::vector<bool> turns(joints, false);
+  for (const char* name : {"LeftLeg", "RightLeg", "LeftFoot", "RightFoot"})
+    turns[static_cast<size_t>(skeleton.findJoint(name))] = true;
+  const int knee = skeleton.findJoint("LeftLeg"), hip = skeleton.findJoint("LeftUpLeg");
+  const float thigh = skeleton.restPose[static_cast<size_t>(knee)].translation.norm();
+  const float hipsDrop = skeleton.restPose[0].translation.y() -
+                         (0.055f + thigh - skeleton.restPose[static_cast<size_t>(hip)].translation.y());
+  std::vector<float> times;
+  std::vector<Transform> locals;
+  std::vector<Quat> turned(joints);
+  for (int f = 0; f <= 90; ++f) {
+    const float t = static_cast<float>(f) / 30.0f;
+    const float phase = t < 1.5f ? std::clamp(t, 0.0f, 1.0f) : std::clamp(2.5f - t, 0.0f, 1.0f);
+    const float ease = 0.5f - 0.5f * std::cos(static_cast<float>(M_PI) * phase);
+    const Quat turn(Eigen::AngleAxisf(0.5f * static_cast<float>(M_PI) * ease, Vec3::UnitX()));
+    times.push_back(t);
+    for (size_t j = 0; j < joints; ++j) {
+      const int parent = skeleton.parents[j];
+      const Quat above = parent == kNoParent ? Quat::Identity() : turned[static_cast<size_t>(parent)];
+      turned[j] = turns[j] ? turn * above : above;  // the world turn this joint and its children take
+      const Quat world = turned[j] * restWorld[j];
+      const Quat parentWorld =
+          parent == kNoParent ? Quat::Identity()
+                              : turned[static_cast<size_t>(parent)] * restWorld[static_cast<size_t>(parent)];
+      Transform local = skeleton.restPose[j];
+      local.rotation = (parentWorld.conjugate() * world).normalized();
+      if (j == 0) local.translation.y() -= ease * hipsDrop;
+      locals.push_back(local);
+    }
+  }
+  character.clips.push_back(bakeClip(skeleton, locals, times, "kneel", 0));
+  return character;
+}
+
+// Kneeling, the knees and shins rest on the floor: the resting body is lowered onto it, and the legs' IK,
+// solving for feet pinned flat behind, lifts the knees a little. Measured (skinned, on the held frames): the
+// lowest shin vertex 1.3 cm above the floor on a target with the source's proportions and on one with
+// shorter legs (resting 28 and 30 frames); no vertex more than 0.01 cm under it.
+TEST(RetargetFloor, AKneelingBodyRestsItsKneesOnTheFloor) {
+  const Character kneel = kneelingHumanoid();
+  SyntheticHumanoidParams shortLegs = aPose();
+  shortLegs.legRatio = 0.46f;
+  shortLegs.voxelSize = 0.02f;
+  for (const Character& target : {skinnedHumanoid(0.31f), testing::skinnedSyntheticHumanoid(shortLegs)}) {
+    const FloorRun run = retargetOnto(kneel, target);
+    const RetargetRecord& record = run.result.record;
+    const float floor = lowestVertex(target, run.skeleton, target.skeletons[0].restPose);
+    std::set<int> shins;
+    for (const char* name : {"LeftLeg", "RightLeg"}) shins.insert(run.retargeter.target().findJoint(name));
+    EXPECT_GT(record.body.contactFrames(), 10);
+    float deepest = 0.0f, shinLowest = std::numeric_limits<float>::max();
+    for (int f = 0; f < record.frames; ++f) {
+      deepest = std::max(deepest, floor - lowestVertex(target, run.skeleton, frameOf(record, f)));
+      if (record.times[static_cast<size_t>(f)] >= 1.0f && record.times[static_cast<size_t>(f)] <= 1.5f)
+        shinLowest =
+            std::min(shinLowest, lowestVertex(target, run.skeleton, frameOf(record, f), shins) - floor);
+    }
+    EXPECT_LT(deepest, 0.01f) << "no vertex under the floor";
+    EXPECT_GT(shinLowest, -0.01f);
+    EXPECT_LT(shinLowest, 0.025f) << "the knees on the floor";
+  }
 }
 
 }  // namespace
