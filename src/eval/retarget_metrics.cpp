@@ -21,7 +21,6 @@ std::vector<Vec3> column(std::span<const Vec3> values, size_t count, size_t inde
 RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const RetargetRecord& record) {
   RetargetMetrics metrics;
   const size_t frames = static_cast<size_t>(record.frames);
-  const size_t nt = static_cast<size_t>(record.joints);
   const size_t nc = static_cast<size_t>(record.chains);
   metrics.frames = record.frames;
   metrics.secondsPerFrame = frames > 0 ? record.seconds / static_cast<double>(frames) : 0.0;
@@ -61,8 +60,7 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
     for (size_t f = 0; f < frames; ++f) anyContact[f] = anyContact[f] || track.contact[f];
     before += footSlidingCm(column(record.freeTargets, nc, static_cast<size_t>(foot.chain)), track.contact,
                             record.up);
-    after += footSlidingCm(column(record.finalPositions, nt, static_cast<size_t>(foot.targetAnkle)),
-                           track.contact, record.up);
+    after += footSlidingCm(column(record.ankles, nf, k), track.contact, record.up);
     sourceSliding += footSlidingCm(column(record.sourceAnkles, nf, k), track.contact, record.up);
     for (size_t f = 0; f < frames; ++f) {
       if (track.contact[f]) gaps.push_back(std::abs(record.soleHeights[f * nf + k] - record.floorHeight));
@@ -98,9 +96,8 @@ RetargetMetrics computeRetargetMetrics(const Retargeter& retargeter, const Retar
     metrics.sourceFootSlidingCm = sourceSliding / static_cast<double>(nf);
   }
   metrics.contactFrames = static_cast<int>(std::count(anyContact.begin(), anyContact.end(), std::uint8_t{1}));
-  metrics.boneLengthChangeMax =
-      maxBoneLengthChange(retargeter.target(), record.finalPositions, retargeter.targetPelvis());
-  metrics.jitter = meanAcceleration(record.finalPositions, record.joints, record.times);
+  metrics.boneLengthChangeMax = record.boneLengthChangeMax;
+  metrics.jitter = record.jointAccelerationMean;
   return metrics;
 }
 

@@ -21,12 +21,16 @@ void LimbFloorGuard::bind(const BodyHull& hull, std::span<const int> parents, st
   rootParent_ = joints_.empty() ? kNoParent : parents[static_cast<size_t>(joints_.front())];
   chainIndex_.assign(parents.size(), -1);
   points_.clear();
+  reach_.assign(joints_.size(), 0.0f);
   for (size_t i = 0; i < joints_.size(); ++i) {
     chainIndex_[static_cast<size_t>(joints_[i])] = static_cast<int>(i);
     if (i + 1 == joints_.size() || joints_[i] >= hull.jointCount()) continue;
     for (int p = hull.offsets[static_cast<size_t>(joints_[i])];
-         p < hull.offsets[static_cast<size_t>(joints_[i]) + 1]; ++p)
+         p < hull.offsets[static_cast<size_t>(joints_[i]) + 1]; ++p) {
       points_.push_back(p);
+      for (const Vec3& local : hull.points[static_cast<size_t>(p)].local)
+        reach_[i] = std::max(reach_[i], local.norm());
+    }
   }
   chainWorld_.resize(joints_.size());
   sinusoids_.resize(points_.size());
@@ -45,6 +49,14 @@ float LimbFloorGuard::apply(Pose& pose, std::span<const Transform> world, const 
   const Transform parent = rootParent_ == kNoParent ? Transform{} : world[static_cast<size_t>(rootParent_)];
   for (size_t i = 0; i < n; ++i)
     chainWorld_[i] = (i == 0 ? parent : chainWorld_[i - 1]) * pose.local[static_cast<size_t>(joints_[i])];
+  // Nothing can be under the floor when every swivelled joint stands higher than its points reach (a point
+  // carried by several joints lies between where they put it).
+  bool clear = true;
+  for (size_t i = 0; i + 1 < n && clear; ++i) {
+    const Transform& joint = chainWorld_[i];
+    clear = joint.translation.dot(up) - joint.scale.cwiseAbs().maxCoeff() * reach_[i] >= floor;
+  }
+  if (clear) return 0.0f;
   const Vec3 root = chainWorld_.front().translation;
   const Vec3 line = chainWorld_.back().translation - root;
   if (line.norm() < 1e-6f) return 0.0f;

@@ -38,6 +38,7 @@ class LimbFloorGuard {
   int rootParent_ = -1;                // the root's parent joint, or kNoParent
   std::vector<int> chainIndex_;        // per skeleton joint: its index in joints_, or -1
   std::vector<int> points_;            // indices into hull_->points grouped under the swivelled joints
+  std::vector<float> reach_;           // per joint of joints_: how far its points reach from it, metres
   std::vector<Transform> chainWorld_;  // scratch: model transforms of joints_ this frame
   std::vector<Sinusoid> sinusoids_;    // scratch: one per entry of points_
 };

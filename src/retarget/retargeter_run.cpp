@@ -6,6 +6,7 @@
 #include "retargeter_run_context.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
+#include "rigforge/kinematics/motion_stats.hpp"
 #include "rigforge/kinematics/pose_clip.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
 #include "rigforge/retarget/retargeter.hpp"
@@ -21,7 +22,8 @@ namespace rigforge {
 //   pinFeet, pinHands  step 6: contacts on the source, pins and the floor on the target;
 //   solveFrames        step 5: IK cleanup per frame, spine first;
 //   smoothCorrections  step 7: the IK corrections smoothed over time, planted feet put back on their pins;
-//   recordBakedPoses   positions, soles and effectors of what is baked; then step 8 bakes the clip.
+//   recordBakedPoses   what is baked, measured (ankles, soles, effectors, jitter); then step 8 bakes the
+//   clip.
 // Progress: imitation 0–0.3, contacts at 0.3, solving 0.33–0.62, baking 0.62–1 (the record's positions,
 // then the clip): each pass's share of the run's time on CMU 01_01 (2752 frames).
 Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkeletonIndex,
@@ -46,6 +48,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
     record.imitatedLocal = context.imitated.toTransforms();
     record.finalLocal = context.baked.toTransforms();
   }
+  context.imitated = {};  // not needed by the bake: its memory goes before the clip's comes
   result.clip =
       bakeClip(bakeTarget_, context.baked, context.times,
                options_.bake.clipName.empty() ? clip.name : options_.bake.clipName, targetSkeletonIndex);
@@ -113,7 +116,8 @@ Status Retargeter::startRun(const AnimationClip& clip, RunContext& context, Reta
   record.chains = static_cast<int>(nc);
   record.times = context.times;
   context.imitated = PoseFrames::repeat(target_.restPose, targetPelvis_, frames);
-  record.finalPositions.resize(frames * nt);
+  if (options_.bake.recordPoses) record.finalPositions.resize(frames * nt);
+  record.ankles.resize(frames * nf);
   record.rotationDivergenceMean.resize(frames, 0.0f);
   record.rotationDivergenceMax.resize(frames, 0.0f);
   record.freeTargets.resize(frames * nc);
@@ -218,9 +222,10 @@ void Retargeter::measureExtremities(size_t f, RunContext& context, RetargetRecor
   context.restingPoints[f] = pelvis - (pelvis.dot(context.targetUp) - resting) * context.targetUp;
 }
 
-// Positions of what is baked, for the record: joints, the lowest hull point of the body and of each foot,
-// and the chain effectors; and how far the baked model rotations of matched joints turned from the imitated
-// ones.
+// What is baked, measured for the record frame by frame: the ankles (and every joint with
+// bake.recordPoses), the jitter and the bone length change over the clip, the lowest hull point of the body
+// and of each foot, the chain effectors, and how far the baked model rotations of matched joints turned from
+// the imitated ones.
 Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record) const {
   const size_t nt = context.nt, nc = context.nc, nf = context.nf;
   const Vec3& up = context.targetUp;
@@ -228,6 +233,9 @@ Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record)
   Pose imitatedPose = context.targetPose;
   std::vector<Transform> imitatedWorld(nt);
   std::vector<float> jointLowest(nt);  // per joint: its lowest hull point along up, this frame
+  std::vector<Vec3> positions(nt);     // per joint: its model position, this frame
+  AccelerationMean jitter;
+  BoneLengthChange bones(target_, targetPelvis_);
   for (size_t f = 0; f < context.frames; ++f) {
     if (!context.reportFrame(f, 0.62f, 0.88f, "baking")) return cancelledError("baking");
     context.baked.load(f, context.targetPose);
@@ -246,7 +254,14 @@ Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record)
     }
     record.rotationDivergenceMean[f] = angles > 0 ? static_cast<float>(angleSum / angles) : 0.0f;
     record.rotationDivergenceMax[f] = angleMax;
-    for (size_t j = 0; j < nt; ++j) record.finalPositions[f * nt + j] = context.targetWorld[j].translation;
+    for (size_t j = 0; j < nt; ++j) positions[j] = context.targetWorld[j].translation;
+    if (!record.finalPositions.empty())
+      std::copy(positions.begin(), positions.end(),
+                record.finalPositions.begin() + static_cast<std::ptrdiff_t>(f * nt));
+    jitter.add(positions, context.times[f]);
+    bones.add(positions);
+    for (size_t k = 0; k < nf; ++k)
+      record.ankles[f * nf + k] = positions[static_cast<size_t>(feet_[k].targetAnkle)];
     context.heights.measure(context.targetWorld, up);
     for (size_t j = 0; j < nt; ++j) jointLowest[j] = context.heights.lowest(hull_, static_cast<int>(j));
     record.lowestPoints[f] = *std::min_element(jointLowest.begin(), jointLowest.end());
@@ -259,6 +274,8 @@ Status Retargeter::recordBakedPoses(RunContext& context, RetargetRecord& record)
       record.effectors[f * nc + c] =
           context.targetWorld[static_cast<size_t>(chains_[c].targetJoints.back())].translation;
   }
+  record.jointAccelerationMean = jitter.mean();
+  record.boneLengthChangeMax = bones.worst();
   return {};
 }
 

@@ -59,7 +59,8 @@ struct Outcome {
 };
 
 Outcome retarget(const Loaded& source, const Loaded& target, const AnimationClip& clip,
-                 const RetargetOptions& options) {
+                 RetargetOptions options) {
+  options.bake.recordPoses = true;  // the tests read the baked positions
   Result<Retargeter> retargeter =
       Retargeter::create(source.character.skeletons[static_cast<size_t>(source.skeleton)], source.analysis,
                          target.character.skeletons[static_cast<size_t>(target.skeleton)], target.analysis,

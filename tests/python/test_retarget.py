@@ -45,9 +45,11 @@ def test_the_record_is_a_set_of_read_only_views(walk, walk_onto_bcn):
     frames, chains = record.frames, record.chains
     assert frames == walk.clips[0].max_key_count
     assert record.effectors.shape == (frames, chains, 3) and record.goals.shape == (frames, chains, 3)
-    assert record.final_positions.shape == (frames, record.joints, 3)
+    assert record.ankles.shape == (frames, 2, 3)
     assert record.final_rotations.size == 0, "local poses are kept only when asked"
-    for array in (record.effectors, record.times, record.final_positions, record.sole_heights):
+    assert record.final_positions.size == 0, "so are every joint's positions"
+    assert 0 < record.joint_acceleration_mean and record.bone_length_change_max < 1e-5
+    for array in (record.effectors, record.times, record.ankles, record.sole_heights):
         assert not array.flags.writeable and not array.flags.owndata
     errors = record.effector_errors
     np.testing.assert_allclose(errors, np.linalg.norm(record.effectors - record.goals, axis=2), atol=1e-6)
@@ -73,7 +75,10 @@ def test_the_record_keeps_local_poses_when_asked(walk, bcn, walk_onto_bcn):
         assert poses.shape == (record.frames, record.joints, 4)
         np.testing.assert_allclose(np.linalg.norm(poses, axis=2), 1.0, atol=1e-5)
     assert record.final_translations.shape == (record.frames, record.joints, 3)
-    np.testing.assert_array_equal(record.final_positions, walk_onto_bcn.record.final_positions)
+    assert record.final_positions.shape == (record.frames, record.joints, 3)
+    np.testing.assert_array_equal(record.ankles, walk_onto_bcn.record.ankles)
+    ankles = [chain.target_joints[-1] for chain in result.chains if chain.label.startswith("leg")]
+    np.testing.assert_array_equal(record.final_positions[:, ankles], record.ankles)
     timed = ("secondsPerFrame",)
     kept = {name: value for name, value in result.metrics.as_dict().items() if name not in timed}
     assert kept == {name: value for name, value in walk_onto_bcn.metrics.as_dict().items() if name not in timed}
@@ -82,10 +87,13 @@ def test_the_record_keeps_local_poses_when_asked(walk, bcn, walk_onto_bcn):
         result.metrics.rotation_divergence_max, rel=1e-6)
 
 
-def test_the_baked_clip_plays_what_the_record_says(walk_onto_bcn):
-    character = walk_onto_bcn.character
-    clip = walk_onto_bcn.clip
-    record = walk_onto_bcn.record
+def test_the_baked_clip_plays_what_the_record_says(walk, bcn):
+    options = rigforge.RetargetOptions()
+    options.bake.record_poses = True
+    result = rigforge.retarget(walk, bcn, options=options)
+    character = result.character
+    clip = result.clip
+    record = result.record
     picked = [0, record.frames // 2, record.frames - 1]
     played = rigforge.sample_positions(character, 0, record.times[picked])
     np.testing.assert_allclose(played, record.final_positions[picked], atol=1e-4)
@@ -98,6 +106,7 @@ def test_options_by_name(walk, bcn):
     options.ik.solver = "fabrik"
     options.indexing = "index"
     options.limb_scale_by_label = {"arm.L": 0.0}
+    options.bake.record_poses = True
     assert options.limb_scale_by_label == {"arm.L": 0.0}
     assert options.ik.solver == "fabrik" and options.indexing == "index"
     result = rigforge.retarget(walk, bcn, options=options)
@@ -168,7 +177,8 @@ def test_two_threads_retarget_at_once(walk, bcn, walk_onto_bcn):
     for thread in threads:
         thread.join()
     for result in results:
-        np.testing.assert_array_equal(result.record.final_positions, walk_onto_bcn.record.final_positions)
+        np.testing.assert_array_equal(result.record.ankles, walk_onto_bcn.record.ankles)
+        np.testing.assert_array_equal(result.record.effectors, walk_onto_bcn.record.effectors)
     # With the GIL held for the whole call, one thread's reports would all come before the other's.
     switches = sum(1 for a, b in zip(reports, reports[1:]) if a != b)
     assert switches >= 3, f"the two retargets did not overlap: {reports}"

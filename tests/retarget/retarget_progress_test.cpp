@@ -29,6 +29,7 @@ Result<CharacterRetarget> retargetWalk(const ProgressCallback& progress) {
   }();
   static const RetargetSide targetSide = prepareRetargetSide(target, 0, nullptr, {}, "target").value();
   CharacterRetargetOptions options;
+  options.retarget.bake.recordPoses = true;  // the positions compared below
   options.progress = progress;
   return retargetCharacter(source, 0, target, targetSide, options);
 }

@@ -47,6 +47,7 @@ Pairing analyse(Skeleton source, Skeleton target) {
 
 RetargetResult retarget(const Pairing& setup, const AnimationClip& clip, RetargetOptions options = {},
                         Retargeter* out = nullptr) {
+  options.bake.recordPoses = true;  // the tests read the baked positions
   Result<Retargeter> retargeter =
       Retargeter::create(setup.source, setup.sourceAnalysis, setup.target, setup.targetAnalysis,
                          matchSkeletons(setup.sourceAnalysis, setup.targetAnalysis), options);

@@ -103,9 +103,11 @@ Retargeter makeRetargeter(const Character& source, const Character& target, Refe
   EXPECT_TRUE(sourceSide.ok()) << sourceSide.error().toString();
   Result<RetargetSide> targetSide = prepareRetargetSide(target, 0, nullptr, {}, "target");
   EXPECT_TRUE(targetSide.ok()) << targetSide.error().toString();
-  Result<Retargeter> retargeter =
-      Retargeter::create(sourceSide->reference, targetSide->reference,
-                         matchSkeletons(sourceSide->reference.analysis, targetSide->reference.analysis));
+  RetargetOptions options;
+  options.bake.recordPoses = true;  // the baked positions are compared
+  Result<Retargeter> retargeter = Retargeter::create(
+      sourceSide->reference, targetSide->reference,
+      matchSkeletons(sourceSide->reference.analysis, targetSide->reference.analysis), options);
   EXPECT_TRUE(retargeter.ok()) << retargeter.error().toString();
   return *retargeter;
 }
@@ -119,6 +121,7 @@ RetargetResult retargetOnto(const Character& source, const Character& target, Re
 // Every (frame, joint) distance between two runs' baked target positions, sorted.
 std::vector<float> differences(const RetargetRecord& a, const RetargetRecord& b) {
   EXPECT_EQ(a.frames, b.frames);
+  EXPECT_FALSE(a.finalPositions.empty());
   std::vector<float> distances;
   for (size_t i = 0; i < std::min(a.finalPositions.size(), b.finalPositions.size()); ++i)
     distances.push_back((a.finalPositions[i] - b.finalPositions[i]).norm());

@@ -96,7 +96,9 @@ TEST(SplitPelvis, CmuWalksOntoBcnKeepTheUpperBodyOnTheLegs) {
     SCOPED_TRACE(file);
     Result<Character> source = loadCharacter(testing::modelPath(file));
     ASSERT_TRUE(source.ok()) << source.error().toString();
-    Result<CharacterRetarget> run = retargetCharacter(*source, 0, *target, *side);
+    CharacterRetargetOptions options;
+    options.retarget.bake.recordPoses = true;  // the positions measured below
+    Result<CharacterRetarget> run = retargetCharacter(*source, 0, *target, *side, options);
     ASSERT_TRUE(run.ok()) << run.error().toString();
     const Retargeter& retargeter = run->retargeter;
     const RetargetRecord& record = run->record;
@@ -148,8 +150,8 @@ struct SplitPelvisRun {
   float pelvisGap = 0.0f;     // metres: the change of the distance between the two pelvis joints, worst frame
 };
 
-SplitPelvisRun splitPelvisRun(const Skeleton& source, const Skeleton& target,
-                              const RetargetOptions& options) {
+SplitPelvisRun splitPelvisRun(const Skeleton& source, const Skeleton& target, RetargetOptions options) {
+  options.bake.recordPoses = true;  // the positions measured below
   SplitPelvisRun measured;
   Result<ArmatureAnalysis> sourceAnalysis = analyzeSkeleton(source);
   Result<ArmatureAnalysis> targetAnalysis = analyzeSkeleton(target);

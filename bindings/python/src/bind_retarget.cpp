@@ -284,7 +284,18 @@ void bindRecord(py::module_& module) {
             const RetargetRecord& r = self.cast<RetargetRecord&>();
             return framesView(r.finalPositions, r.frames, self);
           },
-          "(F, J, 3) model positions of the baked poses")
+          "(F, J, 3) model positions of the baked poses; empty unless bake.record_poses")
+      .def_property_readonly(
+          "ankles",
+          [](py::object self) {
+            const RetargetRecord& r = self.cast<RetargetRecord&>();
+            return framesView(r.ankles, r.frames, self);
+          },
+          "(F, feet, 3) model positions of the baked ankles")
+      .def_readonly("bone_length_change_max", &RetargetRecord::boneLengthChangeMax,
+                    "largest bone length change of the baked poses against the rest pose, metres (~0)")
+      .def_readonly("joint_acceleration_mean", &RetargetRecord::jointAccelerationMean,
+                    "jitter of the baked joints: mean second difference, metres per second²")
       .def_property_readonly(
           "free_targets",
           [](py::object self) {

@@ -64,7 +64,9 @@ struct RetargetRecord {
   // steps 1–3 (joint-angle imitation) and what was baked (result.clip holds the latter either way).
   std::vector<Transform> imitatedLocal;
   std::vector<Transform> finalLocal;
-  std::vector<Vec3> finalPositions;  // frames × joints: target model positions of the baked poses
+  // frames × joints, only with options.bake.recordPoses (12 B per joint and frame): target model positions
+  // of the baked poses.
+  std::vector<Vec3> finalPositions;
   // Per frame: the mean and the largest angle between the imitated and the baked model rotations of the
   // target joints matched to a source joint (how far IK and smoothing turned them), radians.
   std::vector<float> rotationDivergenceMean;
@@ -73,18 +75,21 @@ struct RetargetRecord {
   std::vector<Vec3> goals;              // frames × chains: the targets the IK solved for (pinned, clamped)
   std::vector<Vec3> effectors;          // frames × chains: effector positions of the baked poses
   std::vector<Vec3> sourceAnkles;       // frames × feet: source ankle positions mapped into target space
+  std::vector<Vec3> ankles;             // frames × feet: target model positions of the baked ankles
   std::vector<FootContactTrack> feet;   // per foot, from the source
   std::vector<FootContactTrack> hands;  // per hand, from the source
   FootContactTrack body;  // the body resting on the floor (sitting, lying, kneeling), from the imitated poses
   std::vector<float> swivels;  // frames × chains: radians an arm or a leg turned to keep it above the floor
   std::vector<float> soleHeights;   // frames × feet: lowest body-hull point of each baked foot, along up
   std::vector<float> lowestPoints;  // per frame: lowest body-hull point of the whole baked body, along up
-  std::vector<float> lifts;   // per frame: metres the body was raised off the floor (negative: lowered onto
-                              // it while it rests there)
-  Vec3 up = Vec3::UnitY();    // target model up
-  float floorHeight = 0.0f;   // target floor along up (its soles at rest), metres
-  float targetHeight = 1.0f;  // target body height, metres
-  double seconds = 0.0;       // wall time of the retarget (steps 1–8, not loading), seconds
+  std::vector<float> lifts;  // per frame: metres the body was raised off the floor (negative: lowered onto
+                             // it while it rests there)
+  Vec3 up = Vec3::UnitY();   // target model up
+  float floorHeight = 0.0f;  // target floor along up (its soles at rest), metres
+  double boneLengthChangeMax = 0.0;    // of the baked poses against the target's rest pose, metres (~0)
+  double jointAccelerationMean = 0.0;  // jitter of the baked joints (AccelerationMean), metres per second²
+  float targetHeight = 1.0f;           // target body height, metres
+  double seconds = 0.0;                // wall time of the retarget (steps 1–8, not loading), seconds
 };
 
 struct RetargetResult {
