@@ -13,6 +13,7 @@
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/retarget/clip_bake.hpp"
+#include "rigforge/retarget/retarget_side.hpp"
 #include "rigforge/retarget/retargeter.hpp"
 
 namespace rigforge {
@@ -102,6 +103,28 @@ void BM_EndToEndCmuOntoBcn(benchmark::State& state) {
   std::filesystem::remove(output);
 }
 BENCHMARK(BM_EndToEndCmuOntoBcn)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+
+// The work `rigforge retarget 01_01.bvh --target BCN_Epileptic.X` reports its µs per frame for: the run alone
+// (steps 1–8) on both sides' reference poses with the target's skinned hull, as retargetCharacter sets it up.
+void BM_RetargetCmuOntoBcnAsTheCli(benchmark::State& state) {
+  const std::string models = RIGFORGE_MODELS_DIR;
+  static const Character source = *loadCharacter(models + "/BVH/01_01.bvh");
+  static const Character target = *loadCharacter(models + "/X/BCN_Epileptic.X");
+  static const RetargetSide sourceSide = *prepareRetargetSide(source, 0, &source.clips[0], {}, "source");
+  static const RetargetSide targetSide = *prepareRetargetSide(target, -1, nullptr, {}, "target");
+  static const Retargeter retargeter = *Retargeter::create(
+      sourceSide.reference, targetSide.reference,
+      matchSkeletons(sourceSide.reference.analysis, targetSide.reference.analysis), {}, targetSide.hull);
+  int frames = 0;
+  for (auto _ : state) {
+    Result<RetargetResult> result = retargeter.run(source.clips[0], targetSide.skeleton);
+    frames = result->record.frames;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["us/frame"] = benchmark::Counter(static_cast<double>(state.iterations() * frames),
+                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_RetargetCmuOntoBcnAsTheCli)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace rigforge
