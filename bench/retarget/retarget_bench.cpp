@@ -60,7 +60,43 @@ void BM_RetargetFrames(benchmark::State& state) {
   state.counters["frames/s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * frames), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RetargetFrames)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RetargetFrames)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Arg(32000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Growth with the skeleton: 2 000 frames onto a differently proportioned copy, from the plainest humanoid of
+// the test support (three spine joints, no fingers, twist or end sites) to one with seven spine joints, two
+// twist joints per forearm, hip-offset joints, fingers and end sites. Argument: the variant, 0–4.
+void BM_RetargetJoints(benchmark::State& state) {
+  testing::HumanoidSpec shape;
+  shape.jitter = 0.0f;
+  shape.fingers = false;
+  shape.endSites = false;
+  const int variant = static_cast<int>(state.range(0));
+  if (variant >= 1) shape.endSites = true;
+  if (variant >= 2) shape.fingers = true;
+  if (variant >= 3) shape.spineJoints = 7, shape.armTwistJoints = 2, shape.hipJoints = true;
+  if (variant >= 4) shape.tail = true;
+  testing::HumanoidSpec other = shape;
+  other.scale = 0.85f;
+  other.legLength = 1.15f;
+  const Skeleton source = testing::makeHumanoid(shape);
+  const Skeleton target = testing::makeHumanoid(other);
+  const ArmatureAnalysis a = *analyzeSkeleton(source);
+  const ArmatureAnalysis b = *analyzeSkeleton(target);
+  const Retargeter retargeter = *Retargeter::create(source, a, target, b, matchSkeletons(a, b));
+  const int frames = 2000;
+  const AnimationClip clip = testing::makeMotion(source, frames, 3);
+  for (auto _ : state) benchmark::DoNotOptimize(retargeter.run(clip));
+  state.counters["joints"] = target.jointCount();
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * frames), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RetargetJoints)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A batch of clips, one thread each: total frames per second of wall time.
 void BM_RetargetBatch(benchmark::State& state) {
