@@ -117,6 +117,22 @@ void extend(Eigen::AlignedBox3f& box, const Scene& scene) {
   }
 }
 
+// Moves everything of `scene` up by `height` metres.
+void raise(Scene& scene, float height) {
+  if (height == 0.0f) return;
+  const Vec3 lift(0.0f, height, 0.0f);
+  for (SceneMesh& mesh : scene.meshes) {
+    for (Vec3& p : mesh.positions) p += lift;
+  }
+  for (SceneSkeleton& skeleton : scene.skeletons) {
+    for (Vec3& p : skeleton.jointPositions) p += lift;
+  }
+  for (SceneMarker& marker : scene.markers) marker.position += lift;
+  for (SceneLines& lines : scene.lines) {
+    for (Vec3& p : lines.segments) p += lift;
+  }
+}
+
 // Adds a ball for every marker span of `subject` that covers `timeSeconds`, on its joint of skeleton 0.
 void addMarkers(const SheetSubject& subject, float timeSeconds, Scene& scene) {
   if (scene.skeletons.empty()) return;
@@ -230,26 +246,26 @@ Result<RgbaImage> renderContactSheet(std::span<const SheetSubject> subjects,
   const auto timeOf = [&](int subject, int frame) {
     return timings[subject].start + static_cast<float>(frame) / timings[0].fps;
   };
-  Eigen::AlignedBox3f bounds;
+  // Each subject is drawn with its own floor at y = 0 (`lifts`), so that characters standing on different
+  // floors (an origin at the hips, a BVH on y = 0) stand side by side on one grid.
   std::vector<Eigen::AlignedBox3f> subjectBounds(subjects.size());
   for (int frame : frames) {
     for (int s = 0; s < subjectCount; ++s) extend(subjectBounds[s], posers[s]->pose(timeOf(s, frame)));
   }
-  for (const Eigen::AlignedBox3f& box : subjectBounds) {
-    if (!box.isEmpty()) bounds.extend(box);
+  std::vector<float> lifts(subjects.size(), 0.0f);
+  Eigen::AlignedBox3f bounds;
+  for (int s = 0; s < subjectCount; ++s) {
+    if (subjectBounds[s].isEmpty()) continue;
+    lifts[s] = -floorOf(*subjects[s].character, subjectBounds[s]);
+    const Vec3 lift(0.0f, lifts[s], 0.0f);
+    bounds.extend(Eigen::AlignedBox3f(subjectBounds[s].min() + lift, subjectBounds[s].max() + lift));
   }
   if (bounds.isEmpty()) bounds = Eigen::AlignedBox3f(Vec3(-0.5f, 0.0f, -0.5f), Vec3(0.5f, 1.0f, 0.5f));
-  // Each subject on its own floor, one grid size for all.
-  std::vector<GroundGrid> grids;
+  const GroundGrid grid = gridAround(bounds, 0.0f);
   Eigen::AlignedBox3f framed = bounds;
-  for (int s = 0; s < subjectCount; ++s) {
-    const Eigen::AlignedBox3f& box = subjectBounds[s].isEmpty() ? bounds : subjectBounds[s];
-    grids.push_back(gridAround(bounds, floorOf(*subjects[s].character, box)));
-    framed.extend(Vec3(bounds.center().x(), grids.back().centre.y(), bounds.center().z()));
-  }
-  const Camera camera =
-      frameBounds(options.view, framed, static_cast<float>(options.cellWidth) / options.cellHeight,
-                  grids.front().halfExtent);
+  framed.extend(Vec3(bounds.center().x(), 0.0f, bounds.center().z()));
+  const Camera camera = frameBounds(
+      options.view, framed, static_cast<float>(options.cellWidth) / options.cellHeight, grid.halfExtent);
 
   Result<std::unique_ptr<OffscreenTarget>> target =
       OffscreenTarget::create(options.cellWidth, options.cellHeight, options.samples);
@@ -266,7 +282,8 @@ Result<RgbaImage> renderContactSheet(std::span<const SheetSubject> subjects,
     for (int s = 0; s < subjectCount; ++s) {
       Scene scene = posers[s]->pose(timeOf(s, frames[i]));
       addMarkers(subjects[s], timeOf(s, frames[i]), scene);
-      scene.grid = grids[s];
+      raise(scene, lifts[s]);
+      scene.grid = grid;
       (*target)->bind();
       (*renderer)->draw(scene, camera, options.cellWidth, options.cellHeight);
       RgbaImage cell = (*target)->read();

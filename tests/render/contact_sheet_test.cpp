@@ -131,6 +131,41 @@ TEST_F(ContactSheetTest, CompareDoublesTheWidthAndDrawsTheSecondSubjectBeside) {
   EXPECT_GT(cyan, 80);
 }
 
+// Characters on different floors stand side by side on one grid: BCN_Epileptic's floor is a metre under its
+// origin (its hips), CMU's walk stands on y = 0. Each is drawn with its floor on the grid, so each figure's
+// lowest pixels sit just above the grid's axis (before, one grid served both and CMU stood 0.9 m above it).
+TEST_F(ContactSheetTest, CompareStandsEverySubjectOnTheOneGrid) {
+  Result<Character> bcn = loadCharacter(testing::modelPath("X/BCN_Epileptic.X"));
+  ASSERT_TRUE(bcn.ok()) << bcn.error().toString();
+  ContactSheetOptions options;
+  options.frames = "0";
+  options.cellWidth = 160;
+  options.cellHeight = 200;
+  const SheetSubject pair[] = {{&*bcn, "", "", {}}, {cmu_, "", "", {}}};
+  Result<RgbaImage> sheet = renderContactSheet(pair, options);
+  ASSERT_TRUE(sheet.ok()) << sheet.error().toString();
+  // Per cell, the row of the red X axis on the grid and the lowest row of the figure above it: BCN's grey
+  // mesh, CMU's cyan bones.
+  const auto lowestAboveAxis = [&](int left, bool (*figure)(const testing::Rgb&)) {
+    int axis = -1;
+    for (int y = 20; y < 200; ++y) {
+      for (int x = 0; x < 160; ++x) axis = testing::isReddish(pixelAt(*sheet, left + x, y)) ? y : axis;
+    }
+    int lowest = -1;
+    for (int y = 20; y < axis - 1; ++y) {
+      for (int x = 0; x < 160; ++x) lowest = figure(pixelAt(*sheet, left + x, y)) ? y : lowest;
+    }
+    return axis - lowest;
+  };
+  const int bcnGap = lowestAboveAxis(0, [](const testing::Rgb& c) {
+    return c.r > 110 && c.g > 110 && c.b > 110 && std::abs(c.r - c.b) < 40;
+  });
+  const int cmuGap =
+      lowestAboveAxis(160, [](const testing::Rgb& c) { return c.b > 120 && c.g > 100 && c.b > 2 * c.r; });
+  EXPECT_LT(bcnGap, 8) << "BCN's feet on the grid";
+  EXPECT_LT(cmuGap, 10) << "CMU's toes on the grid";
+}
+
 // A marker span draws its ball on its joint in the cells whose time it covers, and nowhere else.
 TEST_F(ContactSheetTest, MarkersAppearOnlyInTheFramesTheirSpanCovers) {
   ContactSheetOptions options;

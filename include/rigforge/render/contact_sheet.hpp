@@ -56,10 +56,10 @@ struct ContactSheetOptions {
 // other subject is drawn beside it at the same time from its clip's start (`--compare`), so the sheet is
 // columns × subjects cells wide. One camera framed on the bounding box of every subject over all selected
 // frames serves all cells; each cell is labelled with its frame number and the subject's label. Each
-// subject stands on its own floor grid: a character's at the lowest vertex of its rest pose (the floor the
-// retargeter plants feet on, so a foot above it or through it shows) when that lies within a quarter of the
-// figure's height of the figure drawn, else (a rest pose that hangs elsewhere, and a bare skeleton) at y = 0
-// or below the lowest point drawn. Needs a
+// subject stands on its own floor, drawn moved so that every floor is the one grid's: a character's floor
+// is the lowest vertex of its rest pose (the floor the retargeter plants feet on, so a foot above it or
+// through it shows) when that lies within a quarter of the figure's height of the figure drawn, else (a rest
+// pose that hangs elsewhere, and a bare skeleton) y = 0 or below the lowest point drawn. Needs a
 // current OpenGL 3.3 context (HeadlessContext). Fails on an unknown clip, a bad frame selection or an unknown
 // joint.
 Result<RgbaImage> renderContactSheet(std::span<const SheetSubject> subjects,
