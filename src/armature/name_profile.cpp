@@ -1,7 +1,6 @@
 #include "rigforge/armature/name_profile.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <mutex>
 
@@ -22,21 +21,21 @@ using armature_detail::nameKey;
 
 constexpr int kProfileVersion = 1;
 
-std::string lowerCase(std::string_view text) {
-  std::string result(text);
-  std::transform(result.begin(), result.end(), result.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return result;
+// Whether `text` starts with the non-empty `prefix` and goes on after it, ASCII letters compared without
+// case.
+bool startsWithAnyCase(std::string_view text, std::string_view prefix) {
+  if (prefix.empty() || text.size() <= prefix.size()) return false;
+  const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  for (size_t i = 0; i < prefix.size(); ++i) {
+    if (lower(text[i]) != lower(prefix[i])) return false;
+  }
+  return true;
 }
 
 // The comparison key of `jointName` under `profile`'s prefixes.
 std::string profileKey(const NameProfile& profile, std::string_view jointName) {
-  const std::string lowered = lowerCase(jointName);
   for (const std::string& prefix : profile.prefixes) {
-    const std::string p = lowerCase(prefix);
-    if (!p.empty() && lowered.size() > p.size() && lowered.compare(0, p.size(), p) == 0) {
-      return nameKey(jointName.substr(p.size()));
-    }
+    if (startsWithAnyCase(jointName, prefix)) return nameKey(jointName.substr(prefix.size()));
   }
   return nameKey(jointName);
 }

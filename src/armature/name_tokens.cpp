@@ -1,17 +1,18 @@
 #include "name_tokens.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 namespace rigforge::armature_detail {
 
 namespace {
 
-bool isAlnum(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; }
-bool isDigit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
-bool isUpper(char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; }
-bool isLower(char c) { return std::islower(static_cast<unsigned char>(c)) != 0; }
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
+// ASCII classes, whatever the locale (Python sets the user's; names compare the same in the CLI and the
+// module), and without a call into the C library per character.
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isUpper(char c) { return c >= 'A' && c <= 'Z'; }
+bool isLower(char c) { return c >= 'a' && c <= 'z'; }
+bool isAlnum(char c) { return isDigit(c) || isUpper(c) || isLower(c); }
+char lower(char c) { return isUpper(c) ? static_cast<char>(c - 'A' + 'a') : c; }
 
 }  // namespace
 

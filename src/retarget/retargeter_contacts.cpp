@@ -140,7 +140,8 @@ void Retargeter::pinFeet(RunContext& context, RetargetRecord& record) const {
       record.goals[f * nc + c] = footGoals[f];
     }
   }
-  if (options_.contacts.enabled && options_.contacts.lowerToReach) lowerToReach(context, record);
+  const ContactOptions& contacts = options_.contacts;
+  if (contacts.enabled && contacts.lowerToReach && contacts.mapFloor) lowerToReach(context, record);
   if (!options_.contacts.enabled) return;
   // A pin the leg cannot reach even so (the body moved on while the source foot stayed down) gives way along
   // the line to the hip instead of leaving the foot short of its goal.

@@ -69,7 +69,8 @@ struct ContactOptions {
   float minDuration = 0.05f;  // seconds: shorter contacts are dropped
   float blendTime = 0.06f;    // seconds of blending into and out of each pin
   bool clampToFloor = true;   // no hand or foot below the target's floor (its soles at rest)
-  bool lowerToReach = true;   // lower the pelvis where a planted foot's pin is beyond the leg's reach
+  bool lowerToReach = true;   // lower the pelvis where a planted foot's pin is beyond the leg's reach (with
+                              // mapFloor: a pure transfer keeps the source's heights)
   bool mapFloor = true;       // a skinned target: put the source's floor (its feet's lowest joints over the
                               // clip) on the target's (its soles at rest) and raise the body where it would
                               // go through it; false keeps the source's heights, scaled (pure transfer)
