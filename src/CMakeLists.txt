@@ -6,6 +6,7 @@ rigforge_add_layer(document PUBLIC_DEPS rigforge::core nlohmann_json::nlohmann_j
 rigforge_add_layer(io PUBLIC_DEPS rigforge::core rigforge::document
                    PRIVATE_DEPS rigforge::kinematics TinyGLTF::TinyGLTF assimp::assimp stb)
 rigforge_add_layer(ik PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::document)
+target_compile_options(rigforge_ik PRIVATE $<$<CONFIG:Release>:-O3>)
 rigforge_add_layer(armature PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::document)
 include(EmbedFiles)
 rigforge_embed_files(rigforge_armature NAME profiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/*.json)

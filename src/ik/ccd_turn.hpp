@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "rotation_vector.hpp"
+
 namespace rigforge::heuristic {
 
 // A cap on the angle of one corrective rotation (CCD's damping), with the trigonometry precomputed once at
@@ -29,25 +31,28 @@ inline Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& v) {
 
 // The shortest rotation that turns direction `from` onto direction `to` (neither needs unit length), its
 // angle capped by `limit`. Identity when either vector is (nearly) zero; a half turn about a deterministic
-// perpendicular axis when they point in opposite directions.
+// perpendicular axis when they point in opposite directions. Uncapped, it is (|a||b| + a·b, a × b)
+// normalized, so both lengths cost one square root.
 inline Eigen::Quaterniond limitedTurn(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                       const TurnLimit& limit = {}) {
-  const double fromLength = from.norm();
-  const double toLength = to.norm();
-  if (fromLength < kTinyLength || toLength < kTinyLength) return Eigen::Quaterniond::Identity();
-  const Eigen::Vector3d a = from / fromLength;
-  const Eigen::Vector3d b = to / toLength;
-  const double c = a.dot(b);
-  const Eigen::Vector3d axis = a.cross(b);
+  const double fromSquared = from.squaredNorm();
+  const double toSquared = to.squaredNorm();
+  constexpr double kTinySquared = kTinyLength * kTinyLength;
+  if (fromSquared < kTinySquared || toSquared < kTinySquared) return Eigen::Quaterniond::Identity();
+  const double lengths = std::sqrt(fromSquared * toSquared);
+  const double dot = from.dot(to);
+  const double c = dot / lengths;
+  const Eigen::Vector3d axis = from.cross(to);
   if (c >= limit.cosMax) {
     if (c < -1.0 + 1e-12) {
-      const Eigen::Vector3d half = anyPerpendicular(a);
+      const Eigen::Vector3d half = anyPerpendicular(from / std::sqrt(fromSquared));
       return Eigen::Quaterniond(0.0, half.x(), half.y(), half.z());
     }
-    return Eigen::Quaterniond(1.0 + c, axis.x(), axis.y(), axis.z()).normalized();
+    return ik_detail::unitQuaternion(Eigen::Quaterniond(lengths + dot, axis.x(), axis.y(), axis.z()));
   }
   const double s = axis.norm();
-  const Eigen::Vector3d unit = s > 1e-12 ? Eigen::Vector3d(axis / s) : anyPerpendicular(a);
+  const Eigen::Vector3d unit =
+      s > 1e-12 * lengths ? Eigen::Vector3d(axis / s) : anyPerpendicular(from / std::sqrt(fromSquared));
   const Eigen::Vector3d v = limit.sinHalf * unit;
   return Eigen::Quaterniond(limit.cosHalf, v.x(), v.y(), v.z());
 }

@@ -1,6 +1,9 @@
 #include "chain_state.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "rotation_vector.hpp"
 
 namespace rigforge {
 namespace {
@@ -18,6 +21,15 @@ Matrix4d matrixOf(const Transform& transform) {
   return m;
 }
 
+bool isUniform(const Vector3d& scale) {
+  const double tolerance = 1e-7 * std::abs(scale.x());
+  return std::abs(scale.y() - scale.x()) <= tolerance && std::abs(scale.z() - scale.x()) <= tolerance;
+}
+
+bool sameTransform(const Transform& a, const Transform& b) {
+  return a.translation == b.translation && a.rotation.coeffs() == b.rotation.coeffs() && a.scale == b.scale;
+}
+
 }  // namespace
 
 Status ChainState::bind(const Skeleton& skeleton, const IkChain& chain) {
@@ -30,12 +42,15 @@ Status ChainState::bind(const Skeleton& skeleton, const IkChain& chain) {
     ancestors_.push_back(joint);
   }
   std::reverse(ancestors_.begin(), ancestors_.end());
+  ancestorPose_.assign(ancestors_.size(), Transform{});
+  baseLoaded_ = false;
 
   localTranslation_.assign(n, Vector3d::Zero());
   localScale_.assign(n, Vector3d::Ones());
   localRotation_.assign(n, Quaterniond::Identity());
   restRotation_.resize(n);
   linear_.assign(n, Matrix3d::Identity());
+  worldScale_.assign(n, 1.0);
   worldRotation_.assign(n, Quaterniond::Identity());
   position_.assign(n, Vector3d::Zero());
   boneLength_.assign(n, 0.0);
@@ -59,18 +74,14 @@ Status ChainState::bind(const Skeleton& skeleton, const IkChain& chain) {
 }
 
 void ChainState::load(const Pose& pose) {
-  baseFrame_ = Matrix4d::Identity();
-  baseRotation_ = Quaterniond::Identity();
-  for (const int joint : ancestors_) {
-    baseFrame_ = baseFrame_ * matrixOf(pose.local[joint]);
-    baseRotation_ = baseRotation_ * pose.local[joint].rotation.cast<double>().normalized();
-  }
-  baseRotation_.normalize();
+  loadBase(pose);
+  uniform_ = baseUniform_;
   for (int i = 0; i < size(); ++i) {
     const Transform& local = pose.local[joints_[i]];
     localTranslation_[i] = local.translation.cast<double>();
     localScale_[i] = local.scale.cast<double>();
     localRotation_[i] = local.rotation.cast<double>().normalized();
+    uniform_ = uniform_ && isUniform(localScale_[i]);
   }
   updateFrom(0);
   reach_ = 0.0;
@@ -81,6 +92,29 @@ void ChainState::load(const Pose& pose) {
   boneLength_.back() = 0.0;
 }
 
+void ChainState::loadBase(const Pose& pose) {
+  bool same = baseLoaded_;
+  for (size_t a = 0; same && a < ancestors_.size(); ++a) {
+    same = sameTransform(ancestorPose_[a], pose.local[ancestors_[a]]);
+  }
+  if (same) return;
+  baseFrame_ = Matrix4d::Identity();
+  baseRotation_ = Quaterniond::Identity();
+  baseScale_ = 1.0;
+  baseUniform_ = true;
+  for (size_t a = 0; a < ancestors_.size(); ++a) {
+    const Transform& local = pose.local[ancestors_[a]];
+    ancestorPose_[a] = local;
+    baseFrame_ = baseFrame_ * matrixOf(local);
+    baseRotation_ = baseRotation_ * local.rotation.cast<double>().normalized();
+    const Vector3d scale = local.scale.cast<double>();
+    baseUniform_ = baseUniform_ && isUniform(scale);
+    baseScale_ *= scale.x();
+  }
+  baseRotation_.normalize();
+  baseLoaded_ = true;
+}
+
 void ChainState::store(Pose& pose) const {
   for (int i = 0; i < size(); ++i) {
     pose.local[joints_[i]].rotation = localRotation_[i].cast<float>().normalized();
@@ -88,22 +122,46 @@ void ChainState::store(Pose& pose) const {
 }
 
 void ChainState::setLocalRotation(int i, const Quaterniond& rotation) {
-  localRotation_[i] = rotation.normalized();
+  localRotation_[i] = ik_detail::unitQuaternion(rotation);
 }
 
 void ChainState::rotateWorld(int i, const Quaterniond& delta) {
   const Quaterniond& parent = parentWorldRotation(i);
-  localRotation_[i] = (parent.conjugate() * delta * parent * localRotation_[i]).normalized();
+  localRotation_[i] = ik_detail::unitQuaternion(parent.conjugate() * delta * parent * localRotation_[i]);
   updateFrom(i);
 }
 
 void ChainState::updateFrom(int i) {
+  if (uniform_) {
+    updateSimilarFrom(i);
+  } else {
+    updateAffineFrom(i);
+  }
+}
+
+void ChainState::updateSimilarFrom(int i) {
+  // The parent's frame is carried in locals rather than read back from the arrays just written: reading a
+  // quaternion the previous step stored stalls on store forwarding.
+  Quaterniond parentRotation = parentWorldRotation(i);
+  double parentScale = i == 0 ? baseScale_ : worldScale_[i - 1];
+  Vector3d parentPosition = i == 0 ? Vector3d(baseFrame_.topRightCorner<3, 1>()) : position_[i - 1];
+  for (int j = i; j < size(); ++j) {
+    parentPosition += parentScale * (parentRotation * localTranslation_[j]);
+    parentRotation = parentRotation * localRotation_[j];
+    parentScale *= localScale_[j].x();
+    position_[j] = parentPosition;
+    worldRotation_[j] = parentRotation;
+    worldScale_[j] = parentScale;
+  }
+}
+
+void ChainState::updateAffineFrom(int i) {
   for (int j = i; j < size(); ++j) {
     const Matrix3d& parentLinear = j == 0 ? Matrix3d(baseFrame_.topLeftCorner<3, 3>()) : linear_[j - 1];
     const Vector3d parentPosition = j == 0 ? Vector3d(baseFrame_.topRightCorner<3, 1>()) : position_[j - 1];
     position_[j] = parentPosition + parentLinear * localTranslation_[j];
     linear_[j] = parentLinear * localRotation_[j].toRotationMatrix() * localScale_[j].asDiagonal();
-    worldRotation_[j] = (parentWorldRotation(j) * localRotation_[j]).normalized();
+    worldRotation_[j] = parentWorldRotation(j) * localRotation_[j];
   }
 }
 

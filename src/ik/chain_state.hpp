@@ -18,6 +18,9 @@ namespace rigforge {
 // Model-space frames are computed exactly from the local TRS (scale included) for positions; orientations are
 // the product of the rotations along the hierarchy (the rotation part of the frame when scales are uniform).
 // A model-space rotation applied to a joint is turned into a local rotation through its parent's orientation.
+// When every scale on the way is uniform (the usual case) the frames are similarities, kept as a rotation, a
+// scale and a position per joint, which is several times cheaper than the general 3 × 3 products; the frame
+// above the chain root is kept between loads while the ancestors' transforms in the pose stay the same.
 class ChainState {
  public:
   // Checks the chain (validateChain) and sizes the scratch for it. Keeps a copy of the chain's constraints.
@@ -25,6 +28,7 @@ class ChainState {
 
   // Reads the chain's local transforms and its ancestors' (for the frame above the chain root) from `pose`,
   // which must have one transform per skeleton joint, and computes every chain joint's model frame.
+  // The ancestors' frame is recomputed only when one of their transforms changed since the last load.
   void load(const Pose& pose);
   // Writes the chain joints' local rotations (normalized, float) into `pose`; nothing else is touched.
   void store(Pose& pose) const;
@@ -79,16 +83,28 @@ class ChainState {
   double weightedError(const IkTarget& target) const;
 
  private:
+  // Reads the frame above the chain root from the ancestors' transforms in `pose`, unless they are the ones
+  // of the last load.
+  void loadBase(const Pose& pose);
+  void updateSimilarFrom(int i);
+  void updateAffineFrom(int i);
+
   std::vector<int> joints_;
   std::vector<int> ancestors_;                               // joints above the chain root, root-most first
   int jointCount_ = 0;                                       // joints in the skeleton, the expected pose size
   Eigen::Matrix4d baseFrame_ = Eigen::Matrix4d::Identity();  // model frame of the chain root's parent
   Eigen::Quaterniond baseRotation_ = Eigen::Quaterniond::Identity();
+  double baseScale_ = 1.0;               // uniform scale of the base frame (when baseUniform_)
+  bool baseUniform_ = true;              // every ancestor's scale is uniform
+  bool baseLoaded_ = false;              // ancestorPose_ holds the transforms the base frame came from
+  std::vector<Transform> ancestorPose_;  // per ancestor, the local transform of the last load
+  bool uniform_ = true;                  // base and chain scales uniform: frames are similarities
   std::vector<Eigen::Vector3d> localTranslation_;  // per chain joint, parent space, metres
   std::vector<Eigen::Vector3d> localScale_;        // per chain joint
   std::vector<Eigen::Quaterniond> localRotation_;
   std::vector<Eigen::Quaterniond> restRotation_;
-  std::vector<Eigen::Matrix3d> linear_;  // per chain joint, model-space R·S product
+  std::vector<Eigen::Matrix3d> linear_;  // per chain joint, model-space R·S product (general path only)
+  std::vector<double> worldScale_;       // per chain joint, model-space uniform scale (similarity path)
   std::vector<Eigen::Quaterniond> worldRotation_;
   std::vector<Eigen::Vector3d> position_;  // model space, metres
   std::vector<double> boneLength_;

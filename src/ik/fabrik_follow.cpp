@@ -28,8 +28,14 @@ void followPoints(ChainState& state, std::span<const Vector3d> points, const IkT
     const Vector3d oldBone = state.position(i + 1) - state.position(i);
     const Quaterniond turn = limitedTurn(oldBone, points[i + 1] - placed);
     state.setLocalRotation(i, parentNew.conjugate() * turn * oldWorld);
+    if (state.constraints(i).empty()) {
+      // Unlimited, the joint's new orientation is the turn applied to its old one.
+      placed += turn * oldBone;
+      parentNew = parentNew * state.localRotation(i);
+      continue;
+    }
     state.applyConstraints(i);
-    const Quaterniond newWorld = (parentNew * state.localRotation(i)).normalized();
+    const Quaterniond newWorld = parentNew * state.localRotation(i);
     placed += (newWorld * oldWorld.conjugate()) * oldBone;
     parentNew = newWorld;
   }

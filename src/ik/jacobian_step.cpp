@@ -92,10 +92,12 @@ template <int Rows>
 void JacobianStep::dampedLeastSquares(const JacobianMatrix& jacobian, const TaskVector& error, double lambda,
                                       Eigen::VectorXd& step) {
   using Matrix = Eigen::Matrix<double, Rows, Rows>;
+  // J·Jᵀ + λ²·I as a sum of fixed-size outer products (Eigen's rank update goes through its general
+  // self-adjoint product, several times slower at this size).
   Matrix normal = Matrix::Identity() * (lambda * lambda);
   for (int c = 0; c < jacobian.cols(); ++c) {
-    const auto column = jacobian.col(c).template head<Rows>();
-    normal.template selfadjointView<Eigen::Lower>().rankUpdate(column);
+    const Eigen::Matrix<double, Rows, 1> column = jacobian.col(c).template head<Rows>();
+    normal.noalias() += column * column.transpose();
   }
   const Eigen::LDLT<Matrix, Eigen::Lower> ldlt(normal);
   const Eigen::Matrix<double, Rows, 1> y = ldlt.solve(error.head<Rows>());

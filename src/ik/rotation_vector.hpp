@@ -4,8 +4,15 @@
 #include <cmath>
 
 // Conversions between unit quaternions and rotation vectors (axis × angle, radians), shared by the Jacobian
-// solvers: their steps are rotation vectors, the pose holds quaternions.
+// solvers: their steps are rotation vectors, the pose holds quaternions; and the normalization every solver
+// uses.
 namespace rigforge::ik_detail {
+
+// `q` scaled to unit length with one square root and one division (Eigen's normalized() divides each
+// coefficient), on the solvers' hot paths.
+inline Eigen::Quaterniond unitQuaternion(const Eigen::Quaterniond& q) {
+  return Eigen::Quaterniond(q.coeffs() * (1.0 / std::sqrt(q.coeffs().squaredNorm())));
+}
 
 // The rotation vector of the unit quaternion `q`, the shortest way (angle in [0, π]).
 inline Eigen::Vector3d toRotationVector(Eigen::Quaterniond q) {

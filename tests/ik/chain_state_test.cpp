@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "ik_test_chains.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 
@@ -27,6 +29,60 @@ TEST(ChainState, FramesMatchForwardKinematicsIncludingAncestorsAndScale) {
   }
   EXPECT_NEAR(state.boneLength(0), 0.2 * 1.5, 1e-5);
   EXPECT_NEAR(state.reach(), 0.2 * (1.5 + 1.5 * 1.5 + std::pow(1.5, 3) + std::pow(1.5, 4)), 1e-5);
+}
+
+// Every chain joint's position against forward kinematics of the whole skeleton, metres.
+double largestPositionGap(const ChainState& state, const Skeleton& skeleton, const IkChain& chain,
+                          const Pose& pose) {
+  const std::vector<Vec3> positions = computeJointPositions(skeleton, pose);
+  double gap = 0.0;
+  for (int i = 0; i < state.size(); ++i) {
+    gap = std::max(gap, (state.position(i) - positions[chain.joints[i]].cast<double>()).norm());
+  }
+  return gap;
+}
+
+TEST(ChainState, AChangedAncestorIsReadOnTheNextLoad) {
+  const Skeleton skeleton = testing::makeChainSkeleton(4, 0.2f, 3, 3);
+  const IkChain chain = testing::chainOf(skeleton);
+  Pose pose = testing::bentPose(skeleton, 9);
+  ChainState state;
+  ASSERT_TRUE(state.bind(skeleton, chain));
+  state.load(pose);
+  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  const Vector3d before = state.effectorPosition();
+  pose.local[1].rotation = Quat(Eigen::AngleAxisf(0.8f, Vec3::UnitX())) * pose.local[1].rotation;
+  state.load(pose);
+  EXPECT_GT((state.effectorPosition() - before).norm(), 0.05);
+  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  pose.local[0].translation += Vec3(0.3f, 0.0f, -0.2f);
+  pose.local[2].scale = Vec3::Constant(0.5f);
+  state.load(pose);
+  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  EXPECT_NEAR(state.boneLength(0), 0.1, 1e-6);
+}
+
+TEST(ChainState, NonUniformScalesAboveAndInTheChainMatchForwardKinematics) {
+  const Skeleton skeleton = testing::makeChainSkeleton(5, 0.2f, 4, 2);
+  const IkChain chain = testing::chainOf(skeleton);
+  Pose pose = testing::bentPose(skeleton, 5);
+  ChainState state;
+  ASSERT_TRUE(state.bind(skeleton, chain));
+  pose.local[chain.joints[2]].scale = Vec3(1.0f, 1.6f, 0.7f);
+  state.load(pose);
+  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  pose.local[chain.joints[2]].scale = Vec3::Ones();
+  pose.local[1].scale = Vec3(1.3f, 0.8f, 1.0f);
+  state.load(pose);
+  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  const Vector3d pivot = state.position(1);
+  const Vector3d before = state.effectorPosition();
+  const Quaterniond delta(Eigen::AngleAxisd(0.4, Vector3d(0, 0, 1)));
+  state.rotateWorld(1, delta);
+  state.store(pose);
+  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  EXPECT_GT((state.effectorPosition() - before).norm(), 0.01);
+  EXPECT_NEAR((state.position(1) - pivot).norm(), 0.0, 1e-12);
 }
 
 TEST(ChainState, WorldRotationTurnsTheSubtreeAboutTheJoint) {
