@@ -1,15 +1,17 @@
 #include "jacobian_step.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
 namespace rigforge {
 namespace {
 
-constexpr unsigned kSvdOptions = Eigen::ComputeThinU | Eigen::ComputeThinV;
 // Below this, a quantity that should be divided by is treated as zero (the step is then zero).
 constexpr double kTinySingularValue = 1e-30;
+// Eigenvalues of JJᵀ below this × the largest are rounding (σ below about 10⁻⁷ × σmax): singular.
+constexpr double kSingularEigenvalue = 1e-14;
 // Adaptive damping: full λ above this fraction of the reach as position error, and never below this
 // fraction of λ.
 constexpr double kAdaptiveErrorFraction = 0.1;
@@ -24,10 +26,9 @@ void clampJointAngles(const JacobianLayout& layout, double maxAngle, Eigen::Vect
 }  // namespace
 
 void JacobianStep::bind(int columns) {
-  rows3_.setZero(3, columns);
-  rows6_.setZero(6, columns);
-  svd3_ = Eigen::JacobiSVD<Eigen::MatrixXd>(3, columns, kSvdOptions);
-  svd6_ = Eigen::JacobiSVD<Eigen::MatrixXd>(6, columns, kSvdOptions);
+  sigma_.setZero();
+  u_.setZero();
+  v_.setZero(columns, 6);
   gradient_.setZero(columns);
   columnNorms_.setZero(columns);
 }
@@ -105,56 +106,62 @@ void JacobianStep::dampedLeastSquares(const JacobianMatrix& jacobian, const Task
   if (!step.allFinite()) step.setZero();
 }
 
-const Eigen::JacobiSVD<Eigen::MatrixXd>& JacobianStep::decompose(const JacobianMatrix& jacobian, int rows) {
-  if (rows == 3) {
-    rows3_ = jacobian.topRows<3>();
-    svd3_.compute(rows3_, kSvdOptions);
-    return svd3_;
+int JacobianStep::decompose(const JacobianMatrix& jacobian, int rows) {
+  return rows == 3 ? decomposeRows<3>(jacobian) : decomposeRows<6>(jacobian);
+}
+
+template <int Rows>
+int JacobianStep::decomposeRows(const JacobianMatrix& jacobian) {
+  using Matrix = Eigen::Matrix<double, Rows, Rows>;
+  Matrix normal = Matrix::Zero();
+  for (int c = 0; c < jacobian.cols(); ++c) {
+    const Eigen::Matrix<double, Rows, 1> column = jacobian.col(c).template head<Rows>();
+    normal.noalias() += column * column.transpose();
   }
-  rows6_ = jacobian;
-  svd6_.compute(rows6_, kSvdOptions);
-  return svd6_;
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal);
+  const auto& values = eigen.eigenvalues();  // ascending
+  const double largest = values[Rows - 1];
+  if (!(largest > kTinySingularValue * kTinySingularValue)) return 0;
+  int count = 0;
+  for (int k = Rows - 1; k >= 0 && values[k] > kSingularEigenvalue * largest; --k, ++count) {
+    sigma_[count] = std::sqrt(values[k]);
+    u_.col(count).template head<Rows>() = eigen.eigenvectors().col(k);
+    v_.col(count).noalias() = jacobian.template topRows<Rows>().transpose() * eigen.eigenvectors().col(k);
+    v_.col(count) /= sigma_[count];
+  }
+  return count;
 }
 
 void JacobianStep::pseudoInverse(const JacobianMatrix& jacobian, int rows, const TaskVector& error,
                                  double cutoff, Eigen::VectorXd& step) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd>& svd = decompose(jacobian, rows);
-  const auto& sigma = svd.singularValues();
-  const auto& u = svd.matrixU();
-  const auto& v = svd.matrixV();
+  const int count = decompose(jacobian, rows);
   step.setZero();
-  if (sigma.size() == 0 || sigma[0] < kTinySingularValue) return;
-  const double floor = cutoff * sigma[0];
-  for (int i = 0; i < sigma.size(); ++i) {
-    if (sigma[i] <= floor) break;  // singular values come sorted, largest first
-    const double alpha = u.col(i).dot(error.head(rows)) / sigma[i];
-    step += alpha * v.col(i);
+  if (count == 0) return;
+  const double floor = cutoff * sigma_[0];
+  for (int i = 0; i < count && sigma_[i] > floor; ++i) {
+    const double alpha = u_.col(i).head(rows).dot(error.head(rows)) / sigma_[i];
+    step += alpha * v_.col(i);
   }
 }
 
 void JacobianStep::selectivelyDamped(const JacobianMatrix& jacobian, int rows, const TaskVector& error,
                                      double maxAngle, const JacobianLayout& layout, Eigen::VectorXd& step) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd>& svd = decompose(jacobian, rows);
-  const auto& sigma = svd.singularValues();
-  const auto& u = svd.matrixU();
-  const auto& v = svd.matrixV();
+  const int count = decompose(jacobian, rows);
   step.setZero();
-  if (sigma.size() == 0 || sigma[0] < kTinySingularValue) return;
+  if (count == 0) return;
   // ρ_j: how far the effector's position and orientation move per radian of column j.
   for (int c = 0; c < jacobian.cols(); ++c) {
     columnNorms_[c] = jacobian.col(c).head<3>().norm() + (rows == 6 ? jacobian.col(c).tail<3>().norm() : 0.0);
   }
-  const double floor = 1e-12 * sigma[0];
-  for (int i = 0; i < sigma.size(); ++i) {
-    if (sigma[i] <= floor) break;
-    const double alpha = u.col(i).dot(error.head(rows));
+  for (int i = 0; i < count; ++i) {
+    const double alpha = u_.col(i).head(rows).dot(error.head(rows));
     // N_i: the size of the task change along u_i (one norm per 3-row block); M_i: the effector motion the
     // joint changes of direction i cause, per unit of that change.
-    double n = u.col(i).head<3>().norm();
-    if (rows == 6) n += u.col(i).tail<3>().norm();
-    const double m = v.col(i).cwiseAbs().dot(columnNorms_) / sigma[i];
+    double n = u_.col(i).head<3>().norm();
+    if (rows == 6) n += u_.col(i).segment<3>(3).norm();
+    const double m = v_.col(i).cwiseAbs().dot(columnNorms_) / sigma_[i];
     const double gamma = m > n ? maxAngle * n / m : maxAngle;
-    gradient_ = (alpha / sigma[i]) * v.col(i);
+    gradient_ = (alpha / sigma_[i]) * v_.col(i);
     clampJointAngles(layout, gamma, gradient_);
     step += gradient_;
   }

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include "jacobian_layout.hpp"
 #include "rigforge/ik/solver_kind.hpp"
@@ -15,7 +14,10 @@ namespace rigforge {
 // - pseudo-inverse: Δθ = J⁺e through an SVD, singular values below cut-off × σmax dropped;
 // - damped least squares: Δθ = Jᵀ(JJᵀ + λ²I)⁻¹e (LDLT of the rows × rows matrix), λ fixed or adaptive;
 // - selectively damped least squares: each singular direction's step clamped by its own γ_i ≤ γ_max.
-// The SVD workspaces are sized by `bind`; `compute` does not allocate.
+// The SVD is the thin one of J's row space, from the eigen decomposition of the rows × rows matrix JJᵀ
+// (σ_k² its eigenvalues, u_k its eigenvectors, v_k = Jᵀu_k / σ_k): several times cheaper than a Jacobi SVD
+// of the rows × columns matrix, and exact to about 10⁻⁸ × σmax, so directions with σ below 10⁻⁷ × σmax
+// count as singular. The workspaces are sized by `bind`; `compute` does not allocate.
 class JacobianStep {
  public:
   // Sizes the workspaces for `columns` Jacobian columns.
@@ -40,19 +42,21 @@ class JacobianStep {
   template <int Rows>
   void dampedLeastSquares(const JacobianMatrix& jacobian, const TaskVector& error, double lambda,
                           Eigen::VectorXd& step);
-  // Decomposes the top `rows` rows of `jacobian` into the SVD workspace matching `rows`.
-  const Eigen::JacobiSVD<Eigen::MatrixXd>& decompose(const JacobianMatrix& jacobian, int rows);
+  // Decomposes the top `rows` rows of `jacobian` into sigma_, u_ and v_ (largest singular value first);
+  // returns how many non-singular directions there are.
+  int decompose(const JacobianMatrix& jacobian, int rows);
+  template <int Rows>
+  int decomposeRows(const JacobianMatrix& jacobian);
   void pseudoInverse(const JacobianMatrix& jacobian, int rows, const TaskVector& error, double cutoff,
                      Eigen::VectorXd& step);
   void selectivelyDamped(const JacobianMatrix& jacobian, int rows, const TaskVector& error, double maxAngle,
                          const JacobianLayout& layout, Eigen::VectorXd& step);
 
-  Eigen::MatrixXd rows3_;  // 3 × columns copy of a position-only Jacobian for the SVD
-  Eigen::MatrixXd rows6_;  // 6 × columns copy of a position-and-orientation Jacobian
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd3_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd6_;
-  Eigen::VectorXd gradient_;     // columns: Jᵀe or one singular direction's contribution
-  Eigen::VectorXd columnNorms_;  // columns: SDLS ρ_j, the summed norms of each column's 3-row blocks
+  Eigen::Matrix<double, 6, 1> sigma_;  // singular values, largest first (the first `count` used)
+  Eigen::Matrix<double, 6, 6> u_;      // column k: the task-space direction of sigma_[k] (top `rows` rows)
+  Eigen::MatrixXd v_;                  // columns × 6; column k: the joint-space direction of sigma_[k]
+  Eigen::VectorXd gradient_;           // columns: Jᵀe or one singular direction's contribution
+  Eigen::VectorXd columnNorms_;        // columns: SDLS ρ_j, the summed norms of each column's 3-row blocks
 };
 
 }  // namespace rigforge
