@@ -6,6 +6,10 @@ rigforge_add_layer(document PUBLIC_DEPS rigforge::core nlohmann_json::nlohmann_j
 rigforge_add_layer(io PUBLIC_DEPS rigforge::core rigforge::document
                    PRIVATE_DEPS rigforge::kinematics TinyGLTF::TinyGLTF assimp::assimp stb)
 rigforge_add_layer(ik PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::document)
+# The solvers' inner loops are Eigen quaternion and small-vector code that GCC 12 inlines only at -O3 (1.1-1.3x
+# per solve, docs/PERFORMANCE.md "IK"); the rest of the build keeps -O2 (the same flag on the core,
+# kinematics and retarget layers left the retargeter's frames per second unchanged).
+target_compile_options(rigforge_ik PRIVATE $<$<CONFIG:Release>:-O3>)
 target_compile_options(rigforge_ik PRIVATE $<$<CONFIG:Release>:-O3>)
 rigforge_add_layer(armature PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::document)
 include(EmbedFiles)
