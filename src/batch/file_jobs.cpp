@@ -1,6 +1,7 @@
 #include "rigforge/batch/file_jobs.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "rigforge/armature/armature_analysis.hpp"
 #include "rigforge/document/atomic_file.hpp"
@@ -56,7 +57,7 @@ Result<RetargetFileOutcome> retargetFile(const RetargetFileJob& job, const Retar
   RetargetFileOutcome outcome;
   outcome.clip = source->clips[static_cast<size_t>(clipIndex)].name;
   Result<CharacterRetarget> retargeted =
-      retargetCharacter(*source, clipIndex, target.character, target.side, job.options);
+      retargetCharacter(std::move(*source), clipIndex, target.character, target.side, job.options);
   if (!retargeted) return retargeted.error();
   outcome.sourceReference = retargeted->retargeter.sourceReference();
   outcome.targetReference = retargeted->retargeter.targetReference();

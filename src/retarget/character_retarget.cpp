@@ -8,9 +8,11 @@
 #include "rigforge/retarget/clip_bake.hpp"
 
 namespace rigforge {
+namespace {
 
-Result<CharacterRetarget> retargetCharacter(const Character& source, int clipIndex, const Character& target,
-                                            const RetargetSide& targetSide,
+// retargetCharacter's body; `release`, when given, is the source's clip `clipIndex`, emptied once imitated.
+Result<CharacterRetarget> retargetReleasing(const Character& source, int clipIndex, AnimationClip* release,
+                                            const Character& target, const RetargetSide& targetSide,
                                             const CharacterRetargetOptions& options) {
   if (clipIndex < 0 || clipIndex >= static_cast<int>(source.clips.size())) {
     return makeError(ErrorCode::kUsage,
@@ -37,11 +39,30 @@ Result<CharacterRetarget> retargetCharacter(const Character& source, int clipInd
                                                      std::move(map), options.retarget, targetSide.hull);
   if (!retargeter) return retargeter.error();
   if (!reportProgress(options.progress, 0.5f, "preparing")) return cancelledError("preparing");
-  Result<RetargetResult> result =
-      retargeter->run(clip, targetSide.skeleton, progressRange(options.progress, 0.5f, 1.0f));
+  const ProgressCallback runProgress = progressRange(options.progress, 0.5f, 1.0f);
+  Result<RetargetResult> result = release != nullptr
+                                      ? retargeter->run(std::move(*release), targetSide.skeleton, runProgress)
+                                      : retargeter->run(clip, targetSide.skeleton, runProgress);
   if (!result) return result.error();
   Character character = withRetargetedClip(target, std::move(result->clip), false);
   return CharacterRetarget{std::move(character), std::move(*retargeter), std::move(result->record)};
+}
+
+}  // namespace
+
+Result<CharacterRetarget> retargetCharacter(const Character& source, int clipIndex, const Character& target,
+                                            const RetargetSide& targetSide,
+                                            const CharacterRetargetOptions& options) {
+  return retargetReleasing(source, clipIndex, nullptr, target, targetSide, options);
+}
+
+Result<CharacterRetarget> retargetCharacter(Character&& source, int clipIndex, const Character& target,
+                                            const RetargetSide& targetSide,
+                                            const CharacterRetargetOptions& options) {
+  AnimationClip* release = clipIndex >= 0 && clipIndex < static_cast<int>(source.clips.size())
+                               ? &source.clips[static_cast<size_t>(clipIndex)]
+                               : nullptr;
+  return retargetReleasing(source, clipIndex, release, target, targetSide, options);
 }
 
 }  // namespace rigforge

@@ -28,6 +28,17 @@ namespace rigforge {
 // then the clip): each pass's share of the run's time on CMU 01_01 (2752 frames).
 Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkeletonIndex,
                                        const ProgressCallback& progress) const {
+  return runReleasing(clip, nullptr, targetSkeletonIndex, progress);
+}
+
+Result<RetargetResult> Retargeter::run(AnimationClip&& clip, int targetSkeletonIndex,
+                                       const ProgressCallback& progress) const {
+  return runReleasing(clip, &clip, targetSkeletonIndex, progress);
+}
+
+Result<RetargetResult> Retargeter::runReleasing(const AnimationClip& clip, AnimationClip* release,
+                                                int targetSkeletonIndex,
+                                                const ProgressCallback& progress) const {
   const auto started = std::chrono::steady_clock::now();
   RunContext context;
   context.progress = &progress;
@@ -35,6 +46,8 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   RetargetRecord& record = result.record;
   if (Status status = startRun(clip, context, record); !status) return status.error();
   if (Status status = imitateFrames(clip, context, record); !status) return status.error();
+  const std::string clipName = clip.name;  // `clip` is empty from here on when it is released
+  if (release != nullptr) *release = AnimationClip{};
   if (!reportProgress(progress, 0.3f, "contacts")) return cancelledError("contacts");
   mapFloor(context, record);
   pinFeet(context, record);
@@ -43,7 +56,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   smoothCorrections(context, record);
   if (Status status = recordBakedPoses(context, record); !status) return status.error();
   if (!context.baked.finite())
-    return makeError(ErrorCode::kInvalidData, "expected finite retargeted poses, found NaN", clip.name);
+    return makeError(ErrorCode::kInvalidData, "expected finite retargeted poses, found NaN", clipName);
   if (options_.bake.recordPoses) {
     record.imitatedLocal = context.imitated.toTransforms();
     record.finalLocal = context.baked.toTransforms();
@@ -51,7 +64,7 @@ Result<RetargetResult> Retargeter::run(const AnimationClip& clip, int targetSkel
   context.imitated = {};  // not needed by the bake: its memory goes before the clip's comes
   result.clip =
       bakeClip(bakeTarget_, context.baked, context.times,
-               options_.bake.clipName.empty() ? clip.name : options_.bake.clipName, targetSkeletonIndex);
+               options_.bake.clipName.empty() ? clipName : options_.bake.clipName, targetSkeletonIndex);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!reportProgress(progress, 1.0f, "baking")) return cancelledError("baking");
   return result;

@@ -41,5 +41,11 @@ struct CharacterRetarget {
 Result<CharacterRetarget> retargetCharacter(const Character& source, int clipIndex, const Character& target,
                                             const RetargetSide& targetSide,
                                             const CharacterRetargetOptions& options = {});
+// The same for a source the caller is done with: clip `clipIndex` of `source` is emptied once imitated
+// (Retargeter::run on an rvalue clip), so that a long source clip does not stay in memory through the bake.
+// The file verbs (retargetFile: the CLI and batches) retarget this way.
+Result<CharacterRetarget> retargetCharacter(Character&& source, int clipIndex, const Character& target,
+                                            const RetargetSide& targetSide,
+                                            const CharacterRetargetOptions& options = {});
 
 }  // namespace rigforge

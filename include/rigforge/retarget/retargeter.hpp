@@ -127,6 +127,11 @@ class Retargeter {
   // argument rather than an option because one Retargeter serves many runs, possibly on several threads.
   Result<RetargetResult> run(const AnimationClip& clip, int targetSkeletonIndex = 0,
                              const ProgressCallback& progress = {}) const;
+  // The same, but `clip` is emptied (its tracks released) as soon as every frame has been imitated, so that
+  // its memory is gone before the bake's arrives: for a long clip the largest saving at the run's peak. The
+  // result is the same as the copy's.
+  Result<RetargetResult> run(AnimationClip&& clip, int targetSkeletonIndex = 0,
+                             const ProgressCallback& progress = {}) const;
 
   const RetargetOptions& options() const { return options_; }
   const ChainMap& chainMap() const { return map_; }
@@ -144,6 +149,9 @@ class Retargeter {
   const ReferencePoseInfo& targetReference() const { return targetReference_; }
 
  private:
+  // run's body; `release`, when given, is `clip` itself, emptied once imitated.
+  Result<RetargetResult> runReleasing(const AnimationClip& clip, AnimationClip* release,
+                                      int targetSkeletonIndex, const ProgressCallback& progress) const;
   // The scratch and per-clip state of one run (src/retarget/retargeter_run_context.hpp).
   struct RunContext;
 
