@@ -9,14 +9,19 @@
 namespace rigforge::gltf {
 
 int BufferBuilder::addView(const void* data, size_t byteCount, int target) {
-  bytes_.resize((bytes_.size() + 3) & ~size_t{3}, 0);
   tinygltf::BufferView view;
   view.buffer = 0;
-  view.byteOffset = bytes_.size();
+  view.byteOffset = byteLength_;
   view.byteLength = byteCount;
   view.target = target;
-  const unsigned char* begin = static_cast<const unsigned char*>(data);
-  bytes_.insert(bytes_.end(), begin, begin + byteCount);
+  const std::uint8_t* begin = static_cast<const std::uint8_t*>(data);
+  const size_t padded = (byteCount + 3) & ~size_t{3};
+  std::vector<std::uint8_t> block;
+  block.reserve(padded);
+  block.assign(begin, begin + byteCount);
+  block.resize(padded, 0);
+  byteLength_ += block.size();
+  blocks_.push_back(std::move(block));
   model_.bufferViews.push_back(std::move(view));
   return static_cast<int>(model_.bufferViews.size()) - 1;
 }
@@ -69,12 +74,25 @@ int BufferBuilder::addJoints(const std::vector<std::uint16_t>& joints) {
   return addAccessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, joints.size() / 4, TINYGLTF_TYPE_VEC4);
 }
 
-void BufferBuilder::finish() {
-  if (bytes_.empty()) return;
-  bytes_.resize((bytes_.size() + 3) & ~size_t{3}, 0);
-  tinygltf::Buffer buffer;
-  buffer.data = std::move(bytes_);
-  model_.buffers.push_back(std::move(buffer));
+void BufferBuilder::moveInto(std::string& out) {
+  for (std::vector<std::uint8_t>& block : blocks_) {
+    out.append(reinterpret_cast<const char*>(block.data()), block.size());
+    std::vector<std::uint8_t>().swap(block);
+  }
+  blocks_.clear();
+  byteLength_ = 0;
+}
+
+std::vector<std::uint8_t> BufferBuilder::takeBytes() {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(byteLength_);
+  for (std::vector<std::uint8_t>& block : blocks_) {
+    bytes.insert(bytes.end(), block.begin(), block.end());
+    std::vector<std::uint8_t>().swap(block);
+  }
+  blocks_.clear();
+  byteLength_ = 0;
+  return bytes;
 }
 
 }  // namespace rigforge::gltf

@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace rigforge::gltf {
@@ -10,7 +11,9 @@ namespace rigforge::gltf {
 // Packs the binary data of an exported glTF into buffer 0: one bufferView per accessor or image, each
 // starting on a 4-byte boundary, tightly packed (no byteStride), with the ARRAY_BUFFER or
 // ELEMENT_ARRAY_BUFFER target only where glTF expects one. Accessors get min/max when asked (POSITION,
-// animation input), as the glTF-Validator requires.
+// animation input), as the glTF-Validator requires. The bytes are kept one block per view (each padded to
+// 4 bytes), not in one growing array: a long clip's buffer is never copied while it grows, and the GLB is
+// assembled from the blocks, each released once copied, so that the buffer is in memory about once.
 class BufferBuilder {
  public:
   explicit BufferBuilder(tinygltf::Model& model) : model_(model) {}
@@ -26,14 +29,19 @@ class BufferBuilder {
   // VEC4 joint indices as UNSIGNED_SHORT.
   int addJoints(const std::vector<std::uint16_t>& joints);
 
-  // Moves the packed bytes into buffer 0 (no buffer when nothing was added).
-  void finish();
+  // Length of the packed buffer, bytes (a multiple of 4; 0 when nothing was added).
+  size_t byteLength() const { return byteLength_; }
+  // Appends the packed buffer to `out` block by block, releasing each block once copied.
+  void moveInto(std::string& out);
+  // The packed buffer as one array (for a data URI), releasing the blocks.
+  std::vector<std::uint8_t> takeBytes();
 
  private:
   int addAccessor(int view, int componentType, size_t count, int type);
 
   tinygltf::Model& model_;
-  std::vector<unsigned char> bytes_;
+  std::vector<std::vector<std::uint8_t>> blocks_;  // one per view, in order, each padded to 4 bytes
+  size_t byteLength_ = 0;                          // sum of the blocks' sizes, bytes
 };
 
 }  // namespace rigforge::gltf

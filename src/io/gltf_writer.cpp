@@ -239,10 +239,10 @@ void appendU32(std::string& out, std::uint32_t value) {
 }
 
 // GLB 2.0 container: 12-byte header, JSON chunk padded with spaces, BIN chunk padded with zeros.
-std::string assembleGlb(std::string json, const std::vector<unsigned char>& binary) {
+std::string assembleGlb(std::string json, gltf::BufferBuilder& buffer) {
   json.resize((json.size() + 3) & ~size_t{3}, ' ');
-  const size_t binaryLength = (binary.size() + 3) & ~size_t{3};
-  const size_t total = 12 + 8 + json.size() + (binary.empty() ? 0 : 8 + binaryLength);
+  const size_t binaryLength = buffer.byteLength();  // already a multiple of 4
+  const size_t total = 12 + 8 + json.size() + (binaryLength == 0 ? 0 : 8 + binaryLength);
   std::string out;
   out.reserve(total);
   out += "glTF";
@@ -251,11 +251,10 @@ std::string assembleGlb(std::string json, const std::vector<unsigned char>& bina
   appendU32(out, static_cast<std::uint32_t>(json.size()));
   out += "JSON";
   out += json;
-  if (!binary.empty()) {
+  if (binaryLength > 0) {
     appendU32(out, static_cast<std::uint32_t>(binaryLength));
     out.append("BIN\0", 4);
-    out.append(reinterpret_cast<const char*>(binary.data()), binary.size());
-    out.append(binaryLength - binary.size(), '\0');
+    buffer.moveInto(out);
   }
   return out;
 }
@@ -285,7 +284,6 @@ Result<std::string> gltfToText(const Character& character, const GltfWriteOption
     const std::vector<int> skins = writeSkins(context, offsets);
     writeInstances(context, offsets, meshes, skins, scene);
     writeAnimations(context, offsets);
-    buffer.finish();
     if (!scene.nodes.empty()) {
       model.scenes.push_back(std::move(scene));
       model.defaultScene = 0;
@@ -293,10 +291,7 @@ Result<std::string> gltfToText(const Character& character, const GltfWriteOption
     model.extensionsUsed.assign(context.extensionsUsed.begin(), context.extensionsUsed.end());
 
     // tinygltf serializes the JSON; the buffer and what tinygltf 2.7 leaves out (sampler names) are added
-    // here, and the GLB container is assembled from the result.
-    std::vector<unsigned char> binary;
-    if (!model.buffers.empty()) binary = std::move(model.buffers.front().data);
-    model.buffers.clear();
+    // here, and the GLB container is assembled from the result and the buffer's blocks.
     tinygltf::TinyGLTF writer;
     writer.SetImageWriter(keepImageUri, nullptr);
     std::ostringstream stream;
@@ -307,13 +302,14 @@ Result<std::string> gltfToText(const Character& character, const GltfWriteOption
     for (size_t s = 0; s < character.samplers.size(); ++s) {
       if (!character.samplers[s].name.empty()) document["samplers"][s]["name"] = character.samplers[s].name;
     }
-    if (!binary.empty()) {
-      nlohmann::json entry = {{"byteLength", binary.size()}};
-      if (!options.binary) entry["uri"] = "data:application/octet-stream;base64," + gltf::base64(binary);
+    if (buffer.byteLength() > 0) {
+      nlohmann::json entry = {{"byteLength", buffer.byteLength()}};
+      if (!options.binary)
+        entry["uri"] = "data:application/octet-stream;base64," + gltf::base64(buffer.takeBytes());
       document["buffers"] = nlohmann::json::array({entry});
     }
     if (!options.binary) return document.dump(2);
-    return assembleGlb(document.dump(), binary);
+    return assembleGlb(document.dump(), buffer);
   } catch (const std::exception& exception) {
     return makeError(ErrorCode::kIo,
                      std::string("expected tinygltf to serialize the model, found: ") + exception.what());

@@ -1,6 +1,8 @@
 #include "rigforge/kinematics/pose_clip.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <malloc.h>
 #include <vector>
 
 namespace rigforge {
@@ -9,55 +11,78 @@ namespace {
 
 bool rotationDiffers(const Quat& a, const Quat& b) { return 1.0f - std::abs(a.dot(b)) > 1e-6f; }
 
-// bakeClip over any storage: `localAt(f, j)` is joint j's local transform at frame f.
+// Which channels of one joint bakeClip keys.
+struct JointChannels {
+  bool rotates = false;
+  bool moves = false;
+  bool scales = false;
+  bool any() const { return rotates || moves || scales; }
+};
+
+// The channels of joint `j` that leave its rest value at some frame (all of them with kEvery).
 template <typename LocalAt>
-AnimationClip bakeFrames(const Skeleton& skeleton, LocalAt&& localAt, std::span<const float> times,
-                         const std::string& name, int skeletonIndex, BakedTracks tracks) {
+JointChannels channelsOf(const Skeleton& skeleton, LocalAt&& localAt, size_t j, size_t frames,
+                         BakedTracks tracks) {
+  const Transform& rest = skeleton.restPose[j];
+  const bool every = tracks == BakedTracks::kEvery;
+  JointChannels channels{every, every, every};
+  for (size_t f = 0; f < frames; ++f) {
+    const Transform local = localAt(f, j);
+    channels.rotates = channels.rotates || rotationDiffers(local.rotation, rest.rotation);
+    channels.moves = channels.moves || (local.translation - rest.translation).norm() > 1e-6f;
+    channels.scales = channels.scales || (local.scale - rest.scale).norm() > 1e-6f;
+  }
+  return channels;
+}
+
+// Empty tracks for every joint that gets one, with their key times and room for their values.
+template <typename LocalAt>
+AnimationClip emptyTracks(const Skeleton& skeleton, LocalAt&& localAt, std::span<const float> times,
+                          const std::string& name, int skeletonIndex, BakedTracks tracks) {
   AnimationClip clip;
   clip.name = name;
   clip.skeleton = skeletonIndex;
-  const size_t joints = static_cast<size_t>(skeleton.jointCount());
   const size_t frames = times.size();
-  const bool every = tracks == BakedTracks::kEvery;
-  for (size_t j = 0; j < joints; ++j) {
-    const Transform& rest = skeleton.restPose[j];
-    bool rotates = every;
-    bool moves = every;
-    bool scales = every;
-    for (size_t f = 0; f < frames; ++f) {
-      const Transform local = localAt(f, j);
-      rotates = rotates || rotationDiffers(local.rotation, rest.rotation);
-      moves = moves || (local.translation - rest.translation).norm() > 1e-6f;
-      scales = scales || (local.scale - rest.scale).norm() > 1e-6f;
-    }
-    if (!rotates && !moves && !scales) continue;
+  for (size_t j = 0; j < static_cast<size_t>(skeleton.jointCount()); ++j) {
+    const JointChannels channels = channelsOf(skeleton, localAt, j, frames, tracks);
+    if (!channels.any()) continue;
     JointTracks joint;
     joint.joint = static_cast<int>(j);
     const std::vector<float> keyTimes(times.begin(), times.end());
-    if (moves) {
+    if (channels.moves) {
       joint.translation.times = keyTimes;
       joint.translation.values.reserve(frames);
-      for (size_t f = 0; f < frames; ++f) joint.translation.values.push_back(localAt(f, j).translation);
     }
-    if (rotates) {
+    if (channels.rotates) {
       joint.rotation.times = keyTimes;
       joint.rotation.values.reserve(frames);
-      Quat previous = frames > 0 ? localAt(0, j).rotation : Quat::Identity();
-      for (size_t f = 0; f < frames; ++f) {
-        Quat value = localAt(f, j).rotation.normalized();
-        if (value.dot(previous) < 0.0f) value.coeffs() = -value.coeffs();
-        joint.rotation.values.push_back(value);
-        previous = value;
-      }
     }
-    if (scales) {
+    if (channels.scales) {
       joint.scale.times = keyTimes;
       joint.scale.values.reserve(frames);
-      for (size_t f = 0; f < frames; ++f) joint.scale.values.push_back(localAt(f, j).scale);
     }
     clip.tracks.push_back(std::move(joint));
   }
   return clip;
+}
+
+// Appends frames [first, end) to every track of `clip`, rotations kept in one hemisphere from frame to frame.
+template <typename LocalAt>
+void appendKeys(LocalAt&& localAt, size_t first, size_t end, AnimationClip& clip) {
+  for (JointTracks& joint : clip.tracks) {
+    const size_t j = static_cast<size_t>(joint.joint);
+    for (size_t f = first; f < end; ++f) {
+      const Transform local = localAt(f, j);
+      if (!joint.translation.times.empty()) joint.translation.values.push_back(local.translation);
+      if (!joint.scale.times.empty()) joint.scale.values.push_back(local.scale);
+      if (joint.rotation.times.empty()) continue;
+      Quat value = local.rotation.normalized();
+      const std::vector<Quat>& values = joint.rotation.values;
+      const Quat previous = values.empty() ? local.rotation : values.back();
+      if (value.dot(previous) < 0.0f) value.coeffs() = -value.coeffs();
+      joint.rotation.values.push_back(value);
+    }
+  }
 }
 
 }  // namespace
@@ -66,15 +91,32 @@ AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> loca
                        std::span<const float> times, const std::string& name, int skeletonIndex,
                        BakedTracks tracks) {
   const size_t joints = static_cast<size_t>(skeleton.jointCount());
-  return bakeFrames(
-      skeleton, [&](size_t f, size_t j) -> const Transform& { return locals[f * joints + j]; }, times, name,
-      skeletonIndex, tracks);
+  const auto localAt = [&](size_t f, size_t j) -> const Transform& { return locals[f * joints + j]; };
+  AnimationClip clip = emptyTracks(skeleton, localAt, times, name, skeletonIndex, tracks);
+  appendKeys(localAt, 0, times.size(), clip);
+  return clip;
 }
 
 AnimationClip bakeClip(const Skeleton& skeleton, const PoseFrames& frames, std::span<const float> times,
                        const std::string& name, int skeletonIndex, BakedTracks tracks) {
-  return bakeFrames(
-      skeleton, [&](size_t f, size_t j) { return frames.local(f, j); }, times, name, skeletonIndex, tracks);
+  const auto localAt = [&](size_t f, size_t j) { return frames.local(f, j); };
+  AnimationClip clip = emptyTracks(skeleton, localAt, times, name, skeletonIndex, tracks);
+  appendKeys(localAt, 0, times.size(), clip);
+  return clip;
+}
+
+AnimationClip bakeClip(const Skeleton& skeleton, PoseFrames&& frames, std::span<const float> times,
+                       const std::string& name, int skeletonIndex, BakedTracks tracks) {
+  const auto localAt = [&](size_t f, size_t j) { return frames.local(f, j); };
+  AnimationClip clip = emptyTracks(skeleton, localAt, times, name, skeletonIndex, tracks);
+  for (size_t b = 0; b < frames.blocks.size(); ++b) {
+    const size_t first = b * PoseFrames::kBlockFrames;
+    appendKeys(localAt, first, std::min(times.size(), first + PoseFrames::kBlockFrames), clip);
+    std::vector<Quat>().swap(frames.blocks[b]);
+    malloc_trim(0);
+  }
+  frames.blocks.clear();
+  return clip;
 }
 
 }  // namespace rigforge

@@ -8,9 +8,13 @@ PoseFrames PoseFrames::repeat(std::span<const Transform> base, int movingJoint, 
   PoseFrames made;
   made.base.assign(base.begin(), base.end());
   made.movingJoint = movingJoint;
-  made.rotations.resize(frames * base.size());
-  for (size_t f = 0; f < frames; ++f) {
-    for (size_t j = 0; j < base.size(); ++j) made.rotations[f * base.size() + j] = base[j].rotation;
+  for (size_t first = 0; first < frames; first += kBlockFrames) {
+    std::vector<Quat>& block = made.blocks.emplace_back();
+    const size_t count = std::min(kBlockFrames, frames - first);
+    block.reserve(count * base.size());
+    for (size_t f = 0; f < count; ++f) {
+      for (const Transform& joint : base) block.push_back(joint.rotation);
+    }
   }
   const bool moves = movingJoint >= 0 && static_cast<size_t>(movingJoint) < base.size();
   made.translations.assign(frames, moves ? base[static_cast<size_t>(movingJoint)].translation : Vec3::Zero());
@@ -19,7 +23,7 @@ PoseFrames PoseFrames::repeat(std::span<const Transform> base, int movingJoint, 
 
 Transform PoseFrames::local(size_t frame, size_t joint) const {
   Transform local = base[joint];
-  local.rotation = rotations[frame * base.size() + joint];
+  local.rotation = rotationsOf(frame)[joint];
   if (static_cast<int>(joint) == movingJoint) local.translation = translations[frame];
   return local;
 }
@@ -38,7 +42,7 @@ void PoseFrames::store(size_t frame, const Pose& pose) {
 
 std::vector<Transform> PoseFrames::toTransforms() const {
   std::vector<Transform> locals;
-  locals.reserve(rotations.size());
+  locals.reserve(frameCount() * base.size());
   for (size_t f = 0; f < frameCount(); ++f) {
     for (size_t j = 0; j < base.size(); ++j) locals.push_back(local(f, j));
   }
@@ -46,8 +50,10 @@ std::vector<Transform> PoseFrames::toTransforms() const {
 }
 
 bool PoseFrames::finite() const {
-  return std::all_of(rotations.begin(), rotations.end(),
-                     [](const Quat& q) { return q.coeffs().allFinite(); }) &&
+  const auto finiteBlock = [](const std::vector<Quat>& block) {
+    return std::all_of(block.begin(), block.end(), [](const Quat& q) { return q.coeffs().allFinite(); });
+  };
+  return std::all_of(blocks.begin(), blocks.end(), finiteBlock) &&
          std::all_of(translations.begin(), translations.end(), [](const Vec3& t) { return t.allFinite(); });
 }
 

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "retargeter_run_context.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
@@ -63,7 +64,7 @@ Result<RetargetResult> Retargeter::runReleasing(const AnimationClip& clip, Anima
   }
   context.imitated = {};  // not needed by the bake: its memory goes before the clip's comes
   result.clip =
-      bakeClip(bakeTarget_, context.baked, context.times,
+      bakeClip(bakeTarget_, std::move(context.baked), context.times,
                options_.bake.clipName.empty() ? clipName : options_.bake.clipName, targetSkeletonIndex);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!reportProgress(progress, 1.0f, "baking")) return cancelledError("baking");

@@ -66,7 +66,7 @@ void Retargeter::guardLimb(size_t f, size_t c, RunContext& context, RetargetReco
 // Step 7: the IK corrections (final rotation against imitated rotation) of every chain joint smoothed over
 // time, then each planted foot solved again onto its goal, since smoothing moves it off its pin.
 void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) const {
-  const size_t frames = context.frames, nt = context.nt, nc = context.nc, nf = context.nf;
+  const size_t frames = context.frames, nc = context.nc, nf = context.nf;
   if (!options_.smoothing.enabled || !options_.ik.enabled || nc == 0 || frames <= 1) return;
   std::vector<Quat> corrections(frames);
   std::vector<Quat> scratch(frames);
@@ -74,12 +74,10 @@ void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) 
     for (int joint : chain.targetJoints) {
       const size_t j = static_cast<size_t>(joint);
       for (size_t f = 0; f < frames; ++f)
-        corrections[f] =
-            context.baked.rotations[f * nt + j] * context.imitated.rotations[f * nt + j].conjugate();
+        corrections[f] = context.baked.rotationsOf(f)[j] * context.imitated.rotationsOf(f)[j].conjugate();
       smoothRotations(corrections, scratch, options_.smoothing.sigma);
       for (size_t f = 0; f < frames; ++f)
-        context.baked.rotations[f * nt + j] =
-            (corrections[f] * context.imitated.rotations[f * nt + j]).normalized();
+        context.baked.rotationsOf(f)[j] = (corrections[f] * context.imitated.rotationsOf(f)[j]).normalized();
     }
   }
   for (size_t k = 0; k < nf; ++k) {
@@ -94,7 +92,7 @@ void Retargeter::smoothCorrections(RunContext& context, RetargetRecord& record) 
                        parentModel(chain.targetJoints.front(), context));
       guardLimb(f, static_cast<size_t>(feet_[k].chain), context, record);
       for (int joint : chain.targetJoints)
-        context.baked.rotations[f * nt + static_cast<size_t>(joint)] =
+        context.baked.rotationsOf(f)[static_cast<size_t>(joint)] =
             context.targetPose.local[static_cast<size_t>(joint)].rotation;
     }
   }

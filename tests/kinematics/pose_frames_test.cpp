@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "rigforge/kinematics/pose_clip.hpp"
 #include "support/test_math.hpp"
@@ -91,6 +93,36 @@ TEST(PoseFrames, BakingTheFramesGivesTheClipOfTheirTransforms) {
   EXPECT_TRUE(compact.findTracks(2)->scale.empty());
 }
 
+// Over several blocks of frames (random rotations flip hemisphere often, across block ends too), baking
+// frames given away gives the copy's clip to the bit and leaves the frames without rotations.
+TEST(PoseFrames, BakingFramesGivenAwayReleasesThemAndGivesTheSameClip) {
+  const Skeleton skeleton = pelvisAndLeg();
+  const size_t count = 2 * PoseFrames::kBlockFrames + 300;
+  PoseFrames frames = movingFrames(skeleton, count);
+  ASSERT_EQ(frames.blocks.size(), 3u);
+  std::vector<float> times(count);
+  for (size_t f = 0; f < count; ++f) times[f] = static_cast<float>(f) / 30.0f;
+  const AnimationClip kept = bakeClip(skeleton, frames, times, "walk", 0);
+  const AnimationClip released = bakeClip(skeleton, std::move(frames), times, "walk", 0);
+  EXPECT_TRUE(frames.blocks.empty());
+  ASSERT_EQ(released.tracks.size(), kept.tracks.size());
+  for (size_t t = 0; t < kept.tracks.size(); ++t) {
+    const JointTracks& a = released.tracks[t];
+    const JointTracks& b = kept.tracks[t];
+    EXPECT_EQ(a.joint, b.joint);
+    ASSERT_EQ(a.rotation.values.size(), b.rotation.values.size());
+    for (size_t k = 0; k < a.rotation.values.size(); ++k)
+      ASSERT_TRUE(a.rotation.values[k].coeffs() == b.rotation.values[k].coeffs()) << t << " " << k;
+    EXPECT_EQ(a.translation.values, b.translation.values);
+    EXPECT_EQ(a.rotation.times, b.rotation.times);
+  }
+  const JointTracks* leg = released.findTracks(2);
+  ASSERT_NE(leg, nullptr);
+  ASSERT_EQ(leg->rotation.values.size(), count);
+  for (size_t k = 1; k < count; ++k)
+    EXPECT_GE(leg->rotation.values[k].dot(leg->rotation.values[k - 1]), 0.0f) << "one hemisphere, key " << k;
+}
+
 TEST(PoseFrames, ANonFiniteRotationOrTranslationIsFound) {
   const Skeleton skeleton = pelvisAndLeg();
   PoseFrames frames = movingFrames(skeleton, 3);
@@ -98,7 +130,7 @@ TEST(PoseFrames, ANonFiniteRotationOrTranslationIsFound) {
   frames.translations[2].y() = std::numeric_limits<float>::quiet_NaN();
   EXPECT_FALSE(frames.finite());
   frames = movingFrames(skeleton, 3);
-  frames.rotations[4].w() = std::numeric_limits<float>::infinity();
+  frames.rotationsOf(1)[1].w() = std::numeric_limits<float>::infinity();
   EXPECT_FALSE(frames.finite());
 }
 

@@ -26,5 +26,9 @@ AnimationClip bakeClip(const Skeleton& skeleton, std::span<const Transform> loca
 // The same from compact frames (one per entry of `times`).
 AnimationClip bakeClip(const Skeleton& skeleton, const PoseFrames& frames, std::span<const float> times,
                        const std::string& name, int skeletonIndex, BakedTracks tracks = BakedTracks::kMoving);
+// The same, releasing the frames' rotation blocks as their keys go into the clip (`frames` is left with no
+// rotations), so that the frames and the clip are not both whole in memory: the same clip as the copy's.
+AnimationClip bakeClip(const Skeleton& skeleton, PoseFrames&& frames, std::span<const float> times,
+                       const std::string& name, int skeletonIndex, BakedTracks tracks = BakedTracks::kMoving);
 
 }  // namespace rigforge
