@@ -31,56 +31,63 @@ TEST(ChainState, FramesMatchForwardKinematicsIncludingAncestorsAndScale) {
   EXPECT_NEAR(state.reach(), 0.2 * (1.5 + 1.5 * 1.5 + std::pow(1.5, 3) + std::pow(1.5, 4)), 1e-5);
 }
 
-// Every chain joint's position against forward kinematics of the whole skeleton, metres.
-double largestPositionGap(const ChainState& state, const Skeleton& skeleton, const IkChain& chain,
-                          const Pose& pose) {
-  const std::vector<Vec3> positions = computeJointPositions(skeleton, pose);
-  double gap = 0.0;
-  for (int i = 0; i < state.size(); ++i) {
-    gap = std::max(gap, (state.position(i) - positions[chain.joints[i]].cast<double>()).norm());
+// A chain of 0.2 m bones under lead joints, bound, in a seeded bent pose; `gap` is the largest distance of a
+// chain joint's position from forward kinematics of the whole skeleton, metres.
+struct BoundChain {
+  BoundChain(int joints, unsigned seed, int ancestors, unsigned poseSeed)
+      : skeleton(testing::makeChainSkeleton(joints, 0.2f, seed, ancestors)),
+        chain(testing::chainOf(skeleton)),
+        pose(testing::bentPose(skeleton, poseSeed)) {
+    EXPECT_TRUE(state.bind(skeleton, chain));
   }
-  return gap;
-}
+  double gap() const {
+    const std::vector<Vec3> positions = computeJointPositions(skeleton, pose);
+    double largest = 0.0;
+    for (int i = 0; i < state.size(); ++i) {
+      largest = std::max(largest, (state.position(i) - positions[chain.joints[i]].cast<double>()).norm());
+    }
+    return largest;
+  }
+
+  Skeleton skeleton;
+  IkChain chain;
+  Pose pose;
+  ChainState state;
+};
 
 TEST(ChainState, AChangedAncestorIsReadOnTheNextLoad) {
-  const Skeleton skeleton = testing::makeChainSkeleton(4, 0.2f, 3, 3);
-  const IkChain chain = testing::chainOf(skeleton);
-  Pose pose = testing::bentPose(skeleton, 9);
-  ChainState state;
-  ASSERT_TRUE(state.bind(skeleton, chain));
-  state.load(pose);
-  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
-  const Vector3d before = state.effectorPosition();
-  pose.local[1].rotation = Quat(Eigen::AngleAxisf(0.8f, Vec3::UnitX())) * pose.local[1].rotation;
-  state.load(pose);
-  EXPECT_GT((state.effectorPosition() - before).norm(), 0.05);
-  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
-  pose.local[0].translation += Vec3(0.3f, 0.0f, -0.2f);
-  pose.local[2].scale = Vec3::Constant(0.5f);
-  state.load(pose);
-  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
-  EXPECT_NEAR(state.boneLength(0), 0.1, 1e-6);
+  BoundChain bound(4, 3, 3, 9);
+  bound.state.load(bound.pose);
+  EXPECT_LT(bound.gap(), 1e-6);
+  const Vector3d before = bound.state.effectorPosition();
+  bound.pose.local[1].rotation = Quat(Eigen::AngleAxisf(0.8f, Vec3::UnitX())) * bound.pose.local[1].rotation;
+  bound.state.load(bound.pose);
+  EXPECT_GT((bound.state.effectorPosition() - before).norm(), 0.05);
+  EXPECT_LT(bound.gap(), 1e-6);
+  bound.pose.local[0].translation += Vec3(0.3f, 0.0f, -0.2f);
+  bound.pose.local[2].scale = Vec3::Constant(0.5f);
+  bound.state.load(bound.pose);
+  EXPECT_LT(bound.gap(), 1e-6);
+  EXPECT_NEAR(bound.state.boneLength(0), 0.1, 1e-6);
 }
 
 TEST(ChainState, NonUniformScalesAboveAndInTheChainMatchForwardKinematics) {
-  const Skeleton skeleton = testing::makeChainSkeleton(5, 0.2f, 4, 2);
-  const IkChain chain = testing::chainOf(skeleton);
-  Pose pose = testing::bentPose(skeleton, 5);
-  ChainState state;
-  ASSERT_TRUE(state.bind(skeleton, chain));
-  pose.local[chain.joints[2]].scale = Vec3(1.0f, 1.6f, 0.7f);
+  BoundChain bound(5, 4, 2, 5);
+  ChainState& state = bound.state;
+  Pose& pose = bound.pose;
+  pose.local[bound.chain.joints[2]].scale = Vec3(1.0f, 1.6f, 0.7f);
   state.load(pose);
-  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
-  pose.local[chain.joints[2]].scale = Vec3::Ones();
+  EXPECT_LT(bound.gap(), 1e-6);
+  pose.local[bound.chain.joints[2]].scale = Vec3::Ones();
   pose.local[1].scale = Vec3(1.3f, 0.8f, 1.0f);
   state.load(pose);
-  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  EXPECT_LT(bound.gap(), 1e-6);
   const Vector3d pivot = state.position(1);
   const Vector3d before = state.effectorPosition();
   const Quaterniond delta(Eigen::AngleAxisd(0.4, Vector3d(0, 0, 1)));
   state.rotateWorld(1, delta);
   state.store(pose);
-  EXPECT_LT(largestPositionGap(state, skeleton, chain, pose), 1e-6);
+  EXPECT_LT(bound.gap(), 1e-6);
   EXPECT_GT((state.effectorPosition() - before).norm(), 0.01);
   EXPECT_NEAR((state.position(1) - pivot).norm(), 0.0, 1e-12);
 }
