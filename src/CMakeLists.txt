@@ -10,7 +10,6 @@ rigforge_add_layer(ik PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DE
 # per solve, docs/PERFORMANCE.md "IK"); the rest of the build keeps -O2 (the same flag on the core,
 # kinematics and retarget layers left the retargeter's frames per second unchanged).
 target_compile_options(rigforge_ik PRIVATE $<$<CONFIG:Release>:-O3>)
-target_compile_options(rigforge_ik PRIVATE $<$<CONFIG:Release>:-O3>)
 rigforge_add_layer(armature PUBLIC_DEPS rigforge::core rigforge::kinematics PRIVATE_DEPS rigforge::document)
 include(EmbedFiles)
 rigforge_embed_files(rigforge_armature NAME profiles GLOB ${PROJECT_SOURCE_DIR}/data/profiles/*.json)

@@ -23,6 +23,18 @@ void clampJointAngles(const JacobianLayout& layout, double maxAngle, Eigen::Vect
   if (largest > maxAngle) step *= maxAngle / largest;
 }
 
+// J·Jᵀ of the top `Rows` rows of `jacobian`, as a sum of fixed-size outer products (Eigen's rank update goes
+// through its general self-adjoint product, several times slower at this size).
+template <int Rows>
+Eigen::Matrix<double, Rows, Rows> normalMatrix(const JacobianMatrix& jacobian) {
+  Eigen::Matrix<double, Rows, Rows> normal = Eigen::Matrix<double, Rows, Rows>::Zero();
+  for (int c = 0; c < jacobian.cols(); ++c) {
+    const Eigen::Matrix<double, Rows, 1> column = jacobian.col(c).template head<Rows>();
+    normal.noalias() += column * column.transpose();
+  }
+  return normal;
+}
+
 }  // namespace
 
 void JacobianStep::bind(int columns) {
@@ -93,13 +105,7 @@ template <int Rows>
 void JacobianStep::dampedLeastSquares(const JacobianMatrix& jacobian, const TaskVector& error, double lambda,
                                       Eigen::VectorXd& step) {
   using Matrix = Eigen::Matrix<double, Rows, Rows>;
-  // J·Jᵀ + λ²·I as a sum of fixed-size outer products (Eigen's rank update goes through its general
-  // self-adjoint product, several times slower at this size).
-  Matrix normal = Matrix::Identity() * (lambda * lambda);
-  for (int c = 0; c < jacobian.cols(); ++c) {
-    const Eigen::Matrix<double, Rows, 1> column = jacobian.col(c).template head<Rows>();
-    normal.noalias() += column * column.transpose();
-  }
+  const Matrix normal = normalMatrix<Rows>(jacobian) + Matrix::Identity() * (lambda * lambda);
   const Eigen::LDLT<Matrix, Eigen::Lower> ldlt(normal);
   const Eigen::Matrix<double, Rows, 1> y = ldlt.solve(error.head<Rows>());
   for (int c = 0; c < jacobian.cols(); ++c) step[c] = jacobian.col(c).template head<Rows>().dot(y);
@@ -113,12 +119,7 @@ int JacobianStep::decompose(const JacobianMatrix& jacobian, int rows) {
 template <int Rows>
 int JacobianStep::decomposeRows(const JacobianMatrix& jacobian) {
   using Matrix = Eigen::Matrix<double, Rows, Rows>;
-  Matrix normal = Matrix::Zero();
-  for (int c = 0; c < jacobian.cols(); ++c) {
-    const Eigen::Matrix<double, Rows, 1> column = jacobian.col(c).template head<Rows>();
-    normal.noalias() += column * column.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normal);
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(normalMatrix<Rows>(jacobian));
   const auto& values = eigen.eigenvalues();  // ascending
   const double largest = values[Rows - 1];
   if (!(largest > kTinySingularValue * kTinySingularValue)) return 0;

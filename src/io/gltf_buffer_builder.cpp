@@ -74,24 +74,22 @@ int BufferBuilder::addJoints(const std::vector<std::uint16_t>& joints) {
   return addAccessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, joints.size() / 4, TINYGLTF_TYPE_VEC4);
 }
 
-void BufferBuilder::moveInto(std::string& out) {
+template <typename Bytes>
+void BufferBuilder::drainInto(Bytes& out) {
   for (std::vector<std::uint8_t>& block : blocks_) {
-    out.append(reinterpret_cast<const char*>(block.data()), block.size());
+    out.insert(out.end(), block.begin(), block.end());
     std::vector<std::uint8_t>().swap(block);
   }
   blocks_.clear();
   byteLength_ = 0;
 }
 
+void BufferBuilder::moveInto(std::string& out) { drainInto(out); }
+
 std::vector<std::uint8_t> BufferBuilder::takeBytes() {
   std::vector<std::uint8_t> bytes;
   bytes.reserve(byteLength_);
-  for (std::vector<std::uint8_t>& block : blocks_) {
-    bytes.insert(bytes.end(), block.begin(), block.end());
-    std::vector<std::uint8_t>().swap(block);
-  }
-  blocks_.clear();
-  byteLength_ = 0;
+  drainInto(bytes);
   return bytes;
 }
 

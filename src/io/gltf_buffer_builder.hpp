@@ -38,6 +38,9 @@ class BufferBuilder {
 
  private:
   int addAccessor(int view, int componentType, size_t count, int type);
+  // Appends every block to `out` (a string or a byte array), releasing each once copied.
+  template <typename Bytes>
+  void drainInto(Bytes& out);
 
   tinygltf::Model& model_;
   std::vector<std::vector<std::uint8_t>> blocks_;  // one per view, in order, each padded to 4 bytes
