@@ -1,11 +1,15 @@
+#include <charconv>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli.hpp"
 #include "progress_line.hpp"
 #include "rigforge/document/atomic_file.hpp"
+#include "rigforge/eval/reference_skin_report.hpp"
 #include "rigforge/eval/rig_evaluation.hpp"
 #include "rigforge/eval/rig_evaluation_report.hpp"
+#include "rigforge/io/character_file.hpp"
 #include "verbs.hpp"
 
 namespace rigforge::cli {
@@ -24,9 +28,99 @@ struct EvalRigOptions {
   int frames = 24;
   float voxelSize = 0.01f;
   std::string models = "/usr/share/assimp/models";
+  std::vector<std::string> skinReferences;
+  std::string methods = "heat,voxel,nearest";
 };
 
+// One entry of --methods: NAME[:influences=N][:smooth=N], NAME heat, voxel or nearest.
+Result<ReferenceSkinMethod> parseSkinMethod(const std::string& text) {
+  ReferenceSkinMethod method;
+  method.name = text;
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t colon = text.find(':', start);
+    parts.push_back(text.substr(start, colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  const std::optional<WeightsMethod> kind = parseWeightsMethod(parts.front());
+  const auto usage = [&text](const std::string& what) {
+    return makeError(ErrorCode::kUsage, "--methods: '" + text + "': expected " + what);
+  };
+  if (!kind) return usage("heat, voxel or nearest before the first ':'");
+  method.weights.method = *kind;
+  for (size_t i = 1; i < parts.size(); ++i) {
+    const size_t equals = parts[i].find('=');
+    const std::string key = parts[i].substr(0, equals);
+    const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
+    int number = 0;
+    const auto [end, failure] = std::from_chars(value.data(), value.data() + value.size(), number);
+    if (value.empty() || failure != std::errc() || end != value.data() + value.size())
+      return usage("KEY=INTEGER after ':', found '" + parts[i] + "'");
+    if (key == "influences" && (number == 4 || number == 8)) {
+      method.weights.influences = number;
+    } else if (key == "smooth" && number >= 0 && number <= 1000) {
+      method.weights.smoothIterations = number;
+    } else {
+      return usage("influences=4|8 or smooth=0…1000, found '" + parts[i] + "'");
+    }
+  }
+  return method;
+}
+
+Status runSkinReferences(const EvalRigOptions& options) {
+  ReferenceSkinOptions reference;
+  reference.framesPerClip = options.frames;
+  for (size_t start = 0;;) {
+    const size_t comma = options.methods.find(',', start);
+    Result<ReferenceSkinMethod> method = parseSkinMethod(options.methods.substr(start, comma - start));
+    if (!method) return method.error();
+    reference.methods.push_back(std::move(*method));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  std::vector<ReferenceSkinEvaluation> evaluations;
+  for (const std::string& path : options.skinReferences) {
+    Result<Character> character = loadCharacter(path);
+    if (!character) return character.error();
+    std::unique_ptr<ProgressLine> progress = std::make_unique<ProgressLine>("eval-rig: " + path);
+    Result<ReferenceSkinEvaluation> evaluation = evaluateAgainstReferenceSkin(*character, reference);
+    progress.reset();
+    if (!evaluation) return evaluation.error();
+    evaluation->name = std::filesystem::path(path).filename().string();
+    evaluations.push_back(std::move(*evaluation));
+  }
+  const std::string markdown = referenceSkinToMarkdown(evaluations);
+  if (!options.report.empty()) {
+    if (Status status = writeFileAtomically(options.report, markdown); !status) return status;
+  }
+  if (!options.json.empty()) {
+    nlohmann::json all = nlohmann::json::array();
+    for (const ReferenceSkinEvaluation& evaluation : evaluations) all.push_back(toJson(evaluation));
+    if (Status status = writeFileAtomically(options.json, all.dump(2) + "\n"); !status) return status;
+  }
+  if (options.report.empty()) {
+    std::cout << markdown;
+    return {};
+  }
+  for (const ReferenceSkinEvaluation& evaluation : evaluations) {
+    for (const ReferenceSkinMethodResult& method : evaluation.methods) {
+      std::cout << evaluation.name << ", " << method.method << ": ";
+      if (!method.error.empty()) {
+        std::cout << "failed: " << method.error << "\n";
+        continue;
+      }
+      const std::vector<std::string> lines = referenceSkinTargetLines(method);
+      for (size_t i = 0; i < lines.size(); ++i) std::cout << (i == 0 ? "" : "; ") << lines[i];
+      std::cout << "\n";
+    }
+  }
+  std::cout << "report written to " << options.report << "\n";
+  return {};
+}
+
 Status runEvalRig(const EvalRigOptions& options) {
+  if (!options.skinReferences.empty()) return runSkinReferences(options);
   RigEvaluationOptions evaluation;
   evaluation.count = options.count;
   evaluation.seed = options.seed;
@@ -95,6 +189,14 @@ VerbAction addEvalRigVerb(CLI::App& app) {
   app.add_option("--voxel-size", options->voxelSize,
                  "Marching-cubes spacing of the humanoids, metres (default 0.01)");
   app.add_option("--models", options->models, "Folder of the assimp test models")->type_name("DIR");
+  app.add_option("--skin-reference", options->skinReferences,
+                 "Instead of the humanoid run: re-weight this skinned file on its own skeleton with each of "
+                 "--methods and compare with its own skin over its clips (repeatable)")
+      ->type_name("FILE");
+  app.add_option(
+      "--methods", options->methods,
+      "With --skin-reference: comma-separated NAME[:influences=4|8][:smooth=N], NAME heat, voxel or "
+      "nearest (default heat,voxel,nearest)");
   return [options] { return runEvalRig(*options); };
 }
 

@@ -11,12 +11,6 @@
 #include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/weights.hpp"
 
-namespace rigforge::embedded {
-extern const std::size_t evalProfilesCount;
-extern const char* const evalProfilesNames[];
-extern const char* const evalProfilesTexts[];
-}  // namespace rigforge::embedded
-
 namespace rigforge {
 
 namespace {
@@ -70,20 +64,6 @@ Character strippedMesh(const Character& rigged) {
   mesh.primitives.push_back(std::move(body));
   stripped.meshes.push_back(std::move(mesh));
   return stripped;
-}
-
-// The built-in profiles and the evaluation's own (data/profiles/eval/: the naming of BCN_Epileptic.X,
-// B_Hip_Left, B_Knee_Left, …, which no built-in profile covers: its hips are the joint both legs and the
-// spine hang from, as Mixamo's Hips, its spine counts up from B_Spine1, and B_Neck carries the head and
-// face), for pairing a fit with a real file's own joints.
-std::vector<NameProfile> profilesWithEvaluationOnes() {
-  std::vector<NameProfile> profiles(builtinNameProfiles().begin(), builtinNameProfiles().end());
-  for (size_t i = 0; i < embedded::evalProfilesCount; ++i) {
-    if (Result<NameProfileFile> file =
-            parseNameProfile(embedded::evalProfilesTexts[i], embedded::evalProfilesNames[i]))
-      profiles.push_back(std::move(file->profile));
-  }
-  return profiles;
 }
 
 std::string rigCaseFileStem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
@@ -169,7 +149,7 @@ RigCaseResult evaluateOwnRig(const std::string& path, const RigEvaluationOptions
   const Skeleton& fitted = rigged.skeletons.front();
   const std::vector<Vec3> joints = computeJointPositions(fitted, Pose::rest(fitted));
   result.hasReferenceJoints = true;
-  const std::vector<NameProfile> profiles = profilesWithEvaluationOnes();
+  const std::vector<NameProfile> profiles = rig_eval::profilesWithEvaluationOnes();
   const std::vector<JointPairing> pairs = pairJointsByName(fitted, own, profiles);
   result.joints = jointPositionError(fitted, joints, own, reference, result.height, profiles);
   std::vector<Vec3> bodyJoints;

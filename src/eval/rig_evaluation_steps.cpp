@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "rig_evaluation_motion.hpp"
+#include "rigforge/armature/name_profile.hpp"
 #include "rigforge/armature/skeleton_matching.hpp"
 #include "rigforge/io/character_file.hpp"
 #include "rigforge/kinematics/clip_resample.hpp"
@@ -13,6 +14,12 @@
 #include "rigforge/retarget/retargeter.hpp"
 #include "rigforge/rig/mesh_gather.hpp"
 #include "rigforge/rig/native_rigger.hpp"
+
+namespace rigforge::embedded {
+extern const std::size_t evalProfilesCount;
+extern const char* const evalProfilesNames[];
+extern const char* const evalProfilesTexts[];
+}  // namespace rigforge::embedded
 
 namespace rigforge::rig_eval {
 
@@ -49,6 +56,16 @@ Result<AnimationClip> retargetMotionOnto(const EvaluationMotion& motion, const S
   Result<RetargetResult> result = retargeter->run(motion.clip, 0);
   if (!result) return result.error();
   return std::move(result->clip);
+}
+
+std::vector<NameProfile> profilesWithEvaluationOnes() {
+  std::vector<NameProfile> profiles(builtinNameProfiles().begin(), builtinNameProfiles().end());
+  for (size_t i = 0; i < embedded::evalProfilesCount; ++i) {
+    if (Result<NameProfileFile> file =
+            parseNameProfile(embedded::evalProfilesTexts[i], embedded::evalProfilesNames[i]))
+      profiles.push_back(std::move(file->profile));
+  }
+  return profiles;
 }
 
 std::vector<float> evaluationSampleTimes(const AnimationClip& clip, int count) {

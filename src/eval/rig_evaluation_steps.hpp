@@ -29,6 +29,12 @@ Result<EvaluationMotion> loadEvaluationMotion(const RigEvaluationOptions& option
 // The motion retargeted onto `target` (in place, no foot contacts: only the limbs' motion matters here).
 Result<AnimationClip> retargetMotionOnto(const EvaluationMotion& motion, const Skeleton& target);
 
+// The built-in name profiles and the evaluation's own (data/profiles/eval/: the naming of BCN_Epileptic.X,
+// B_Hip_Left, B_Knee_Left, …, which no built-in profile covers: its hips are the joint both legs and the
+// spine hang from, as Mixamo's Hips, its spine counts up from B_Spine1, and B_Neck carries the head and
+// face), for pairing a fit with a real file's own joints and for naming a reference skin's regions.
+std::vector<NameProfile> profilesWithEvaluationOnes();
+
 // `count` sample times spread evenly over the clip, ends excluded.
 std::vector<float> evaluationSampleTimes(const AnimationClip& clip, int count);
 
@@ -36,7 +42,8 @@ std::vector<float> evaluationSampleTimes(const AnimationClip& clip, int count);
 // how rigCharacter moved a mesh into RigForge's frame.
 Mat4 fittedSimilarity(std::span<const Vec3> from, std::span<const Vec3> to);
 
-// Rigs `input` with the options' rigger (native unless an external one is set), weights method and influences.
+// Rigs `input` with the options' rigger (native unless an external one is set), weights method and
+// influences.
 Result<CharacterRig> rigForEvaluation(const Character& input, const RigEvaluationOptions& options);
 
 // Fills what needs no reference: size, topology, labels, joints inside, symmetry; sets `valid`.

@@ -203,3 +203,23 @@ def test_ik_measurements():
     assert "kdl-lma" in comparison.to_table()
     with pytest.raises(rigforge.UsageError, match="chain_lengths: expected joints in"):
         options.chain_lengths = [1]
+
+
+def test_evaluate_against_reference_skin(models):
+    bcn = rigforge.load(str(models / "X" / "BCN_Epileptic.X"))
+    result = rigforge.evaluate_against_reference_skin(bcn, methods=["heat", "nearest"], frames_per_clip=4)
+    assert result["vertices"] == 15378 and result["frames"] == 4 and result["clips"] == ["Epileptisch"]
+    heat, nearest = result["methods"]
+    assert heat["method"] == "heat" and nearest["method"] == "nearest"
+    assert heat["whole"]["tornVertices"] < nearest["whole"]["tornVertices"]
+    assert sum(result["regionVertices"].values()) == result["vertices"]
+    assert result["regionVertices"]["other"] == 0
+    assert heat["regions"]["torso"]["vertices"] == result["regionVertices"]["torso"]
+    eight = rigforge.WeightsOptions("heat", 8)
+    assert rigforge.evaluate_against_reference_skin(bcn, methods={"heat 8": eight},
+                                                    frames_per_clip=2)["methods"][0]["method"] == "heat 8"
+    with pytest.raises(rigforge.UsageError, match="methods: expected heat, voxel or nearest"):
+        rigforge.evaluate_against_reference_skin(bcn, methods=["magic"])
+    still = rigforge.load(str(models / "OBJ" / "box.obj"))
+    with pytest.raises(rigforge.Error, match="expected a skinned mesh"):
+        rigforge.evaluate_against_reference_skin(still)

@@ -110,6 +110,8 @@ void bindMetricTypes(py::module_& module) {
               "float: a vertex moving less than this fraction of the reference's motion… (default 0.1)");
   rangedField(skinOptions, "stuck_min_motion", &SkinComparisonOptions::stuckMinMotion, 0.0f, 1e6f,
               "float: …where the reference moves it more than this, metres, is stuck (default 0.05)");
+  rangedField(skinOptions, "beyond_percent", &SkinComparisonOptions::beyondPercent, 0.0f, 100.0f,
+              "float: a vertex farther than this % of the height in some frame counts as beyond (default 2)");
 
   py::class_<SkinComparison>(module, "SkinComparison",
                              "Skin quality of an evaluated rig against a reference playing the same motion.")
@@ -124,7 +126,11 @@ void bindMetricTypes(py::module_& module) {
       .def_readonly("torn_vertices", &SkinComparison::tornVertices, "int: evaluated rig")
       .def_readonly("reference_torn_vertices", &SkinComparison::referenceTornVertices, "int: reference rig")
       .def_readonly("torn_beyond_reference", &SkinComparison::tornBeyondReference, "int")
-      .def_readonly("stuck_vertices", &SkinComparison::stuckVertices, "int");
+      .def_readonly("stuck_vertices", &SkinComparison::stuckVertices, "int")
+      .def_readonly("vertices_beyond", &SkinComparison::verticesBeyond,
+                    "int: vertices farther than beyond_percent of the height in some frame")
+      .def_readonly("vertices_beyond_percent", &SkinComparison::verticesBeyondPercent,
+                    "float: % of vertices");
 }
 
 void bindMetricFunctions(py::module_& module) {

@@ -15,8 +15,9 @@ void bindArmature(pybind11::module_& module);    // analysis, skeleton matching,
 void bindRetarget(pybind11::module_& module);    // retarget options, retarget, its record
 void bindRig(pybind11::module_& module);         // rig, weights, their options and reports
 void bindEval(pybind11::module_& module);        // retarget, rig and IK metrics
-void bindRender(pybind11::module_& module);      // images, contact sheets, Character._repr_png_
-void bindStudy(pybind11::module_& module);       // study files, study runs and their results
-void bindBatch(pybind11::module_& module);       // batch manifests, runs and their status
+void bindReferenceSkin(pybind11::module_& module);  // skin weights against a file's own skin
+void bindRender(pybind11::module_& module);         // images, contact sheets, Character._repr_png_
+void bindStudy(pybind11::module_& module);          // study files, study runs and their results
+void bindBatch(pybind11::module_& module);          // batch manifests, runs and their status
 
 }  // namespace rigforge::python

@@ -20,6 +20,7 @@ PYBIND11_MODULE(_rigforge, module) {
   rigforge::python::bindRetarget(module);
   rigforge::python::bindRig(module);
   rigforge::python::bindEval(module);
+  rigforge::python::bindReferenceSkin(module);
   rigforge::python::bindRender(module);
   rigforge::python::bindStudy(module);
   rigforge::python::bindBatch(module);

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "rigforge/core/math.hpp"
 
@@ -13,6 +14,8 @@ struct SkinComparisonOptions {
                                  // the mesh's mean edge count as mean-length, so slivers do not count)
   float stuckFraction = 0.1f;    // a vertex moving less than this fraction of the reference's motion …
   float stuckMinMotion = 0.05f;  // … where the reference moves it more than this (metres) is stuck
+  float beyondPercent = 2.0f;    // a vertex farther than this (% of the height) from the reference in some
+                                 // frame counts in verticesBeyond
 };
 
 // Skin quality of an evaluated rig against a reference rig playing the same motion on the same mesh.
@@ -30,6 +33,8 @@ struct SkinComparison {
   int referenceTornVertices = 0;  // the same on the reference, for context
   int tornBeyondReference = 0;    // vertices of edges torn on the evaluated rig but not on the reference
   int stuckVertices = 0;          // evaluated: left behind where the reference moves them
+  int verticesBeyond = 0;         // vertices farther than beyondPercent of the height in some frame
+  double verticesBeyondPercent = 0.0;  // the same, % of `vertices`
 };
 
 // Compares two skinned animations of one mesh: `rest` (#V positions, metres) and `indices` (3 × #T) give the
@@ -40,5 +45,15 @@ struct SkinComparison {
 SkinComparison compareSkinnedMotion(std::span<const Vec3> rest, std::span<const std::uint32_t> indices,
                                     std::span<const Vec3> evaluated, std::span<const Vec3> reference,
                                     float height, const SkinComparisonOptions& options = {});
+
+// The same comparison for groups of vertices (body regions): `groupOfVertex` (#V) gives each vertex's group,
+// 0 … groupCount − 1, or −1 to leave it out. Entry g compares the vertices of group g: their distances,
+// torn vertices (of edges torn anywhere), stuck vertices and vertices beyond. Empty on mismatched sizes.
+std::vector<SkinComparison> compareSkinnedMotionByGroup(std::span<const Vec3> rest,
+                                                        std::span<const std::uint32_t> indices,
+                                                        std::span<const Vec3> evaluated,
+                                                        std::span<const Vec3> reference, float height,
+                                                        std::span<const int> groupOfVertex, int groupCount,
+                                                        const SkinComparisonOptions& options = {});
 
 }  // namespace rigforge
