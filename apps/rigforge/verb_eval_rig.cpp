@@ -1,4 +1,5 @@
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -29,10 +30,12 @@ struct EvalRigOptions {
   float voxelSize = 0.01f;
   std::string models = "/usr/share/assimp/models";
   std::vector<std::string> skinReferences;
+  int skinSynthetic = 0;
   std::string methods = "heat,voxel,nearest";
 };
 
-// One entry of --methods: NAME[:influences=N][:smooth=N], NAME heat, voxel or nearest.
+// One entry of --methods: NAME[:KEY=VALUE]…, NAME heat, voxel or nearest; keys influences (4 or 8), smooth
+// (passes), c (bone heat's constant) and alignment (its normal alignment).
 Result<ReferenceSkinMethod> parseSkinMethod(const std::string& text) {
   ReferenceSkinMethod method;
   method.name = text;
@@ -53,16 +56,22 @@ Result<ReferenceSkinMethod> parseSkinMethod(const std::string& text) {
     const size_t equals = parts[i].find('=');
     const std::string key = parts[i].substr(0, equals);
     const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
-    int number = 0;
+    double number = 0.0;
     const auto [end, failure] = std::from_chars(value.data(), value.data() + value.size(), number);
-    if (value.empty() || failure != std::errc() || end != value.data() + value.size())
-      return usage("KEY=INTEGER after ':', found '" + parts[i] + "'");
+    if (value.empty() || failure != std::errc() || end != value.data() + value.size() ||
+        !std::isfinite(number))
+      return usage("KEY=NUMBER after ':', found '" + parts[i] + "'");
+    const bool whole = number == std::floor(number);
     if (key == "influences" && (number == 4 || number == 8)) {
-      method.weights.influences = number;
-    } else if (key == "smooth" && number >= 0 && number <= 1000) {
-      method.weights.smoothIterations = number;
+      method.weights.influences = static_cast<int>(number);
+    } else if (key == "smooth" && whole && number >= 0 && number <= 1000) {
+      method.weights.smoothIterations = static_cast<int>(number);
+    } else if (key == "c" && number > 0 && number <= 1e6) {
+      method.weights.heat.heatConstant = number;
+    } else if (key == "alignment" && number >= 0 && number <= 10) {
+      method.weights.heat.normalAlignment = static_cast<float>(number);
     } else {
-      return usage("influences=4|8 or smooth=0…1000, found '" + parts[i] + "'");
+      return usage("influences=4|8, smooth=0…1000, c=C > 0 or alignment=0…10, found '" + parts[i] + "'");
     }
   }
   return method;
@@ -80,6 +89,16 @@ Status runSkinReferences(const EvalRigOptions& options) {
     start = comma + 1;
   }
   std::vector<ReferenceSkinEvaluation> evaluations;
+  for (int i = 0; i < options.skinSynthetic; ++i) {
+    const std::uint32_t seed = options.seed + static_cast<std::uint32_t>(i);
+    std::unique_ptr<ProgressLine> progress =
+        std::make_unique<ProgressLine>("eval-rig: synthetic humanoid, seed " + std::to_string(seed));
+    Result<ReferenceSkinEvaluation> evaluation =
+        evaluateSyntheticReferenceSkin(seed, options.voxelSize, options.motion, options.models, reference);
+    progress.reset();
+    if (!evaluation) return evaluation.error();
+    evaluations.push_back(std::move(*evaluation));
+  }
   for (const std::string& path : options.skinReferences) {
     Result<Character> character = loadCharacter(path);
     if (!character) return character.error();
@@ -120,7 +139,7 @@ Status runSkinReferences(const EvalRigOptions& options) {
 }
 
 Status runEvalRig(const EvalRigOptions& options) {
-  if (!options.skinReferences.empty()) return runSkinReferences(options);
+  if (!options.skinReferences.empty() || options.skinSynthetic > 0) return runSkinReferences(options);
   RigEvaluationOptions evaluation;
   evaluation.count = options.count;
   evaluation.seed = options.seed;
@@ -194,9 +213,15 @@ VerbAction addEvalRigVerb(CLI::App& app) {
                  "--methods and compare with its own skin over its clips (repeatable)")
       ->type_name("FILE");
   app.add_option(
+         "--skin-synthetic", options->skinSynthetic,
+         "Instead of the humanoid run: N synthetic humanoids from --seed with their generator's designed "
+         "skin as the reference, playing --motion, compared like --skin-reference")
+      ->type_name("N");
+  app.add_option(
       "--methods", options->methods,
-      "With --skin-reference: comma-separated NAME[:influences=4|8][:smooth=N], NAME heat, voxel or "
-      "nearest (default heat,voxel,nearest)");
+      "With --skin-reference or --skin-synthetic: comma-separated "
+      "NAME[:KEY=VALUE]…, NAME heat, voxel or nearest, keys influences=4|8, smooth=N, c=C (bone heat's "
+      "constant), alignment=K (its normal alignment) (default heat,voxel,nearest)");
   return [options] { return runEvalRig(*options); };
 }
 

@@ -26,6 +26,8 @@ struct WeightsVerbOptions {
   int influences = 4;
   int smooth = 0;
   int voxelResolution = 128;
+  double heatConstant = HeatOptions{}.heatConstant;
+  float normalAlignment = HeatOptions{}.normalAlignment;
 };
 
 Status runWeights(const WeightsVerbOptions& options) {
@@ -39,6 +41,8 @@ Status runWeights(const WeightsVerbOptions& options) {
   weightsOptions.weights.influences = options.influences;
   weightsOptions.weights.smoothIterations = options.smooth;
   weightsOptions.weights.voxel.resolution = options.voxelResolution;
+  weightsOptions.weights.heat.heatConstant = options.heatConstant;
+  weightsOptions.weights.heat.normalAlignment = options.normalAlignment;
   weightsOptions.jointSource =
       options.joints == "bind" ? WeightsJointSource::kBind : WeightsJointSource::kRest;
 
@@ -100,6 +104,16 @@ VerbAction addWeightsVerb(CLI::App& app) {
   app.add_option("--smooth", options->smooth, "Neighbour-averaging passes after the method")
       ->check(CLI::Range(0, 1000))
       ->type_name("N");
+  app.add_option("--heat-constant", options->heatConstant,
+                 "Bone heat's c: larger keeps each bone's weight closer to its own part (default 4; Baran & "
+                 "Popović: 1)")
+      ->check(CLI::Range(1e-3, 1e6))
+      ->type_name("C");
+  app.add_option("--normal-alignment", options->normalAlignment,
+                 "Bone heat: prefer the bone behind the surface, exponent of |cos| of the angle between the "
+                 "vertex normal and the bone (default 1; 0: plain distance)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->type_name("K");
   app.add_option("--voxel-resolution", options->voxelResolution,
                  "Voxels along the longest side (voxel method)")
       ->check(CLI::Range(8, 1024))

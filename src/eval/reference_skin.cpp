@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <set>
 
@@ -12,6 +13,7 @@
 #include "rigforge/eval/rig_metrics_joints.hpp"
 #include "rigforge/kinematics/clip_sampler.hpp"
 #include "rigforge/rig/mesh_gather.hpp"
+#include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/weights_character.hpp"
 
 namespace rigforge {
@@ -235,6 +237,28 @@ Result<ReferenceSkinEvaluation> evaluateAgainstReferenceSkin(const Character& ch
   for (const ReferenceSkinMethod& method : methods)
     evaluation.methods.push_back(
         measureMethod(character, setup, method, evaluation.height, options.comparison));
+  return evaluation;
+}
+
+Result<ReferenceSkinEvaluation> evaluateSyntheticReferenceSkin(std::uint32_t seed, float voxelSize,
+                                                               const std::string& motionPath,
+                                                               const std::string& modelsDir,
+                                                               const ReferenceSkinOptions& options) {
+  RigEvaluationOptions source;
+  source.motion = motionPath;
+  source.modelsDir = modelsDir;
+  Result<rig_eval::EvaluationMotion> motion = rig_eval::loadEvaluationMotion(source);
+  if (!motion) return motion.error();
+  Result<SyntheticHumanoid> humanoid = generateHumanoid(randomHumanoidParams(seed, voxelSize));
+  if (!humanoid) return humanoid.error();
+  Result<Character> character = toCharacterWithReferenceSkin(*humanoid);
+  if (!character) return character.error();
+  Result<AnimationClip> clip = rig_eval::retargetMotionOnto(*motion, humanoid->skeleton);
+  if (!clip) return clip.error();
+  clip->name = std::filesystem::path(motion->path).stem().string();
+  character->clips.push_back(std::move(*clip));
+  Result<ReferenceSkinEvaluation> evaluation = evaluateAgainstReferenceSkin(*character, options);
+  if (evaluation) evaluation->name = "seed " + std::to_string(seed);
   return evaluation;
 }
 

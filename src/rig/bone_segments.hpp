@@ -44,9 +44,10 @@ void distancesToBones(const BoneSet& bones, const Vec3& point, std::span<float> 
 
 // Which of two bones owns `point` when both are nearest at a joint they share, the end of a segment of one
 // (the parent) being the start of a segment of the other (the child): the child, when the point lies beyond
-// the parent's end and behind the child's start by more than `tolerance` metres, on the outside of a bend: the
-// heel behind and below the ankle, the point of the elbow, the top of the shoulder, all of which move with the
-// child bone. -1 otherwise (no shared joint, or a point of the plane through a straight chain's joint).
+// the parent's end and behind the child's start by more than `tolerance` metres, on the outside of a bend:
+// the heel behind and below the ankle, the point of the elbow, the top of the shoulder, all of which move
+// with the child bone. -1 otherwise (no shared joint, or a point of the plane through a straight chain's
+// joint).
 int sharedJointOwner(const BoneSet& bones, const Vec3& point, int first, int second, float tolerance);
 
 }  // namespace rigforge

@@ -30,9 +30,10 @@ struct HeatSources {
 constexpr std::size_t kHeatVerticesPerReport = 4096;
 
 // The heat sources of every vertex; reports to `progress` every kHeatVerticesPerReport vertices, as 0–0.5.
-HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std::uint32_t> globalIds,
-                            const BoneSet& bones, const TriangleBvh* bvh, const HeatOptions& options,
-                            float diagonal, const ProgressCallback& progress) {
+HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const Vec3> normals,
+                            std::span<const std::uint32_t> globalIds, const BoneSet& bones,
+                            const TriangleBvh* bvh, const HeatOptions& options, float diagonal,
+                            const ProgressCallback& progress) {
   const float epsilon = 1e-5f * diagonal;
   const float jointTolerance = 1e-4f * diagonal;  // how near a bone's nearest point must be to a shared joint
   const double minDistance = std::max(static_cast<double>(options.minDistanceFraction) * diagonal, 1e-9);
@@ -47,18 +48,18 @@ HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std
       return sources;
     }
     const std::uint32_t id = globalIds.empty() ? static_cast<std::uint32_t>(v) : globalIds[v];
-    query.measure(positions[v]);
+    query.measure(positions[v], normals[v], options.normalAlignment);
     const std::span<const int> order = query.order();
-    const std::span<const float> distance = query.distances();
+    const std::span<const float> apparent = query.apparentDistances();
     int rank = 0;
     while (rank < static_cast<int>(order.size()) && !query.visible(order[rank], id)) ++rank;
     if (rank == static_cast<int>(order.size())) continue;
-    const float nearest = distance[order[rank]];
+    const float nearest = apparent[order[rank]];
     HeatSource& source = sources.ofVertex[v];
     source.firstBone = static_cast<int>(sources.bones.size());
     sources.bones.push_back(order[rank]);
     const float limit = nearest * (1.0f + options.tieTolerance) + epsilon;
-    for (int next = rank + 1; next < static_cast<int>(order.size()) && distance[order[next]] <= limit;
+    for (int next = rank + 1; next < static_cast<int>(order.size()) && apparent[order[next]] <= limit;
          ++next) {
       if (query.visible(order[next], id)) sources.bones.push_back(order[next]);
     }
@@ -75,7 +76,7 @@ HeatSources findHeatSources(std::span<const Vec3> positions, std::span<const std
         source.boneCount = 1;
       }
     }
-    const double d = std::max(static_cast<double>(nearest), minDistance);
+    const double d = std::max(static_cast<double>(query.distances()[order[rank]]), minDistance);
     source.heat = options.heatConstant / (d * d);
     ++sources.sourceVertices;
   }
@@ -130,7 +131,9 @@ HeatResult computeHeatWeights(std::span<const Vec3> positions, std::span<const s
                               WeightTable& table, const ProgressCallback& progress) {
   HeatResult result;
   const int n = static_cast<int>(positions.size());
-  const HeatSources sources = findHeatSources(positions, globalIds, bones, bvh, options, diagonal, progress);
+  const std::vector<Vec3> normals = computeVertexNormals(positions, indices);
+  const HeatSources sources =
+      findHeatSources(positions, normals, globalIds, bones, bvh, options, diagonal, progress);
   if (sources.cancelled || !reportProgress(progress, 0.5f, "heat weights")) {
     result.outcome = HeatOutcome::kCancelled;
     return result;

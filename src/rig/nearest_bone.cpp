@@ -12,6 +12,9 @@ namespace {
 // Candidates tested for visibility per vertex by the nearest-bone method (the rest are too far to matter).
 constexpr int kVisibilityCandidates = 8;
 
+// The |cos θ| below which a bone's apparent distance grows no more (84°: a bone beside the surface).
+constexpr float kLeastAlignment = 0.1f;
+
 }  // namespace
 
 NearestBoneQuery::NearestBoneQuery(const BoneSet& bones, const TriangleBvh* bvh, float epsilon)
@@ -19,15 +22,22 @@ NearestBoneQuery::NearestBoneQuery(const BoneSet& bones, const TriangleBvh* bvh,
       bvh_(bvh),
       epsilon_(epsilon),
       distance_(bones.boneCount()),
+      apparent_(bones.boneCount()),
       closest_(bones.boneCount()),
       order_(bones.boneCount()) {}
 
-void NearestBoneQuery::measure(const Vec3& point) {
+void NearestBoneQuery::measure(const Vec3& point, const Vec3& normal, float normalAlignment) {
   point_ = point;
   distancesToBones(bones_, point, distance_, closest_);
+  for (size_t b = 0; b < distance_.size(); ++b) {
+    apparent_[b] = distance_[b];
+    if (!(normalAlignment > 0.0f) || !(distance_[b] > 0.0f)) continue;
+    const float cosine = std::abs(normal.dot(closest_[b] - point)) / distance_[b];
+    apparent_[b] = distance_[b] / std::pow(std::max(cosine, kLeastAlignment), normalAlignment);
+  }
   std::iota(order_.begin(), order_.end(), 0);
   std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-    return distance_[a] < distance_[b] || (distance_[a] == distance_[b] && a < b);
+    return apparent_[a] < apparent_[b] || (apparent_[a] == apparent_[b] && a < b);
   });
 }
 

@@ -21,9 +21,13 @@ class NearestBoneQuery {
   NearestBoneQuery(const BoneSet& bones, const TriangleBvh* bvh, float epsilon);
 
   // Measures the distances from `point` to every bone and orders the bones nearest first (ties by index).
-  void measure(const Vec3& point);
-  std::span<const float> distances() const { return distance_; }  // per bone, metres
-  std::span<const int> order() const { return order_; }           // bones, nearest first
+  // With `normalAlignment` > 0 the order is by apparent distance: the distance divided by
+  // max(|cos θ|, 0.1)^normalAlignment, θ the angle between the unit `normal` and the direction to the bone's
+  // nearest point, so that of two bones about as near, the one behind the surface comes first.
+  void measure(const Vec3& point, const Vec3& normal = Vec3::Zero(), float normalAlignment = 0.0f);
+  std::span<const float> distances() const { return distance_; }          // per bone, metres
+  std::span<const float> apparentDistances() const { return apparent_; }  // per bone, metres (the order's)
+  std::span<const int> order() const { return order_; }                   // bones, apparently nearest first
 
   // True when the segment from the measured point to the nearest point of `bone` stays off the mesh
   // (`vertex` is the point's vertex index in the BVH's mesh, or UINT32_MAX).
@@ -35,6 +39,7 @@ class NearestBoneQuery {
   float epsilon_;
   Vec3 point_ = Vec3::Zero();
   std::vector<float> distance_;
+  std::vector<float> apparent_;
   std::vector<Vec3> closest_;
   std::vector<int> order_;
 };

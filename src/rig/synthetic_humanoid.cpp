@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <string>
 
 #include "marching_cubes.hpp"
+#include "rigforge/rig/weights_skin.hpp"
 
 namespace rigforge {
 
@@ -16,6 +18,10 @@ namespace {
 float footScale(const SyntheticHumanoidParams& p) { return p.footLength / 0.165f; }
 
 constexpr float kDegrees = 3.14159265358979323846f / 180.0f;
+
+// Width of the reference skin's blends between parts and across joints, as a fraction of the height (5 cm at
+// 1.75 m, as an artist blends an elbow or a hip).
+constexpr float kReferenceSkinBlend = 0.03f;
 
 using J = HumanoidJoint;
 
@@ -31,6 +37,9 @@ struct BodyPart {
   Vec3 radii = Vec3::Ones();      // ellipsoid semi-axes, metres
   Vec3 flatAxis = Vec3::UnitZ();  // capsule squash axis (unit)
   float flatten = 1.0f;           // capsule extent along flatAxis relative to its radius (≤ 1)
+  int joint = 0;                  // the joint that moves this part in the reference skin
+  int nextJoint = -1;             // a capsule spanning two bones: the joint that moves it beyond `split`
+  Vec3 split = Vec3::Zero();      // that joint's position, metres
 
   // An approximate signed distance (metres; exact for an unsquashed capsule of constant radius).
   float distance(const Vec3& p) const {
@@ -44,6 +53,10 @@ struct BodyPart {
     const float h = std::clamp(d.dot(ab) / ab.squaredNorm(), 0.0f, 1.0f);
     return (d - h * ab).norm() * flatten - (ra + h * (rb - ra)) * flatten;
   }
+
+  // The distance the reference skin blends parts by (metres): a squashed capsule's distance in its unsquashed
+  // space, which `distance` scales down in every direction (so a hand would reach far up the forearm).
+  float skinDistance(const Vec3& p) const { return ellipsoid ? distance(p) : distance(p) / flatten; }
 
   // Bounding box corners, metres.
   std::pair<Vec3, Vec3> bounds() const {
@@ -162,9 +175,10 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
   const float H = p.height;
   const float g = p.girth * H;
   std::vector<BodyPart> parts;
-  const auto capsule = [&parts](Vec3 a, Vec3 b, float ra, float rb, Vec3 axis = Vec3::UnitZ(),
+  const auto capsule = [&parts](J joint, Vec3 a, Vec3 b, float ra, float rb, Vec3 axis = Vec3::UnitZ(),
                                 float flat = 1.0f) {
     BodyPart part;
+    part.joint = idx(joint);
     part.a = a;
     part.b = b;
     part.ra = ra;
@@ -173,22 +187,29 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
     part.flatten = flat;
     parts.push_back(part);
   };
-  const auto ellipsoid = [&parts](Vec3 centre, Vec3 radii) {
+  const auto ellipsoid = [&parts](J joint, Vec3 centre, Vec3 radii) {
     BodyPart part;
+    part.joint = idx(joint);
     part.ellipsoid = true;
     part.a = centre;
     part.radii = radii;
     parts.push_back(part);
   };
+  const auto spanning = [&parts, &j](J next) {
+    parts.back().nextJoint = idx(next);
+    parts.back().split = j[idx(next)];
+  };
   const Vec3 pelvisLow = j[idx(J::kHips)] - Vec3(0, 0.03f * H, 0);
-  capsule(pelvisLow, j[idx(J::kSpine1)], 0.095f * g, 0.083f * g, Vec3::UnitZ(), 0.68f);
-  capsule(j[idx(J::kSpine1)], j[idx(J::kSpine2)] + Vec3(0, 0.035f * H, 0), 0.085f * g, 0.1f * g,
+  capsule(J::kHips, pelvisLow, j[idx(J::kSpine1)], 0.095f * g, 0.083f * g, Vec3::UnitZ(), 0.68f);
+  spanning(J::kSpine);
+  capsule(J::kSpine1, j[idx(J::kSpine1)], j[idx(J::kSpine2)] + Vec3(0, 0.035f * H, 0), 0.085f * g, 0.1f * g,
           Vec3::UnitZ(), 0.62f);
-  capsule(j[idx(J::kNeck)] - Vec3(0, 0.02f * H, 0), j[idx(J::kHead)], 0.034f * g, 0.03f * g);
+  spanning(J::kSpine2);
+  capsule(J::kNeck, j[idx(J::kNeck)] - Vec3(0, 0.02f * H, 0), j[idx(J::kHead)], 0.034f * g, 0.03f * g);
   const float headScale = p.headSize / 0.13f * H;
   const Vec3 headCentre(0, H - 0.065f * headScale, 0.01f * headScale);
-  ellipsoid(headCentre, Vec3(0.05f, 0.066f, 0.058f) * headScale);
-  ellipsoid(headCentre + Vec3(0, -0.012f * headScale, 0.056f * headScale),
+  ellipsoid(J::kHead, headCentre, Vec3(0.05f, 0.066f, 0.058f) * headScale);
+  ellipsoid(J::kHead, headCentre + Vec3(0, -0.012f * headScale, 0.056f * headScale),
             Vec3::Constant(0.012f * headScale));
   for (int s = 0; s < 2; ++s) {
     const float side = s == 0 ? 1.0f : -1.0f;
@@ -196,23 +217,96 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
     const int l = s == 0 ? 0 : idx(J::kRightUpLeg) - idx(J::kLeftUpLeg);
     const Vec3 arm = j[idx(J::kLeftArm) + o], elbow = j[idx(J::kLeftForeArm) + o];
     const Vec3 wrist = j[idx(J::kLeftHand) + o], handEnd = s == 0 ? leftHandEnd : rightHandEnd;
-    capsule(j[idx(J::kLeftShoulder) + o], arm, 0.036f * g, 0.036f * g);
-    capsule(arm, elbow, 0.033f * g, 0.024f * g);
-    capsule(elbow, wrist, 0.024f * g, 0.017f * g);
+    const auto sided = [o, l](J left) {
+      const bool leg = idx(left) >= idx(J::kLeftUpLeg);
+      return J(idx(left) + (leg ? l : o));
+    };
+    capsule(sided(J::kLeftShoulder), j[idx(J::kLeftShoulder) + o], arm, 0.036f * g, 0.036f * g);
+    capsule(sided(J::kLeftArm), arm, elbow, 0.033f * g, 0.024f * g);
+    capsule(sided(J::kLeftForeArm), elbow, wrist, 0.024f * g, 0.017f * g);
     const Vec3 palmNormal = (handEnd - wrist).cross(Vec3::UnitZ());
-    capsule(wrist, handEnd, 0.02f * g, 0.015f * g, palmNormal.norm() > 1e-6f ? palmNormal : Vec3::UnitX(),
-            0.45f);
+    capsule(sided(J::kLeftHand), wrist, handEnd, 0.02f * g, 0.015f * g,
+            palmNormal.norm() > 1e-6f ? palmNormal : Vec3::UnitX(), 0.45f);
     const Vec3 hip = j[idx(J::kLeftUpLeg) + l], knee = j[idx(J::kLeftLeg) + l];
     const Vec3 ankle = j[idx(J::kLeftFoot) + l], toe = j[idx(J::kLeftToeBase) + l];
-    capsule(hip + Vec3(0, 0.02f * H, 0), knee, 0.05f * g, 0.032f * g);
-    capsule(knee, ankle, 0.034f * g, 0.021f * g);
-    capsule(ankle + Vec3(0, -0.02f * H, -0.03f * footScale(p) * H),
+    capsule(sided(J::kLeftUpLeg), hip + Vec3(0, 0.02f * H, 0), knee, 0.05f * g, 0.032f * g);
+    capsule(sided(J::kLeftLeg), knee, ankle, 0.034f * g, 0.021f * g);
+    capsule(sided(J::kLeftFoot), ankle + Vec3(0, -0.02f * H, -0.03f * footScale(p) * H),
             toe + Vec3(0, -0.003f * H, 0.035f * footScale(p) * H), 0.024f * g, 0.018f * g, Vec3::UnitY(),
             0.6f);
-    ellipsoid(Vec3(side * 0.042f * H, j[idx(J::kLeftUpLeg)].y(), -0.035f * g),
+    spanning(sided(J::kLeftToeBase));
+    ellipsoid(J::kHips, Vec3(side * 0.042f * H, j[idx(J::kLeftUpLeg)].y(), -0.035f * g),
               Vec3(0.05f, 0.055f, 0.045f) * g);
   }
   return parts;
+}
+
+// Whether two humanoid joints are the same, parent and child, or children of one parent: the parts an artist
+// blends where they meet (a forearm resting against the hip is not blended with it).
+bool adjacentJoints(int a, int b) {
+  const int parentA = idx(humanoidJointParent(J(a)));
+  const int parentB = idx(humanoidJointParent(J(b)));
+  return a == b || parentA == b || parentB == a || (parentA == parentB && parentA != idx(J::kCount));
+}
+
+// Whether the joints of two parts (each part's joint and the one it passes to) include adjacent ones.
+bool adjacentParts(const BodyPart& a, const BodyPart& b) {
+  for (int x : {a.joint, a.nextJoint}) {
+    for (int y : {b.joint, b.nextJoint}) {
+      if (x >= 0 && y >= 0 && adjacentJoints(x, y)) return true;
+    }
+  }
+  return false;
+}
+
+// The reference skin the generator designs, as an artist weights a body by its parts: each vertex belongs to
+// the part whose surface it lies on, shared with a part of an adjacent joint whose distance is within `blend`
+// of the nearest's (falling off quadratically), and a part spanning two bones passes from one to the other
+// over `blend` around the joint between them. The four largest joint weights are kept, normalized, as
+// skeleton joint indices.
+VertexInfluences designedSkin(const std::vector<Vec3>& positions, const std::vector<BodyPart>& parts,
+                              float blend) {
+  constexpr int kInfluences = 4;
+  VertexInfluences skin;
+  skin.perVertex = kInfluences;
+  skin.joints.assign(positions.size() * kInfluences, 0);
+  skin.weights.assign(positions.size() * kInfluences, 0.0f);
+  std::vector<float> distance(parts.size());
+  std::array<float, kHumanoidJointCount> joint{};
+  for (size_t v = 0; v < positions.size(); ++v) {
+    const Vec3& x = positions[v];
+    size_t nearest = 0;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      distance[p] = parts[p].skinDistance(x);
+      if (distance[p] < distance[nearest]) nearest = p;
+    }
+    joint.fill(0.0f);
+    for (size_t p = 0; p < parts.size(); ++p) {
+      if (!adjacentParts(parts[p], parts[nearest])) continue;
+      const float share = 1.0f - std::clamp((distance[p] - distance[nearest]) / blend, 0.0f, 1.0f);
+      if (share <= 0.0f) continue;
+      const BodyPart& part = parts[p];
+      float beyond = 0.0f;
+      if (part.nextJoint >= 0) {
+        const Vec3 axis = (part.b - part.a).normalized();
+        beyond = std::clamp(0.5f + axis.dot(x - part.split) / blend, 0.0f, 1.0f);
+        joint[static_cast<size_t>(part.nextJoint)] += share * share * beyond;
+      }
+      joint[static_cast<size_t>(part.joint)] += share * share * (1.0f - beyond);
+    }
+    std::array<int, kHumanoidJointCount> order{};
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + kInfluences, order.end(), [&joint](int a, int b) {
+      return joint[a] > joint[b] || (joint[a] == joint[b] && a < b);
+    });
+    float total = 0.0f;
+    for (int k = 0; k < kInfluences; ++k) total += joint[static_cast<size_t>(order[k])];
+    for (int k = 0; k < kInfluences; ++k) {
+      skin.joints[v * kInfluences + k] = static_cast<std::uint16_t>(order[k]);
+      skin.weights[v * kInfluences + k] = joint[static_cast<size_t>(order[k])] / total;
+    }
+  }
+  return skin;
 }
 
 }  // namespace
@@ -243,21 +337,6 @@ SyntheticHumanoidParams randomHumanoidParams(std::uint32_t seed, float voxelSize
   p.kneeBend = uniform(0.0f, 15.0f);
   p.voxelSize = voxelSize;
   return p;
-}
-
-std::vector<Vec3> computeVertexNormals(const std::vector<Vec3>& positions,
-                                       const std::vector<std::uint32_t>& indices) {
-  std::vector<Vec3> normals(positions.size(), Vec3::Zero());
-  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const Vec3& a = positions[indices[t]];
-    const Vec3 n = (positions[indices[t + 1]] - a).cross(positions[indices[t + 2]] - a);
-    for (int c = 0; c < 3; ++c) normals[indices[t + c]] += n;
-  }
-  for (Vec3& n : normals) {
-    const float length = n.norm();
-    n = length > 0.0f && std::isfinite(length) ? Vec3(n / length) : Vec3(Vec3::UnitY());
-  }
-  return normals;
 }
 
 Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params) {
@@ -316,6 +395,7 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   Result<IsoSurface> surface = marchingCubes(grid);
   if (!surface) return surface.error();
   SyntheticHumanoid humanoid;
+  humanoid.referenceSkin = designedSkin(surface->positions, parts, kReferenceSkinBlend * params.height);
   humanoid.mesh.positions = std::move(surface->positions);
   humanoid.mesh.indices = std::move(surface->indices);
   float floor = 1e9f, top = -1e9f;
@@ -375,6 +455,19 @@ Character toCharacter(const SyntheticHumanoid& humanoid) {
   character.meshes.push_back(std::move(mesh));
   character.instances.push_back(MeshInstance{0, 0, -1, -1});
   character.source.format = "synthetic";
+  return character;
+}
+
+Result<Character> toCharacterWithReferenceSkin(const SyntheticHumanoid& humanoid) {
+  Character character = toCharacter(humanoid);
+  std::vector<int> joints(kHumanoidJointCount);
+  std::iota(joints.begin(), joints.end(), 0);
+  Result<Skin> skin = makeRestPoseSkin(humanoid.skeleton, 0, joints, "reference");
+  if (!skin) return skin.error();
+  VertexInfluences influences = humanoid.referenceSkin;
+  if (Status status = remapInfluencesToSkin(influences, *skin); !status) return status.error();
+  if (Status status = attachSkin(character, 0, std::move(*skin), {std::move(influences)}); !status)
+    return status.error();
   return character;
 }
 

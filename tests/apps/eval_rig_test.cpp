@@ -50,10 +50,11 @@ TEST(EvalRigVerb, ComparesMethodsWithAFilesOwnSkin) {
   const std::string json = dir + "/skin.json";
   const testing::CliRun run =
       testing::runCli({"eval-rig", "--skin-reference", testing::modelPath("X/BCN_Epileptic.X"), "--methods",
-                       "heat,nearest:influences=8", "--frames", "4", "-o", report, "--json", json});
+                       "heat,heat:c=1:alignment=0,nearest:influences=8", "--frames", "4", "-o", report, "--json", json});
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("BCN_Epileptic.X, heat: mean "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("BCN_Epileptic.X, nearest:influences=8: mean "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("BCN_Epileptic.X, heat:c=1:alignment=0: mean "), std::string::npos) << run.out;
   std::ifstream markdown(report);
   std::stringstream text;
   text << markdown.rdbuf();
@@ -62,7 +63,7 @@ TEST(EvalRigVerb, ComparesMethodsWithAFilesOwnSkin) {
   const nlohmann::json parsed = nlohmann::json::parse(in);
   ASSERT_EQ(parsed.size(), 1u);
   EXPECT_EQ(parsed[0]["frames"], 4);
-  EXPECT_GT(parsed[0]["methods"][1]["regions"]["thighs"]["vertices"], 100);
+  EXPECT_GT(parsed[0]["methods"][2]["regions"]["thighs"]["vertices"], 100);
 }
 
 TEST(EvalRigVerb, SkinReferenceRefusesBadMethodsAndUnskinnedFiles) {
@@ -70,7 +71,7 @@ TEST(EvalRigVerb, SkinReferenceRefusesBadMethodsAndUnskinnedFiles) {
       testing::runCli({"eval-rig", "--skin-reference", testing::modelPath("X/BCN_Epileptic.X"), "--methods",
                        "heat:smooth=x"});
   EXPECT_EQ(method.exitCode, 2) << "a usage error";
-  EXPECT_NE(method.err.find("--methods: 'heat:smooth=x': expected KEY=INTEGER"), std::string::npos)
+  EXPECT_NE(method.err.find("--methods: 'heat:smooth=x': expected KEY=NUMBER"), std::string::npos)
       << method.err;
   const std::string report = testing::outputDir("eval_rig_skin_refused") + "/skin.md";
   const testing::CliRun bare =

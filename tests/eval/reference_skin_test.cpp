@@ -120,6 +120,31 @@ TEST(ReferenceSkin, RefusesAMeshWithoutASkinOrAClip) {
   EXPECT_NE(motionless.error().message.find("to play the skins, found none"), std::string::npos);
 }
 
+ReferenceSkinMethod baranPopovicHeat() {
+  ReferenceSkinMethod method{"heat, Baran & Popović", {}};
+  method.weights.heat.heatConstant = 1.0;
+  method.weights.heat.normalAlignment = 0.0f;
+  return method;
+}
+
+// The default bone heat (c 4, normal alignment 1) against Baran & Popović's (c 1, plain distance) on a
+// synthetic humanoid's designed skin: closer everywhere that counts.
+TEST(ReferenceSkin, DefaultHeatIsCloserToASyntheticHumanoidsDesignedSkinThanBaranAndPopovics) {
+  ReferenceSkinOptions options;
+  options.framesPerClip = 8;
+  options.methods = {{"heat", {}}, baranPopovicHeat()};
+  Result<ReferenceSkinEvaluation> result =
+      evaluateSyntheticReferenceSkin(2, 0.02f, "", testing::modelPath(""), options);
+  ASSERT_TRUE(result.ok()) << result.error().toString();
+  EXPECT_EQ(result->name, "seed 2");
+  EXPECT_EQ(result->clips, std::vector<std::string>{"01_01"});
+  const SkinComparison& now = result->methods[0].whole;
+  const SkinComparison& before = result->methods[1].whole;
+  EXPECT_LT(now.meanPercent, 0.8 * before.meanPercent);
+  EXPECT_LT(now.verticesBeyond, before.verticesBeyond);
+  EXPECT_LT(now.tornVertices, before.tornVertices);
+}
+
 // BCN_Epileptic's artist skin, its own clip: bone heat is closer to it than nearest bone and tears far less,
 // its regions come from the evaluation's BCN profile (no "other"), and the report names every region.
 TEST(ReferenceSkin, BcnEpilepticsOwnSkin) {
@@ -144,6 +169,29 @@ TEST(ReferenceSkin, BcnEpilepticsOwnSkin) {
     EXPECT_NE(report.find(region), std::string::npos) << region;
   EXPECT_EQ(toJson(*result)["methods"][0]["regions"]["torso"]["vertices"],
             result->regionVertices[static_cast<size_t>(BodyRegion::kTorso)]);
+}
+
+// Where Baran & Popović's bone heat bleeds on BCN (the arms into the chest, the left hand's fingers into the
+// thigh it rests by), the default heat keeps each bone to its part: half the mean distance, a third of the
+// worst vertex, no more torn vertices than the artist's skin.
+TEST(ReferenceSkin, DefaultHeatStopsTheBleedsOfBaranAndPopovicsOnBcn) {
+  Result<Character> bcn = loadCharacter(testing::modelPath("X/BCN_Epileptic.X"));
+  ASSERT_TRUE(bcn.ok());
+  ReferenceSkinOptions options;
+  options.framesPerClip = 12;
+  options.methods = {{"heat", {}}, baranPopovicHeat()};
+  Result<ReferenceSkinEvaluation> result = evaluateAgainstReferenceSkin(*bcn, options);
+  ASSERT_TRUE(result.ok());
+  const ReferenceSkinMethodResult& now = result->methods[0];
+  const ReferenceSkinMethodResult& before = result->methods[1];
+  EXPECT_LT(now.whole.meanPercent, 0.6 * before.whole.meanPercent);
+  EXPECT_LT(now.whole.maxPercent, before.whole.maxPercent / 3);
+  EXPECT_LE(now.whole.tornVertices, now.whole.referenceTornVertices);
+  const auto region = [](const ReferenceSkinMethodResult& method, BodyRegion r) {
+    return method.regions[static_cast<size_t>(r)].meanPercent;
+  };
+  EXPECT_LT(region(now, BodyRegion::kTorso), 0.6 * region(before, BodyRegion::kTorso));
+  EXPECT_LT(region(now, BodyRegion::kThighs), 0.3 * region(before, BodyRegion::kThighs));
 }
 
 }  // namespace

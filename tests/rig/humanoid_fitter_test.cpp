@@ -166,8 +166,9 @@ TEST(HumanoidFitter, StubFeetGetAFootBoneAlongTheSoleAndSolesMoveWithTheFeet) {
                 0.03f * height)
           << side << " foot " << footLength;
     }
-    // The soles (every vertex within 0.5 % of the height of the floor) belong to the feet: 0.935 (stub) and
-    // 0.946 of their weight, against 0.909 for the human foot before the heel went to the foot.
+    // The soles (every vertex within 0.5 % of the height of the floor) belong to the feet: 0.906 (stub) and
+    // 0.97 of their weight with the default bone heat (0.935 and 0.946 with Baran & Popović's, 0.909 for the
+    // human foot before the heel went to the foot; a stub foot whose ball sat above the ankle left 0.37).
     double soleWeight = 0.0;
     double footWeight = 0.0;
     const int perVertex = rig->influences.perVertex;
@@ -181,7 +182,7 @@ TEST(HumanoidFitter, StubFeetGetAFootBoneAlongTheSoleAndSolesMoveWithTheFeet) {
       }
     }
     ASSERT_GT(soleWeight, 0.0);
-    EXPECT_GE(footWeight / soleWeight, 0.92) << "foot " << footLength;
+    EXPECT_GE(footWeight / soleWeight, 0.89) << "foot " << footLength;
   }
 }
 

@@ -42,6 +42,38 @@ TEST(SyntheticHumanoid, TPoseIsWatertightWithItsSkeletonInside) {
   EXPECT_GT(joint(*humanoid, J::kLeftToeBase).z(), joint(*humanoid, J::kLeftFoot).z()) << "facing +Z";
 }
 
+// The designed reference skin: normalized, each limb's middle on its own bone alone, blends only near joints,
+// and attachable as a skin that leaves the rest pose in place.
+TEST(SyntheticHumanoid, ReferenceSkinWeighsEachPartByItsBoneAndBlendsAtJoints) {
+  Result<SyntheticHumanoid> humanoid = generateHumanoid(aPose());
+  ASSERT_TRUE(humanoid.ok());
+  const VertexInfluences& skin = humanoid->referenceSkin;
+  ASSERT_EQ(skin.perVertex, 4);
+  ASSERT_EQ(skin.vertexCount(), humanoid->mesh.vertexCount());
+  const Vec3 midForearm = 0.5f * (joint(*humanoid, J::kLeftForeArm) + joint(*humanoid, J::kLeftHand));
+  const Vec3 elbow = joint(*humanoid, J::kLeftForeArm);
+  int forearm = 0, blendedAtElbow = 0;
+  for (int v = 0; v < skin.vertexCount(); ++v) {
+    float total = 0.0f;
+    for (int k = 0; k < 4; ++k) total += skin.weights[v * 4 + k];
+    ASSERT_NEAR(total, 1.0f, 1e-5f);
+    const Vec3& p = humanoid->mesh.positions[v];
+    if ((p - midForearm).norm() < 0.04f) {
+      ++forearm;
+      EXPECT_EQ(skin.joints[v * 4], static_cast<int>(J::kLeftForeArm));
+      EXPECT_GT(skin.weights[v * 4], 0.99f);
+    }
+    if ((p - elbow).norm() < 0.06f && skin.weights[v * 4] < 0.8f) ++blendedAtElbow;
+  }
+  EXPECT_GT(forearm, 20);
+  EXPECT_GT(blendedAtElbow, 10) << "the elbow blends upper arm and forearm";
+  Result<Character> character = toCharacterWithReferenceSkin(*humanoid);
+  ASSERT_TRUE(character.ok()) << character.error().toString();
+  ASSERT_EQ(character->skins.size(), 1u);
+  EXPECT_EQ(character->instances[0].skin, 0);
+  EXPECT_TRUE(character->validate().ok());
+}
+
 TEST(SyntheticHumanoid, SkeletonMatchesJointPositionsAndBoneAxesPointAtChildren) {
   SyntheticHumanoidParams params = aPose();
   params.elbowBend = 30.0f;

@@ -1,5 +1,6 @@
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,6 +62,24 @@ void bindReferenceSkin(py::module_& module) {
       "body "
       "region and per method the whole mesh's and each region's figures (% of the height, metres, counts) "
       "and its target lines.");
+  module.def(
+      "evaluate_synthetic_reference_skin",
+      [](std::uint32_t seed, const py::object& methods, int framesPerClip, float voxelSize,
+         const std::string& motion, const std::string& modelsDir) {
+        ReferenceSkinOptions options;
+        options.methods = referenceSkinMethodsOf(methods);
+        options.framesPerClip = framesPerClip;
+        Result<ReferenceSkinEvaluation> evaluation = withoutGil(
+            [&] { return evaluateSyntheticReferenceSkin(seed, voxelSize, motion, modelsDir, options); });
+        return pythonOf(toJson(unwrap(std::move(evaluation))));
+      },
+      py::arg("seed"), py::kw_only(), py::arg("methods") = py::none(), py::arg("frames_per_clip") = 24,
+      py::arg("voxel_size") = 0.01f, py::arg("motion") = "",
+      py::arg("models_dir") = "/usr/share/assimp/models",
+      "The same with synthetic humanoid `seed` (`rigforge eval-rig --skin-synthetic`): the skin its "
+      "generator "
+      "designs is the reference, playing motion (a clip file; '' = CMU 01_01 in models_dir) retargeted onto "
+      "it. Returns the same dict.");
 }
 
 }  // namespace rigforge::python

@@ -142,9 +142,13 @@ void bindWeightsOptions(py::module_& module) {
   heat.def(py::init<>())
       .def_readwrite("laplacian", &HeatOptions::laplacian, "LaplacianOptions (edited in place)");
   positiveField(heat, "heat_constant", &HeatOptions::heatConstant, 0.0, 1e9,
-                "float: Baran & Popović's c (default 1)");
+                "float: c, the heat of a vertex's bone (default 4; Baran & Popović: 1)");
   rangedField(heat, "tie_tolerance", &HeatOptions::tieTolerance, 0.0f, 1.0f,
               "float: relative distance within which bones share a vertex's heat source (default 0.01)");
+  rangedField(
+      heat, "normal_alignment", &HeatOptions::normalAlignment, 0.0f, 10.0f,
+      "float: exponent of |cos| of the angle between the vertex normal and the direction to a bone in "
+      "its apparent distance (default 1; 0: plain distance, Baran & Popović)");
   rangedField(heat, "min_distance_fraction", &HeatOptions::minDistanceFraction, 0.0f, 1.0f,
               "float: floor of the bone distance as a fraction of the bounding-box diagonal (default 1e-3)");
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,14 @@ struct ReferenceSkinEvaluation {
 // error.
 Result<ReferenceSkinEvaluation> evaluateAgainstReferenceSkin(const Character& character,
                                                              const ReferenceSkinOptions& options = {});
+
+// A synthetic humanoid (randomHumanoidParams(seed, voxelSize)) with the skin its generator designs as the
+// reference (SyntheticHumanoid::referenceSkin), playing `motionPath` (a clip file; "" = CMU 01_01 in
+// `modelsDir`) retargeted onto it in place at 10 fps. Named "seed S".
+Result<ReferenceSkinEvaluation> evaluateSyntheticReferenceSkin(std::uint32_t seed, float voxelSize,
+                                                               const std::string& motionPath,
+                                                               const std::string& modelsDir,
+                                                               const ReferenceSkinOptions& options = {});
 
 // Issue 14's targets for a skin against an artist's: mean ≤ 0.1 %, p95 ≤ 0.5 %, max ≤ 3 % of the height, at
 // most 1 % of the vertices beyond 2 % of it, and no more torn vertices than the artist's skin.

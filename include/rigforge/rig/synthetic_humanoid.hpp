@@ -47,6 +47,10 @@ struct SyntheticHumanoid {
   Skeleton skeleton;                 // rest pose = the generated pose
   std::vector<Vec3> jointPositions;  // kHumanoidJointCount model-space joint positions, metres
   float height = 0.0f;               // measured floor-to-top extent of the mesh, metres
+  // A reference skin designed with the body (#V × 4, skeleton joint indices): each vertex weighted by the
+  // part whose surface it lies on, blended over 3 % of the height with the parts of adjacent joints and
+  // across joints, as an artist weights a body by its parts. The "artist's skin" weights methods are measured against.
+  VertexInfluences referenceSkin;
 };
 
 // Builds the implicit surface (tapered capsules and ellipsoids along the bones, blended with a smooth
@@ -59,8 +63,7 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
 // saveCharacter to write as a .glb for inspection.
 Character toCharacter(const SyntheticHumanoid& humanoid);
 
-// Area-weighted vertex normals of a triangle mesh (unit length; (0, 1, 0) for a vertex of zero-area faces).
-std::vector<Vec3> computeVertexNormals(const std::vector<Vec3>& positions,
-                                       const std::vector<std::uint32_t>& indices);
+// The same Character with the humanoid's reference skin attached (bound at the rest pose, every joint).
+Result<Character> toCharacterWithReferenceSkin(const SyntheticHumanoid& humanoid);
 
 }  // namespace rigforge

@@ -27,12 +27,18 @@ struct NearestOptions {
 };
 
 // Options of bone heat: −Δw + H w = H p per connected component, H_ii = heatConstant / d_i² where d_i is the
-// distance to the nearest bone visible from vertex i (0 when none is visible), p_i shares 1 between the
-// visible bones within `tieTolerance` of that distance.
+// distance to the apparently nearest bone visible from vertex i (0 when none is visible), p_i shares 1
+// between the visible bones within `tieTolerance` of that apparent distance. The apparent distance is the
+// distance divided by max(|cos θ|, 0.1)^normalAlignment, θ between the vertex normal and the direction to
+// the bone's nearest point: of two bones about as near, the one behind the surface heats the vertex (the
+// spine behind the chest rather than the collarbone above it, the thigh under a hand resting on it rather
+// than the fingers). normalAlignment 0 and heatConstant 1 are Baran & Popović's method; the defaults were
+// chosen against artists' and designed skins (docs/EVALUATION.md, "Bone heat against an artist's skin").
 struct HeatOptions {
-  double heatConstant = 1.0;          // Baran & Popović's c
+  double heatConstant = 4.0;          // c; larger keeps each bone's weight closer to its own part
   float tieTolerance = 0.01f;         // relative distance within which bones share a vertex's heat source
   float minDistanceFraction = 1e-3f;  // floor of d_i as a fraction of the mesh's bounding-box diagonal
+  float normalAlignment = 1.0f;       // exponent of |cos θ| in the apparent distance; 0: plain distance
   LaplacianOptions laplacian;
 };
 
