@@ -32,8 +32,8 @@ void NearestBoneQuery::measure(const Vec3& point, const Vec3& normal, float norm
   for (size_t b = 0; b < distance_.size(); ++b) {
     apparent_[b] = distance_[b];
     if (!(normalAlignment > 0.0f) || !(distance_[b] > 0.0f)) continue;
-    const float cosine = std::abs(normal.dot(closest_[b] - point)) / distance_[b];
-    apparent_[b] = distance_[b] / std::pow(std::max(cosine, kLeastAlignment), normalAlignment);
+    const float aligned = std::max(std::abs(normal.dot(closest_[b] - point)) / distance_[b], kLeastAlignment);
+    apparent_[b] = distance_[b] / (normalAlignment == 1.0f ? aligned : std::pow(aligned, normalAlignment));
   }
   std::iota(order_.begin(), order_.end(), 0);
   std::sort(order_.begin(), order_.end(), [&](int a, int b) {

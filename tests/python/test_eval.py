@@ -223,3 +223,16 @@ def test_evaluate_against_reference_skin(models):
     still = rigforge.load(str(models / "OBJ" / "box.obj"))
     with pytest.raises(rigforge.Error, match="expected a skinned mesh"):
         rigforge.evaluate_against_reference_skin(still)
+
+
+def test_synthetic_reference_skin(models):
+    humanoid = rigforge.generate_humanoid(seed=3, reference_skin=True)
+    character = humanoid.character
+    assert len(character.skins) == 1 and character.instances[0].skin == 0
+    weights = character.meshes[0].primitives[0].weights
+    assert weights.shape[1] == 4 and abs(float(weights.sum(axis=1).min()) - 1.0) < 1e-5
+    assert len(rigforge.generate_humanoid(seed=3).character.skins) == 0
+    result = rigforge.evaluate_synthetic_reference_skin(3, methods=["heat"], frames_per_clip=3, voxel_size=0.03,
+                                                        models_dir=str(models))
+    assert result["name"] == "seed 3" and result["frames"] == 3
+    assert result["methods"][0]["whole"]["meanPercent"] > 0.0

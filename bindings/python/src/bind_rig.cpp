@@ -850,7 +850,8 @@ void bindSynthetic(py::module_& module) {
       "humanoid).");
   module.def(
       "generate_humanoid",
-      [](const std::optional<SyntheticHumanoidParams>& given, const std::optional<std::uint32_t>& seed) {
+      [](const std::optional<SyntheticHumanoidParams>& given, const std::optional<std::uint32_t>& seed,
+         bool referenceSkin) {
         if (given && seed) throwUsage("generate_humanoid: expected params or seed, found both");
         const SyntheticHumanoidParams params =
             seed ? randomHumanoidParams(*seed) : given.value_or(SyntheticHumanoidParams{});
@@ -859,7 +860,13 @@ void bindSynthetic(py::module_& module) {
           if (!humanoid) return humanoid.error();
           PythonSyntheticHumanoid out;
           out.params = params;
-          out.character = toCharacter(*humanoid);
+          if (referenceSkin) {
+            Result<Character> skinned = toCharacterWithReferenceSkin(*humanoid);
+            if (!skinned) return skinned.error();
+            out.character = std::move(*skinned);
+          } else {
+            out.character = toCharacter(*humanoid);
+          }
           out.jointPositions = std::move(humanoid->jointPositions);
           out.height = humanoid->height;
           return out;
@@ -867,10 +874,14 @@ void bindSynthetic(py::module_& module) {
         return unwrap(std::move(made));
       },
       py::arg("params") = py::none(), py::kw_only(), py::arg("seed") = py::none(),
+      py::arg("reference_skin") = false,
       "Generates a synthetic humanoid (implicit capsules and ellipsoids meshed by marching cubes) from "
       "params (the "
       "default A-pose adult when None) or from random_humanoid_params(seed). Returns a SyntheticHumanoid; "
-      "parameters out of range raise UsageError.");
+      "parameters out of range raise UsageError. reference_skin: its character carries the skin the "
+      "generator "
+      "designs (each part weighted to its joint, blended at joints), the reference weights are measured "
+      "against.");
 
   py::class_<ScanDamage> damageClass(
       module, "ScanDamage",
