@@ -1,10 +1,12 @@
 #include "humanoid_arm.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
+
+#include "limb_section.hpp"
 
 namespace rigforge {
 namespace {
@@ -71,60 +73,10 @@ float armLeaveArc(const SolidField& field, const MedialPath& arm, float height, 
   return arm.length();
 }
 
-// The cross-section of the solid through `point` across `axis` (unit): connected cells within a slab one
-// voxel thick and within `radius` metres; returns its width over its thickness (1 for a round limb).
-float crossSectionAspect(const SolidField& field, const Vec3& point, const Vec3& axis, float radius) {
-  const VoxelGrid& grid = field.grid;
-  const Eigen::Vector3i start = grid.cellOf(point);
-  const int first = grid.index(start.x(), start.y(), start.z());
-  if (!field.inMain(first)) return 1.0f;
-  const int reach = static_cast<int>(std::ceil(radius / grid.voxelSize)) + 1;
-  const int side = 2 * reach + 1;
-  std::vector<char> seen(static_cast<size_t>(side) * side * side, 0);
-  const auto local = [&](const Eigen::Vector3i& c) {
-    const Eigen::Vector3i o = c - start + Eigen::Vector3i::Constant(reach);
-    return (o.z() * side + o.y()) * side + o.x();
-  };
-  std::vector<Eigen::Vector3i> stack{start};
-  seen[local(start)] = 1;
-  Mat3 covariance = Mat3::Zero();
-  Vec3 sum = Vec3::Zero();
-  int count = 0;
-  const float halfSlab = 0.87f * grid.voxelSize;
-  while (!stack.empty()) {
-    const Eigen::Vector3i c = stack.back();
-    stack.pop_back();
-    const Vec3 offset = grid.centre(c.x(), c.y(), c.z()) - point;
-    const Vec3 inPlane = offset - offset.dot(axis) * axis;
-    sum += inPlane;
-    covariance += inPlane * inPlane.transpose();
-    ++count;
-    for (int dz = -1; dz <= 1; ++dz) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Eigen::Vector3i n = c + Eigen::Vector3i(dx, dy, dz);
-          if ((n - start).cwiseAbs().maxCoeff() > reach) continue;
-          if ((n.array() < 0).any() || (n.array() >= grid.dims.array()).any()) continue;
-          if (seen[local(n)] || !field.inMain(grid.index(n.x(), n.y(), n.z()))) continue;
-          const Vec3 o = grid.centre(n.x(), n.y(), n.z()) - point;
-          if (std::abs(o.dot(axis)) > halfSlab || o.norm() > radius) continue;
-          seen[local(n)] = 1;
-          stack.push_back(n);
-        }
-      }
-    }
-  }
-  const Vec3 mean = sum / float(count);
-  const Mat3 spread = covariance / float(count) - mean * mean.transpose() +
-                      Mat3::Identity() * (grid.voxelSize * grid.voxelSize / 12.0f);
-  Eigen::SelfAdjointEigenSolver<Mat3> solver(spread);
-  const Vec3 values = solver.eigenvalues();  // ascending; the smallest is along the axis
-  return std::sqrt(values[2] / std::max(values[1], 1e-12f));
-}
-
 // Arc length of the wrist from the extremity: where a flat hand at the extremity gives way to a round
 // wrist, or kStumpWrist when the extremity is no flat hand. `flat` says which.
-float wristArc(const SolidField& field, const MedialPath& arm, float height, float armDepth, bool& flat) {
+float wristArc(const SolidField& field, const LimbSurface* surface, const MedialPath& arm, float height,
+               float armDepth, bool& flat) {
   flat = false;
   const float step = field.grid.voxelSize;
   const float limit = std::min(kHandSearch * height, 0.5f * arm.length());
@@ -133,7 +85,7 @@ float wristArc(const SolidField& field, const MedialPath& arm, float height, flo
   for (float s = 2.0f * step; s <= limit; s += step) {
     const Vec3 axis = arm.at(s + span) - arm.at(std::max(0.0f, s - span));
     if (!(axis.norm() > 0.0f)) continue;
-    const float aspect = crossSectionAspect(field, arm.at(s), axis.normalized(), 3.0f * armDepth);
+    const float aspect = limbSectionAspect(field, surface, arm.at(s), axis.normalized(), 3.0f * armDepth);
     if (aspect >= kFlatAspect && (flat || s <= kHandStartsBy * height)) {
       flat = true;
       flatUntil = s;
@@ -201,8 +153,8 @@ float outlineX(const SolidField& field, const Vec3& from, float side, float maxB
 
 }  // namespace
 
-ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, float height, float shoulderY,
-                      float centreX, float knownHandLength) {
+ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, const ArmMesh& mesh, float height,
+                      float shoulderY, float centreX, float knownHandLength) {
   ArmFit fit;
   const float side = arm.points.front().x() >= centreX ? 1.0f : -1.0f;
   const float armDepth =
@@ -246,7 +198,11 @@ ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, float heig
   fit.length = 0.0f;
   for (size_t i = 1; i < chain.size(); ++i) fit.length += (chain[i] - chain[i - 1]).norm();
 
-  float wrist = wristArc(field, arm, height, armDepth, fit.flatHand);
+  std::optional<LimbSurface> surface;
+  if (!mesh.positions.empty())
+    surface = limbSurfaceNear(mesh.positions, mesh.indices, arm.points.front(),
+                              std::min(kHandSearch * height, 0.5f * arm.length()) + 3.0f * armDepth);
+  float wrist = wristArc(field, surface ? &*surface : nullptr, arm, height, armDepth, fit.flatHand);
   if (fit.flatHand) wrist = std::clamp(wrist, kHandShare[0] * fit.length, kHandShare[1] * fit.length);
   if (!fit.flatHand && knownHandLength > 0.0f) wrist = knownHandLength;
   wrist = std::min(wrist, 0.5f * fit.length);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
 
 #include "humanoid_landmarks.hpp"
@@ -24,12 +26,19 @@ struct ArmFit {
   std::string note;              // what was found, one sentence
 };
 
+// The body's mesh (model space, metres), where the hand's cross-sections are measured exactly; empty to
+// measure them on the voxels alone.
+struct ArmMesh {
+  std::span<const Vec3> positions;
+  std::span<const std::uint32_t> indices;  // 3 × #T into positions
+};
+
 // Fits one arm. `arm` runs from the extremity inwards (HumanoidLandmarks::paths[kLeftArm or kRightArm]);
 // `height` is the body's height and `shoulderY` the usual height of the shoulder joints (both metres, from
 // the trunk's landmarks); `centreX` is the body's mid-plane, so the arm's side is the sign of its x from it.
 // `knownHandLength` (metres, 0 for none) is used when no flat hand is found: the other arm's, for a body
 // whose one hand was missed.
-ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, float height, float shoulderY,
-                      float centreX, float knownHandLength = 0.0f);
+ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, const ArmMesh& mesh, float height,
+                      float shoulderY, float centreX, float knownHandLength = 0.0f);
 
 }  // namespace rigforge

@@ -221,17 +221,18 @@ void placeTrunk(const HumanoidLandmarks& marks, std::vector<Vec3>& joints) {
 
 // Both arms; a body is symmetric, so when one hand was found flat and the other not, the other takes its
 // hand length.
-std::array<ArmFit, 2> fitArms(const FitSolids& solids, const Vec3& neck, float height) {
+std::array<ArmFit, 2> fitArms(const FitSolids& solids, const ArmMesh& mesh, const Vec3& neck, float height) {
   const float shoulderY = neck.y() - kShoulderBelowNeck * height;
   std::array<ArmFit, 2> arms;
   for (int side = 0; side < 2; ++side) {
-    arms[side] = fitHumanoidArm(solids.armSolid(side), solids.armPath(side), height, shoulderY, neck.x());
+    arms[side] =
+        fitHumanoidArm(solids.armSolid(side), solids.armPath(side), mesh, height, shoulderY, neck.x());
   }
   for (int side = 0; side < 2; ++side) {
     const ArmFit& other = arms[1 - side];
     if (arms[side].flatHand || !other.flatHand) continue;
-    arms[side] = fitHumanoidArm(solids.armSolid(side), solids.armPath(side), height, shoulderY, neck.x(),
-                                other.handLength);
+    arms[side] = fitHumanoidArm(solids.armSolid(side), solids.armPath(side), mesh, height, shoulderY,
+                                neck.x(), other.handLength);
   }
   return arms;
 }
@@ -379,7 +380,8 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   std::vector<Vec3>& joints = fit.joints;
   joints.assign(kHumanoidJointCount, Vec3::Zero());
   placeTrunk(marks, joints);
-  const std::array<ArmFit, 2> arms = fitArms(*solids, joints[idx(J::kNeck)], height);
+  const std::array<ArmFit, 2> arms =
+      fitArms(*solids, ArmMesh{positions, indices}, joints[idx(J::kNeck)], height);
   for (const ArmFit& each : arms) fit.detected.push_back(each.note);
   placeLimbs(marks, arms, joints);
   if (std::string stub = placeStubFeetBalls(positions, height, joints); !stub.empty())

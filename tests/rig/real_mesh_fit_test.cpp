@@ -123,7 +123,11 @@ TEST(RealMeshFit, HumanBlendArmChainsReachTheirExtremitiesOnTheirOwnSide) {
         extremity = p;
       }
     }
-    EXPECT_LT((wrist - extremity).norm(), 0.05f * rigged.height) << side << "Hand far from the arm's end";
+    // The wrist where HUMAN's flat mitten of a hand begins: 5.9 % of the height from the finger tips (a
+    // human hand is about 11 %); before the hand's sections were measured on the mesh it was missed and the
+    // wrist put 3.5 % from the tips.
+    EXPECT_GT((wrist - extremity).norm(), 0.03f * rigged.height) << side << "Hand at the arm's very end";
+    EXPECT_LT((wrist - extremity).norm(), 0.12f * rigged.height) << side << "Hand far from the arm's end";
     const float upper = (elbow - shoulder).norm();
     const float fore = (wrist - elbow).norm();
     EXPECT_GT(upper / (upper + fore), 0.4f) << side << " elbow too near the shoulder";
