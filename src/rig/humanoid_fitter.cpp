@@ -32,6 +32,8 @@ struct TrunkFractions {
 // Body proportions the placement uses, as fractions of the height.
 constexpr float kAnkleHeight = 0.045f;         // ankle joint above the floor
 constexpr float kHipBelowHips = 0.02f;         // hip joints below the pelvis joint
+constexpr float kThighLineFrom = 0.08f;        // the thigh's line is fitted from this far below the hip…
+constexpr float kThighLineTo = 0.18f;          // …to this far (the thigh's middle, above any knee)
 constexpr float kToeFromTip = 0.058f;          // ball of the foot, along the foot from the toe tip
 constexpr float kStubFootReach = 0.02f;        // a ball of the foot less far ahead of the ankle: a stub foot
 constexpr float kFootRegionHalfWidth = 0.06f;  // a foot's vertices lie this near the ankle sideways
@@ -239,7 +241,42 @@ std::array<ArmFit, 2> fitArms(const FitSolids& solids, const ArmMesh& mesh, cons
 
 // The legs along their medial paths (hip below the hips joint, ankle at a fixed height, knee half way),
 // the arms where they were fitted, and each clavicle near the top of the sternum.
-void placeLimbs(const HumanoidLandmarks& marks, const std::array<ArmFit, 2>& arms,
+// The hip joint at height `hipY`, on the thigh's line: the line fitted (least squares, x and z against y) to
+// the leg's medial path between kThighLineFrom and kThighLineTo of the height below the hip, carried up;
+// points where the two legs' paths are nearer than twice the thigh's depth are left out (thick thighs that
+// touch merge in the voxels, and the path runs between them).
+// The path itself bends towards the crotch where the thighs meet the pelvis, so a point on it near the hip's
+// height lies inside of the ball of the femur, where an artist puts the joint.
+Vec3 hipOnThighLine(const SolidField& field, const MedialPath& leg, const MedialPath& otherLeg, float hipY,
+                    float height) {
+  double n = 0.0, sy = 0.0, syy = 0.0, sx = 0.0, sxy = 0.0, sz = 0.0, szy = 0.0;
+  for (const Vec3& p : leg.points) {
+    const float below = hipY - p.y();
+    if (below < kThighLineFrom * height || below > kThighLineTo * height) continue;
+    const Vec3 other = otherLeg.at(arcWhereDescendsTo(otherLeg, p.y()));
+    if (std::abs(p.x() - other.x()) < 2.0f * field.depthAt(p))
+      continue;  // thighs merged: the path is between
+    n += 1.0;
+    sy += p.y();
+    syy += double(p.y()) * p.y();
+    sx += p.x();
+    sxy += double(p.x()) * p.y();
+    sz += p.z();
+    szy += double(p.z()) * p.y();
+  }
+  const double spread = n * syy - sy * sy;
+  if (n < 3.0 || !(spread > 1e-12)) {
+    const Vec3 thigh = leg.at(arcWhereDescendsTo(leg, hipY - kThighLineFrom * height));
+    return Vec3(thigh.x(), hipY, thigh.z());
+  }
+  const auto atHip = [&](double s, double sv) {
+    const double slope = (n * sv - sy * s) / spread;
+    return static_cast<float>((s - slope * sy) / n + slope * hipY);
+  };
+  return Vec3(atHip(sx, sxy), hipY, atHip(sz, szy));
+}
+
+void placeLimbs(const SolidField& field, const HumanoidLandmarks& marks, const std::array<ArmFit, 2>& arms,
                 std::vector<Vec3>& joints) {
   const float height = marks.height();
   const Vec3 neck = joints[idx(J::kNeck)];
@@ -250,9 +287,10 @@ void placeLimbs(const HumanoidLandmarks& marks, const std::array<ArmFit, 2>& arm
         marks.paths[side == 0 ? HumanoidLandmarks::kLeftLeg : HumanoidLandmarks::kRightLeg];
 
     const float hipY = joints[idx(J::kHips)].y() - kHipBelowHips * height;
-    const Vec3 thigh = legPath.at(arcWhereDescendsTo(legPath, hipY - 0.05f * height));
-    const Vec3 hip(thigh.x(), hipY, thigh.z());
-    const float hipArc = legPath.arcOfNearest(hip);
+    const MedialPath& otherLeg =
+        marks.paths[side == 0 ? HumanoidLandmarks::kRightLeg : HumanoidLandmarks::kLeftLeg];
+    const Vec3 hip = hipOnThighLine(field, legPath, otherLeg, hipY, height);
+    const float hipArc = arcWhereDescendsTo(legPath, hipY);
     const float ankleArc = arcWhereDescendsTo(legPath, marks.floorY + kAnkleHeight * height);
     joints[idx(J::kLeftUpLeg) + leg] = hip;
     joints[idx(J::kLeftLeg) + leg] = legPath.at(0.5f * (hipArc + ankleArc));
@@ -383,7 +421,7 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
   const std::array<ArmFit, 2> arms =
       fitArms(*solids, ArmMesh{positions, indices}, joints[idx(J::kNeck)], height);
   for (const ArmFit& each : arms) fit.detected.push_back(each.note);
-  placeLimbs(marks, arms, joints);
+  placeLimbs(solids->field, marks, arms, joints);
   if (std::string stub = placeStubFeetBalls(positions, height, joints); !stub.empty())
     fit.detected.push_back(std::move(stub));
   if (const int moved = moveIntoSolid(solids->field, joints); moved > 0)
