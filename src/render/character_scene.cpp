@@ -54,26 +54,6 @@ std::vector<float> weightsOf(const Character& character, const MeshInstance& ins
   return field;
 }
 
-// Smooth-ish normals for a primitive that has none: area-weighted face normals summed per vertex.
-std::vector<Vec3> faceNormals(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& indices) {
-  std::vector<Vec3> normals(positions.size(), Vec3::Zero());
-  for (size_t i = 0; i + 2 < indices.size(); i += 3) {
-    const std::uint32_t a = indices[i];
-    const std::uint32_t b = indices[i + 1];
-    const std::uint32_t c = indices[i + 2];
-    if (a >= positions.size() || b >= positions.size() || c >= positions.size()) continue;
-    const Vec3 n = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
-    normals[a] += n;
-    normals[b] += n;
-    normals[c] += n;
-  }
-  for (Vec3& n : normals) {
-    const float length = n.norm();
-    n = length > 1e-12f ? Vec3(n / length) : Vec3::Zero();
-  }
-  return normals;
-}
-
 // Per joint of skeleton `skeletonIndex`: 1 for a joint that no skin uses and that has no skinned ancestor (a
 // helper above the deforming hierarchy); all 0 when no skin uses the skeleton.
 std::vector<std::uint8_t> jointsAboveTheSkin(const Character& character, int skeletonIndex) {
@@ -305,7 +285,7 @@ void CharacterPoser::poseInto(float timeSeconds, std::span<SceneMesh> meshes,
         std::fill(drawn.colors.begin(), drawn.colors.end(), toDisplay(base));
       }
     }
-    if (!hasNormals) drawn.normals = faceNormals(drawn.positions, drawn.indices);
+    if (!hasNormals) drawn.normals = computeVertexNormals(drawn.positions, drawn.indices);
   };
 
   const bool heat = !weightField_.empty();
