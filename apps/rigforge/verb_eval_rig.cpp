@@ -27,7 +27,8 @@ struct EvalRigOptions {
   std::string keep;
   std::string weights = "heat";
   int frames = 24;
-  float voxelSize = 0.01f;
+  float voxelSize = 0.0f;  // 0: 0.01 m, or 0.005 m for hands with separate fingers
+  std::string fingers = "none";
   std::string models = "/usr/share/assimp/models";
   std::vector<std::string> skinReferences;
   int skinSynthetic = 0;
@@ -94,7 +95,8 @@ Status runSkinReferences(const EvalRigOptions& options) {
     std::unique_ptr<ProgressLine> progress =
         std::make_unique<ProgressLine>("eval-rig: synthetic humanoid, seed " + std::to_string(seed));
     Result<ReferenceSkinEvaluation> evaluation =
-        evaluateSyntheticReferenceSkin(seed, options.voxelSize, options.motion, options.models, reference);
+        evaluateSyntheticReferenceSkin(seed, options.voxelSize > 0.0f ? options.voxelSize : 0.01f,
+                                       options.motion, options.models, reference);
     progress.reset();
     if (!evaluation) return evaluation.error();
     evaluations.push_back(std::move(*evaluation));
@@ -141,13 +143,19 @@ Status runSkinReferences(const EvalRigOptions& options) {
 Status runEvalRig(const EvalRigOptions& options) {
   if (!options.skinReferences.empty() || options.skinSynthetic > 0) return runSkinReferences(options);
   RigEvaluationOptions evaluation;
+  const std::optional<SyntheticFingers> fingers = parseSyntheticFingers(options.fingers);
+  if (!fingers)
+    return makeError(ErrorCode::kUsage,
+                     "--fingers: expected none, spread, together or fused, found '" + options.fingers + "'");
+  evaluation.fingers = *fingers;
+  const bool separate = *fingers == SyntheticFingers::kSpread || *fingers == SyntheticFingers::kTogether;
   evaluation.count = options.count;
   evaluation.seed = options.seed;
   evaluation.real = options.real;
   evaluation.motion = options.motion;
   evaluation.keepDir = options.keep;
   evaluation.skinFrames = options.frames;
-  evaluation.voxelSize = options.voxelSize;
+  evaluation.voxelSize = options.voxelSize > 0.0f ? options.voxelSize : separate ? 0.005f : 0.01f;
   evaluation.modelsDir = options.models;
   const std::optional<WeightsMethod> method = parseWeightsMethod(options.weights);
   if (!method)
@@ -205,8 +213,14 @@ VerbAction addEvalRigVerb(CLI::App& app) {
   app.add_option("--weights", options->weights,
                  "Skin weights of the evaluated rigs: heat (default), voxel, nearest");
   app.add_option("--frames", options->frames, "Frames of the clip each skin check compares (default 24)");
-  app.add_option("--voxel-size", options->voxelSize,
-                 "Marching-cubes spacing of the humanoids, metres (default 0.01)");
+  app.add_option(
+      "--voxel-size", options->voxelSize,
+      "Marching-cubes spacing of the humanoids, metres (default 0.01; 0.005 with spread or together "
+      "fingers, which need at most that)");
+  app.add_option(
+      "--fingers", options->fingers,
+      "The synthetic humanoids' hands: none (paddles, default), spread, together or fused; the report "
+      "gives the fingers' joint error apart from the body's");
   app.add_option("--models", options->models, "Folder of the assimp test models")->type_name("DIR");
   app.add_option("--skin-reference", options->skinReferences,
                  "Instead of the humanoid run: re-weight this skinned file on its own skeleton with each of "

@@ -48,6 +48,10 @@ const char* toString(CanonicalJoint joint) {
   return kNames[static_cast<size_t>(index)];
 }
 
+bool isFingerJoint(CanonicalJoint joint) {
+  return (joint >= C::kThumb1L && joint <= C::kPinky3L) || (joint >= C::kThumb1R && joint <= C::kPinky3R);
+}
+
 std::optional<CanonicalJoint> parseCanonicalJoint(std::string_view text) {
   for (int i = 0; i < kCanonicalJointCount; ++i) {
     if (text == kNames[static_cast<size_t>(i)]) return static_cast<CanonicalJoint>(i);
@@ -60,5 +64,19 @@ std::string_view humanoidJointName(HumanoidJoint joint) { return kJointNames[idx
 HumanoidJoint humanoidJointParent(HumanoidJoint joint) { return kParents[idx(joint)]; }
 
 CanonicalJoint canonicalJointOf(HumanoidJoint joint) { return kCanonical[idx(joint)]; }
+
+std::string humanoidFingerJointName(bool left, int finger, int joint) {
+  static constexpr std::array<const char*, kFingersPerHand> kFingerNames{"Thumb", "Index", "Middle", "Ring",
+                                                                         "Pinky"};
+  return std::string(left ? "LeftHand" : "RightHand") + kFingerNames[static_cast<size_t>(finger)] +
+         std::to_string(joint + 1);
+}
+
+std::optional<CanonicalJoint> canonicalFingerJoint(bool left, int finger, int joint) {
+  if (joint < 0 || joint >= kJointsPerFinger - 1 || finger < 0 || finger >= kFingersPerHand)
+    return std::nullopt;
+  const int first = static_cast<int>(left ? C::kThumb1L : C::kThumb1R);
+  return static_cast<CanonicalJoint>(first + finger * (kJointsPerFinger - 1) + joint);
+}
 
 }  // namespace rigforge

@@ -118,6 +118,13 @@ std::string rigEvaluationToMarkdown(const RigEvaluation& evaluation) {
       << " (reference " << s.referenceTornVertices << ", beyond the reference " << s.tornBeyondReference
       << ")"
       << ", stuck vertices " << s.stuckVertices << ".\n\n";
+  if (s.fingerCases > 0) {
+    out << "Fingers (" << toString(evaluation.options.fingers) << "): " << s.fingerCasesFitted << " of "
+        << s.fingerCases
+        << " rigs have both hands' fingers; finger joint error (three joints per finger) mean "
+        << rigReportNumber(s.fingerMeanPercent) << " %, max " << rigReportNumber(s.fingerMaxPercent)
+        << " % of height.\n\n";
+  }
 
   std::vector<const RigCaseResult*> byMax;
   for (const RigCaseResult& c : evaluation.synthetic) byMax.push_back(&c);
@@ -225,6 +232,13 @@ nlohmann::json toJson(const RigCaseResult& c) {
                      {"chamferM", c.chamfer},
                      {"chamferPercent", c.chamferPercent}};
   }
+  if (c.hasFingerTruth) {
+    out["fingers"] = {{"fitted", c.fingerJointsFitted},
+                      {"paired", c.fingers.paired},
+                      {"meanPercent", c.fingers.meanPercent},
+                      {"maxPercent", c.fingers.maxPercent},
+                      {"worstJoint", c.fingers.worstJoint}};
+  }
   if (c.hasSkin) {
     out["skin"] = skinJson(c.skin);
     out["skin"]["reference"] = c.skinReference;
@@ -245,6 +259,7 @@ nlohmann::json toJson(const RigEvaluation& evaluation) {
        {{"count", evaluation.options.count},
         {"seed", evaluation.options.seed},
         {"voxelSize", evaluation.options.voxelSize},
+        {"fingers", toString(evaluation.options.fingers)},
         {"real", evaluation.options.real},
         {"weights", toString(evaluation.options.weights)},
         {"skinFrames", evaluation.options.skinFrames}}},
@@ -266,6 +281,10 @@ nlohmann::json toJson(const RigEvaluation& evaluation) {
         {"referenceTornVertices", s.referenceTornVertices},
         {"tornBeyondReference", s.tornBeyondReference},
         {"stuckVertices", s.stuckVertices},
+        {"fingerCases", s.fingerCases},
+        {"fingerCasesFitted", s.fingerCasesFitted},
+        {"fingerMeanPercent", s.fingerMeanPercent},
+        {"fingerMaxPercent", s.fingerMaxPercent},
         {"validTargetMet", s.validTargetMet},
         {"meanTargetMet", s.meanTargetMet},
         {"maxTargetMet", s.maxTargetMet}}},

@@ -14,6 +14,8 @@ RigEvaluationSummary summarizeRigCases(const std::vector<RigCaseResult>& synthet
   double caseMaxSum = 0.0;
   double chamferSum = 0.0;
   double symmetrySum = 0.0;
+  double fingerSum = 0.0;
+  int fingerCount = 0;
   for (const RigCaseResult& c : synthetic) {
     if (!c.valid) continue;
     ++summary.valid;
@@ -30,6 +32,15 @@ RigEvaluationSummary summarizeRigCases(const std::vector<RigCaseResult>& synthet
       }
       if (c.joints.maxPercent > 5.0) ++summary.casesOverMax;
     }
+    if (c.hasFingerTruth) {
+      ++summary.fingerCases;
+      if (c.fingers.paired > 0) {
+        ++summary.fingerCasesFitted;
+        for (const JointErrorEntry& joint : c.fingers.joints) fingerSum += 100.0 * joint.error / c.height;
+        fingerCount += c.fingers.paired;
+        summary.fingerMaxPercent = std::max(summary.fingerMaxPercent, c.fingers.maxPercent);
+      }
+    }
     if (c.hasSkin) {
       ++skinCases;
       summary.skinMeanPercent += c.skin.meanPercent;
@@ -42,6 +53,7 @@ RigEvaluationSummary summarizeRigCases(const std::vector<RigCaseResult>& synthet
     }
   }
   if (errorCount > 0) summary.meanErrorPercent = errorSum / errorCount;
+  if (fingerCount > 0) summary.fingerMeanPercent = fingerSum / fingerCount;
   if (summary.valid > 0) {
     summary.meanOfCaseMaxPercent = caseMaxSum / summary.valid;
     summary.chamferPercent = chamferSum / summary.valid;
@@ -68,6 +80,12 @@ Result<RigEvaluation> runRigEvaluation(const RigEvaluationOptions& options) {
   if (!(options.voxelSize >= 0.004f && options.voxelSize <= 0.05f))
     return makeError(ErrorCode::kUsage,
                      "voxel size: expected 0.004 to 0.05 m, found " + std::to_string(options.voxelSize));
+  const bool separateFingers =
+      options.fingers == SyntheticFingers::kSpread || options.fingers == SyntheticFingers::kTogether;
+  if (separateFingers && options.voxelSize > 0.005f)
+    return makeError(ErrorCode::kUsage, std::string("voxel size: expected at most 0.005 m for ") +
+                                            toString(options.fingers) + " fingers, found " +
+                                            std::to_string(options.voxelSize));
   Result<rig_eval::EvaluationMotion> motion = rig_eval::loadEvaluationMotion(options);
   if (!motion) return motion.error();
 

@@ -19,14 +19,15 @@ std::string describeHumanoid(const SyntheticHumanoidParams& p) {
   std::snprintf(text, sizeof(text),
                 "%.2f m, legs %.2f, arms %.2f at %.0f°, elbows %.0f°, knees %.0f°, spread %.0f°, girth %.2f",
                 p.height, p.legRatio, p.armRatio, p.armAngle, p.elbowBend, p.kneeBend, p.legSpread, p.girth);
-  return text;
+  if (p.fingers == SyntheticFingers::kNone) return text;
+  return std::string(text) + ", " + toString(p.fingers) + " fingers";
 }
 
 // The ground-truth rig of a rigged humanoid: its true joints moved like the mesh, the fitter's skeleton
 // construction (same names and axes as the fit), and weights by the same method on the same mesh.
 Result<Character> groundTruthRig(const Character& rigged, const std::vector<Vec3>& truthJoints,
-                                 const RigEvaluationOptions& options) {
-  Result<Skeleton> skeleton = humanoidSkeleton(truthJoints);
+                                 const std::vector<Vec3>& truthFingers, const RigEvaluationOptions& options) {
+  Result<Skeleton> skeleton = humanoidSkeleton(truthJoints, truthFingers);
   if (!skeleton) return skeleton.error();
   Character reference = rigged;
   reference.skeletons = {std::move(*skeleton)};
@@ -56,7 +57,8 @@ RigCaseResult evaluateSynthetic(std::uint32_t seed, const RigEvaluationOptions& 
   RigCaseResult result;
   result.name = "seed " + std::to_string(seed);
   result.kind = "synthetic";
-  const SyntheticHumanoidParams params = randomHumanoidParams(seed, options.voxelSize);
+  SyntheticHumanoidParams params = randomHumanoidParams(seed, options.voxelSize);
+  params.fingers = options.fingers;
   result.setup = describeHumanoid(params);
   const auto finish = [&](std::string error) {
     if (!error.empty()) result.error = std::move(error);
@@ -81,18 +83,32 @@ RigCaseResult evaluateSynthetic(std::uint32_t seed, const RigEvaluationOptions& 
   // Ground truth moved into the rig's frame.
   const Mat4 toRig =
       fittedSimilarity(humanoid->mesh.positions, rigged.meshes.front().primitives.front().positions);
-  std::vector<Vec3> truth;
-  for (const Vec3& p : humanoid->jointPositions) truth.push_back((toRig * p.homogeneous()).head<3>());
+  const auto moved = [&toRig](const std::vector<Vec3>& points) {
+    std::vector<Vec3> out;
+    for (const Vec3& p : points) out.push_back((toRig * p.homogeneous()).head<3>());
+    return out;
+  };
+  const std::vector<Vec3> truth = moved(humanoid->jointPositions);
+  const std::vector<Vec3> truthFingers = moved(humanoid->fingerJoints);
+  std::vector<Vec3> truthAll = truth;
+  truthAll.insert(truthAll.end(), truthFingers.begin(), truthFingers.end());
   const Skeleton& fitted = rigged.skeletons.front();
   const std::vector<Vec3> joints = computeJointPositions(fitted, Pose::rest(fitted));
   result.hasReferenceJoints = true;
-  result.joints = jointPositionError(fitted, joints, humanoid->skeleton, truth, result.height);
-  result.chamfer = chamferJointDistance(joints, truth);
+  result.joints = jointPositionError(fitted, joints, humanoid->skeleton, truthAll, result.height);
+  result.fingers = splitFingerJointErrors(result.joints, result.height);
+  result.hasFingerTruth = !truthFingers.empty();
+  result.fingerJointsFitted = std::max(0, fitted.jointCount() - kHumanoidJointCount);
+  // The body's joints alone: the fingers have their own error, and 40 finger joints would crowd the
+  // Chamfer distance.
+  const std::vector<Vec3> fittedBody(joints.begin(),
+                                     joints.begin() + std::min<size_t>(joints.size(), kHumanoidJointCount));
+  result.chamfer = chamferJointDistance(fittedBody, truth);
   result.chamferPercent = 100.0 * result.chamfer / result.height;
   keepRiggedCharacter(rigged, "seed_" + std::to_string(seed), options, result);
 
   if (motion != nullptr) {
-    Result<Character> reference = groundTruthRig(rigged, truth, options);
+    Result<Character> reference = groundTruthRig(rigged, truth, truthFingers, options);
     if (!reference) return finish("ground-truth rig: " + reference.error().toString());
     const Skeleton& truthSkeleton = reference->skeletons.front();
     Result<AnimationClip> clip = retargetMotionOnto(*motion, truthSkeleton);

@@ -55,6 +55,41 @@ std::vector<JointPairing> pairJointsByName(const Skeleton& evaluated, const Skel
   return pairs;
 }
 
+namespace {
+
+// Mean, max and worst joint of the entries.
+void summarizeEntries(JointPositionError& result, float height) {
+  result.paired = static_cast<int>(result.joints.size());
+  result.mean = 0.0;
+  result.max = 0.0;
+  result.worstJoint.clear();
+  for (const JointErrorEntry& entry : result.joints) {
+    result.mean += entry.error;
+    if (entry.error >= result.max) {
+      result.max = entry.error;
+      result.worstJoint = entry.name;
+    }
+  }
+  if (result.paired > 0) result.mean /= result.paired;
+  if (height > 0.0f) {
+    result.meanPercent = 100.0 * result.mean / height;
+    result.maxPercent = 100.0 * result.max / height;
+  }
+}
+
+}  // namespace
+
+JointPositionError splitFingerJointErrors(JointPositionError& all, float height) {
+  JointPositionError fingers;
+  std::vector<JointErrorEntry> rest;
+  for (JointErrorEntry& entry : all.joints)
+    (isFingerJoint(entry.joint) ? fingers.joints : rest).push_back(std::move(entry));
+  all.joints = std::move(rest);
+  summarizeEntries(all, height);
+  summarizeEntries(fingers, height);
+  return fingers;
+}
+
 JointPositionError jointPositionError(const Skeleton& evaluated, std::span<const Vec3> evaluatedPositions,
                                       const Skeleton& reference, std::span<const Vec3> referencePositions,
                                       float height, std::span<const NameProfile> profiles) {
@@ -62,7 +97,6 @@ JointPositionError jointPositionError(const Skeleton& evaluated, std::span<const
   const std::vector<JointPairing> pairs = pairJointsByName(evaluated, reference, profiles);
   std::vector<bool> evaluatedPaired(static_cast<size_t>(evaluated.jointCount()), false);
   std::vector<bool> canonicalPaired(kCanonicalJointCount, false);
-  double sum = 0.0;
   for (const JointPairing& pair : pairs) {
     if (static_cast<size_t>(pair.evaluated) >= evaluatedPositions.size() ||
         static_cast<size_t>(pair.reference) >= referencePositions.size())
@@ -75,18 +109,8 @@ JointPositionError jointPositionError(const Skeleton& evaluated, std::span<const
                                             pair.joint, error});
     evaluatedPaired[static_cast<size_t>(pair.evaluated)] = true;
     canonicalPaired[static_cast<size_t>(pair.joint)] = true;
-    sum += error;
-    if (error >= result.max) {
-      result.max = error;
-      result.worstJoint = result.joints.back().name;
-    }
   }
-  result.paired = static_cast<int>(result.joints.size());
-  if (result.paired > 0) result.mean = sum / result.paired;
-  if (height > 0.0f) {
-    result.meanPercent = 100.0 * result.mean / height;
-    result.maxPercent = 100.0 * result.max / height;
-  }
+  summarizeEntries(result, height);
   for (size_t j = 0; j < evaluatedPaired.size(); ++j) {
     if (!evaluatedPaired[j]) result.unpairedEvaluated.push_back(evaluated.jointNames[j]);
   }

@@ -156,6 +156,7 @@ float outlineX(const SolidField& field, const Vec3& from, float side, float maxB
 ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, const ArmMesh& mesh, float height,
                       float shoulderY, float centreX, float knownHandLength) {
   ArmFit fit;
+  fit.extremity = arm.points.front();
   const float side = arm.points.front().x() >= centreX ? 1.0f : -1.0f;
   const float armDepth =
       medianOf(depthsAlong(field, arm, kArmSampleFrom * height, kArmSampleTo * height), field.grid.voxelSize);

@@ -17,13 +17,14 @@ namespace rigforge {
 // held in an A) or where the path enters the torso (arms held out), and the chain runs along the path up to
 // where it leaves the arm and then straight to that joint.
 struct ArmFit {
-  Vec3 shoulder = Vec3::Zero();  // upper-arm joint (head of the humerus), model space, metres
-  Vec3 elbow = Vec3::Zero();     // forearm joint, model space, metres
-  Vec3 wrist = Vec3::Zero();     // hand joint, model space, metres
-  float length = 0.0f;           // metres along the chain from the arm's extremity to the shoulder joint
-  float handLength = 0.0f;       // metres along the chain from the extremity to the wrist
-  bool flatHand = false;         // a hand flatter than the forearm was found at the extremity
-  std::string note;              // what was found, one sentence
+  Vec3 shoulder = Vec3::Zero();   // upper-arm joint (head of the humerus), model space, metres
+  Vec3 elbow = Vec3::Zero();      // forearm joint, model space, metres
+  Vec3 wrist = Vec3::Zero();      // hand joint, model space, metres
+  Vec3 extremity = Vec3::Zero();  // the arm's far end (a finger tip), model space, metres
+  float length = 0.0f;            // metres along the chain from the arm's extremity to the shoulder joint
+  float handLength = 0.0f;        // metres along the chain from the extremity to the wrist
+  bool flatHand = false;          // a hand flatter than the forearm was found at the extremity
+  std::string note;               // what was found, one sentence
 };
 
 // The body's mesh (model space, metres), where the hand's cross-sections are measured exactly; empty to

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "humanoid_arm.hpp"
+#include "humanoid_fingers.hpp"
 #include "humanoid_landmarks.hpp"
 #include "mesh_inside.hpp"
 #include "rigforge/core/humanoid_joint.hpp"
@@ -395,6 +396,26 @@ int moveInsideSurface(const SolidField& field, std::span<const Vec3> positions,
   return moved;
 }
 
+// Both hands' fingers, from each final wrist to its arm's extremity; kept when both hands have five.
+void fitFingers(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
+                const std::array<ArmFit, 2>& arms, HumanoidFit& fit) {
+  std::array<HandFingersFit, 2> hands;
+  for (int side = 0; side < 2; ++side) {
+    const Vec3& wrist = fit.joints[idx(side == 0 ? J::kLeftHand : J::kRightHand)];
+    hands[side] = fitHandFingers(positions, indices, wrist, arms[side].extremity, fit.height);
+    fit.detected.push_back((side == 0 ? "left hand: " : "right hand: ") + hands[side].note);
+  }
+  if (hands[0].fingers.empty() || hands[1].fingers.empty()) {
+    if (!hands[0].fingers.empty() || !hands[1].fingers.empty())
+      fit.warnings.push_back("fingers found on one hand only: no finger joints on either");
+    return;
+  }
+  for (const HandFingersFit& hand : hands) {
+    for (const auto& finger : hand.fingers)
+      fit.fingerJoints.insert(fit.fingerJoints.end(), finger.begin(), finger.end());
+  }
+}
+
 }  // namespace
 
 Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
@@ -432,15 +453,21 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
         std::to_string(moved) +
         " joints lay outside the surface in voxels it passes through and were moved inside");
   }
+  fitFingers(positions, indices, arms, fit);
   fit.assumptions.push_back("upright body: +Y up, facing +Z, left +X");
   fit.assumptions.push_back("trunk joints at fixed fractions of the head-to-pelvis medial path");
   return fit;
 }
 
-Result<Skeleton> humanoidSkeleton(const std::vector<Vec3>& joints) {
+Result<Skeleton> humanoidSkeleton(const std::vector<Vec3>& joints, const std::vector<Vec3>& fingerJoints) {
   if (static_cast<int>(joints.size()) != kHumanoidJointCount) {
     return makeError(ErrorCode::kInvalidData, "expected " + std::to_string(kHumanoidJointCount) +
                                                   " joint positions, found " + std::to_string(joints.size()));
+  }
+  if (!fingerJoints.empty() && static_cast<int>(fingerJoints.size()) != 2 * kHandFingerJointCount) {
+    return makeError(ErrorCode::kInvalidData, "expected 0 or " + std::to_string(2 * kHandFingerJointCount) +
+                                                  " finger joint positions, found " +
+                                                  std::to_string(fingerJoints.size()));
   }
   std::vector<std::string> names;
   std::vector<int> parents;
@@ -452,7 +479,24 @@ Result<Skeleton> humanoidSkeleton(const std::vector<Vec3>& joints) {
   }
   primary[idx(J::kHips)] = idx(J::kSpine);
   primary[idx(J::kSpine2)] = idx(J::kNeck);
-  Result<SkeletonFromPositions> built = skeletonFromPositions(names, parents, joints, primary);
+  std::vector<Vec3> positions = joints;
+  if (!fingerJoints.empty()) {
+    constexpr int kMiddleFinger = 2;
+    positions.insert(positions.end(), fingerJoints.begin(), fingerJoints.end());
+    for (const bool left : {true, false}) {
+      const int hand = idx(left ? J::kLeftHand : J::kRightHand);
+      primary[static_cast<size_t>(hand)] = kHumanoidJointCount + fingerJointIndex(left, kMiddleFinger, 0);
+      for (int finger = 0; finger < kFingersPerHand; ++finger) {
+        for (int joint = 0; joint < kJointsPerFinger; ++joint) {
+          const int self = kHumanoidJointCount + fingerJointIndex(left, finger, joint);
+          names.push_back(humanoidFingerJointName(left, finger, joint));
+          parents.push_back(joint == 0 ? hand : self - 1);
+          primary.push_back(-1);
+        }
+      }
+    }
+  }
+  Result<SkeletonFromPositions> built = skeletonFromPositions(names, parents, positions, primary);
   if (!built) return built.error();
   built->skeleton.name = "humanoid";
   return std::move(built->skeleton);

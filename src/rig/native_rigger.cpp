@@ -39,7 +39,7 @@ Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOp
                          ", confidence " + humanoid.summary() + ")",
                      fit.error().file, fit.error().location);
   }
-  Result<Skeleton> skeleton = humanoidSkeleton(fit->joints);
+  Result<Skeleton> skeleton = humanoidSkeleton(fit->joints, fit->fingerJoints);
   if (!skeleton) return skeleton.error();
   if (!reportProgress(options.progress, kNativeRigFitShare, "fitting the skeleton"))
     return cancelledError("fitting the skeleton");

@@ -9,6 +9,8 @@
 
 #include "marching_cubes.hpp"
 #include "rigforge/rig/weights_skin.hpp"
+#include "synthetic_body_part.hpp"
+#include "synthetic_hand.hpp"
 
 namespace rigforge {
 
@@ -23,48 +25,12 @@ constexpr float kDegrees = 3.14159265358979323846f / 180.0f;
 // 1.75 m, as an artist blends an elbow or a hip).
 constexpr float kReferenceSkinBlend = 0.03f;
 
+// The coarsest voxel size that meshes fingers apart (metres).
+constexpr float kSeparateFingersVoxel = 0.005f;
+
 using J = HumanoidJoint;
 
 int idx(J joint) { return static_cast<int>(joint); }
-
-// One piece of the implicit body: a tapered capsule (radius ra at a to rb at b) or an axis-aligned
-// ellipsoid (centre a, semi-axes `radii`), optionally squashed by `flatten` along the unit axis `flatAxis`.
-struct BodyPart {
-  bool ellipsoid = false;
-  Vec3 a = Vec3::Zero();          // capsule start or ellipsoid centre, metres
-  Vec3 b = Vec3::Zero();          // capsule end, metres
-  float ra = 0.0f, rb = 0.0f;     // capsule radii at a and b, metres
-  Vec3 radii = Vec3::Ones();      // ellipsoid semi-axes, metres
-  Vec3 flatAxis = Vec3::UnitZ();  // capsule squash axis (unit)
-  float flatten = 1.0f;           // capsule extent along flatAxis relative to its radius (≤ 1)
-  int joint = 0;                  // the joint that moves this part in the reference skin
-  int nextJoint = -1;             // a capsule spanning two bones: the joint that moves it beyond `split`
-  Vec3 split = Vec3::Zero();      // that joint's position, metres
-
-  // An approximate signed distance (metres; exact for an unsquashed capsule of constant radius).
-  float distance(const Vec3& p) const {
-    if (ellipsoid) {
-      const Vec3 q = (p - a).cwiseQuotient(radii);
-      return (q.norm() - 1.0f) * radii.minCoeff();
-    }
-    Vec3 d = p - a;
-    d += (1.0f / flatten - 1.0f) * flatAxis.dot(d) * flatAxis;
-    const Vec3 ab = b - a;
-    const float h = std::clamp(d.dot(ab) / ab.squaredNorm(), 0.0f, 1.0f);
-    return (d - h * ab).norm() * flatten - (ra + h * (rb - ra)) * flatten;
-  }
-
-  // The distance the reference skin blends parts by (metres): a squashed capsule's distance in its unsquashed
-  // space, which `distance` scales down in every direction (so a hand would reach far up the forearm).
-  float skinDistance(const Vec3& p) const { return ellipsoid ? distance(p) : distance(p) / flatten; }
-
-  // Bounding box corners, metres.
-  std::pair<Vec3, Vec3> bounds() const {
-    if (ellipsoid) return {a - radii, a + radii};
-    const float r = std::max(ra, rb);
-    return {a.cwiseMin(b) - Vec3::Constant(r), a.cwiseMax(b) + Vec3::Constant(r)};
-  }
-};
 
 // Polynomial smooth minimum: equals min(a, b) when they differ by more than k, blends within k.
 float smoothMin(float a, float b, float k) {
@@ -126,6 +92,11 @@ Status checkParams(const SyntheticHumanoidParams& p) {
   if (p.footLength < 0.06f || p.footLength > 0.2f)
     return bad("footLength", p.footLength, "a foot length of 0.06–0.2");
   if (p.voxelSize <= 0.0f) return bad("voxelSize", p.voxelSize, "a positive voxel size");
+  const bool separateFingers =
+      p.fingers == SyntheticFingers::kSpread || p.fingers == SyntheticFingers::kTogether;
+  if (separateFingers && p.voxelSize > kSeparateFingersVoxel) {
+    return bad("voxelSize", p.voxelSize, "a voxel size of at most 0.005 m for separate fingers");
+  }
   return {};
 }
 
@@ -170,8 +141,11 @@ std::vector<Vec3> placeJoints(const SyntheticHumanoidParams& p, Vec3& leftHandEn
   return j;
 }
 
+// The implicit body's parts; with fingers, the hands' parts come from syntheticHand and their finger joints
+// go to `fingerJoints` (fingerJointIndex order).
 std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vector<Vec3>& j,
-                                const Vec3& leftHandEnd, const Vec3& rightHandEnd) {
+                                const Vec3& leftHandEnd, const Vec3& rightHandEnd,
+                                std::vector<Vec3>& fingerJoints) {
   const float H = p.height;
   const float g = p.girth * H;
   std::vector<BodyPart> parts;
@@ -224,9 +198,17 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
     capsule(sided(J::kLeftShoulder), j[idx(J::kLeftShoulder) + o], arm, 0.036f * g, 0.036f * g);
     capsule(sided(J::kLeftArm), arm, elbow, 0.033f * g, 0.024f * g);
     capsule(sided(J::kLeftForeArm), elbow, wrist, 0.024f * g, 0.017f * g);
-    const Vec3 palmNormal = (handEnd - wrist).cross(Vec3::UnitZ());
-    capsule(sided(J::kLeftHand), wrist, handEnd, 0.02f * g, 0.015f * g,
-            palmNormal.norm() > 1e-6f ? palmNormal : Vec3::UnitX(), 0.45f);
+    if (p.fingers == SyntheticFingers::kNone) {
+      const Vec3 palmNormal = (handEnd - wrist).cross(Vec3::UnitZ());
+      capsule(sided(J::kLeftHand), wrist, handEnd, 0.02f * g, 0.015f * g,
+              palmNormal.norm() > 1e-6f ? palmNormal : Vec3::UnitX(), 0.45f);
+    } else {
+      const SyntheticHand hand =
+          syntheticHand(p, wrist, (handEnd - wrist).normalized(), idx(sided(J::kLeftHand)),
+                        kHumanoidJointCount + fingerJointIndex(s == 0, 0, 0));
+      parts.insert(parts.end(), hand.parts.begin(), hand.parts.end());
+      fingerJoints.insert(fingerJoints.end(), hand.joints.begin(), hand.joints.end());
+    }
     const Vec3 hip = j[idx(J::kLeftUpLeg) + l], knee = j[idx(J::kLeftLeg) + l];
     const Vec3 ankle = j[idx(J::kLeftFoot) + l], toe = j[idx(J::kLeftToeBase) + l];
     capsule(sided(J::kLeftUpLeg), hip + Vec3(0, 0.02f * H, 0), knee, 0.05f * g, 0.032f * g);
@@ -241,19 +223,22 @@ std::vector<BodyPart> bodyParts(const SyntheticHumanoidParams& p, const std::vec
   return parts;
 }
 
-// Whether two humanoid joints are the same, parent and child, or children of one parent: the parts an artist
-// blends where they meet (a forearm resting against the hip is not blended with it).
-bool adjacentJoints(int a, int b) {
-  const int parentA = idx(humanoidJointParent(J(a)));
-  const int parentB = idx(humanoidJointParent(J(b)));
-  return a == b || parentA == b || parentB == a || (parentA == parentB && parentA != idx(J::kCount));
+// Whether two skeleton joints (`parents` gives each one's parent, kNoParent for the root) are the same,
+// parent and child, or children of one parent other than fingers: the parts an artist blends where they meet
+// (a forearm resting against the hip is not blended with it, nor one finger with the next).
+bool adjacentJoints(int a, int b, const std::vector<int>& parents) {
+  const int parentA = parents[static_cast<size_t>(a)];
+  const int parentB = parents[static_cast<size_t>(b)];
+  const bool siblings =
+      parentA == parentB && parentA != kNoParent && a < kHumanoidJointCount && b < kHumanoidJointCount;
+  return a == b || parentA == b || parentB == a || siblings;
 }
 
 // Whether the joints of two parts (each part's joint and the one it passes to) include adjacent ones.
-bool adjacentParts(const BodyPart& a, const BodyPart& b) {
+bool adjacentParts(const BodyPart& a, const BodyPart& b, const std::vector<int>& parents) {
   for (int x : {a.joint, a.nextJoint}) {
     for (int y : {b.joint, b.nextJoint}) {
-      if (x >= 0 && y >= 0 && adjacentJoints(x, y)) return true;
+      if (x >= 0 && y >= 0 && adjacentJoints(x, y, parents)) return true;
     }
   }
   return false;
@@ -261,18 +246,24 @@ bool adjacentParts(const BodyPart& a, const BodyPart& b) {
 
 // The reference skin the generator designs, as an artist weights a body by its parts: each vertex belongs to
 // the part whose surface it lies on, shared with a part of an adjacent joint whose distance is within `blend`
-// of the nearest's (falling off quadratically), and a part spanning two bones passes from one to the other
-// over `blend` around the joint between them. The four largest joint weights are kept, normalized, as
-// skeleton joint indices.
+// of the nearest's (falling off quadratically; the shorter of the two parts' own blends where they have one,
+// as on the fingers), and a part spanning two bones passes from one to the other over `blend` around the
+// joint between them. The four largest joint weights are kept, normalized, as skeleton joint indices
+// (`parents` gives each joint's parent).
 VertexInfluences designedSkin(const std::vector<Vec3>& positions, const std::vector<BodyPart>& parts,
-                              float blend) {
+                              float blend, const std::vector<int>& parents) {
   constexpr int kInfluences = 4;
   VertexInfluences skin;
   skin.perVertex = kInfluences;
   skin.joints.assign(positions.size() * kInfluences, 0);
   skin.weights.assign(positions.size() * kInfluences, 0.0f);
   std::vector<float> distance(parts.size());
-  std::array<float, kHumanoidJointCount> joint{};
+  const size_t jointCount = parents.size();
+  std::vector<float> joint(jointCount);
+  std::vector<int> order(jointCount);
+  const auto blendOf = [blend](const BodyPart& part) {
+    return part.skinBlend > 0.0f ? part.skinBlend : blend;
+  };
   for (size_t v = 0; v < positions.size(); ++v) {
     const Vec3& x = positions[v];
     size_t nearest = 0;
@@ -280,21 +271,21 @@ VertexInfluences designedSkin(const std::vector<Vec3>& positions, const std::vec
       distance[p] = parts[p].skinDistance(x);
       if (distance[p] < distance[nearest]) nearest = p;
     }
-    joint.fill(0.0f);
+    std::fill(joint.begin(), joint.end(), 0.0f);
     for (size_t p = 0; p < parts.size(); ++p) {
-      if (!adjacentParts(parts[p], parts[nearest])) continue;
-      const float share = 1.0f - std::clamp((distance[p] - distance[nearest]) / blend, 0.0f, 1.0f);
+      if (!adjacentParts(parts[p], parts[nearest], parents)) continue;
+      const float width = std::min(blendOf(parts[p]), blendOf(parts[nearest]));
+      const float share = 1.0f - std::clamp((distance[p] - distance[nearest]) / width, 0.0f, 1.0f);
       if (share <= 0.0f) continue;
       const BodyPart& part = parts[p];
       float beyond = 0.0f;
       if (part.nextJoint >= 0) {
         const Vec3 axis = (part.b - part.a).normalized();
-        beyond = std::clamp(0.5f + axis.dot(x - part.split) / blend, 0.0f, 1.0f);
+        beyond = std::clamp(0.5f + axis.dot(x - part.split) / blendOf(part), 0.0f, 1.0f);
         joint[static_cast<size_t>(part.nextJoint)] += share * share * beyond;
       }
       joint[static_cast<size_t>(part.joint)] += share * share * (1.0f - beyond);
     }
-    std::array<int, kHumanoidJointCount> order{};
     std::iota(order.begin(), order.end(), 0);
     std::partial_sort(order.begin(), order.begin() + kInfluences, order.end(), [&joint](int a, int b) {
       return joint[a] > joint[b] || (joint[a] == joint[b] && a < b);
@@ -309,7 +300,102 @@ VertexInfluences designedSkin(const std::vector<Vec3>& positions, const std::vec
   return skin;
 }
 
+// The generated skeleton's joints: names, parents (kNoParent for the root) and the child each joint's +Y
+// points at (-1: it keeps its parent's orientation).
+struct SkeletonPlan {
+  std::vector<std::string> names;
+  std::vector<int> parents;
+  std::vector<int> mainChild;
+};
+
+SkeletonPlan skeletonPlan(bool fingers) {
+  SkeletonPlan plan;
+  const std::array<J, kHumanoidJointCount> mainChild{
+      J::kSpine,        J::kSpine1,    J::kSpine2,      J::kNeck,         J::kHead,     J::kHeadTop,
+      J::kCount,        J::kLeftArm,   J::kLeftForeArm, J::kLeftHand,     J::kCount,    J::kRightArm,
+      J::kRightForeArm, J::kRightHand, J::kCount,       J::kLeftLeg,      J::kLeftFoot, J::kLeftToeBase,
+      J::kCount,        J::kRightLeg,  J::kRightFoot,   J::kRightToeBase, J::kCount};
+  for (int i = 0; i < kHumanoidJointCount; ++i) {
+    const J parent = humanoidJointParent(J(i));
+    plan.names.emplace_back(humanoidJointName(J(i)));
+    plan.parents.push_back(parent == J::kCount ? kNoParent : idx(parent));
+    plan.mainChild.push_back(
+        mainChild[static_cast<size_t>(i)] == J::kCount ? -1 : idx(mainChild[static_cast<size_t>(i)]));
+  }
+  if (!fingers) return plan;
+  constexpr int kMiddleFinger = 2;
+  for (const bool left : {true, false}) {
+    const int hand = idx(left ? J::kLeftHand : J::kRightHand);
+    plan.mainChild[static_cast<size_t>(hand)] =
+        kHumanoidJointCount + fingerJointIndex(left, kMiddleFinger, 0);
+    for (int finger = 0; finger < kFingersPerHand; ++finger) {
+      for (int joint = 0; joint < kJointsPerFinger; ++joint) {
+        const int self = kHumanoidJointCount + fingerJointIndex(left, finger, joint);
+        plan.names.push_back(humanoidFingerJointName(left, finger, joint));
+        plan.parents.push_back(joint == 0 ? hand : self - 1);
+        plan.mainChild.push_back(joint + 1 < kJointsPerFinger ? self + 1 : -1);
+      }
+    }
+  }
+  return plan;
+}
+
+// The skeleton of a plan at model-space `positions` (metres): world orientations with +Y towards the main
+// child, then local TRS.
+Skeleton buildSkeleton(const SkeletonPlan& plan, const std::vector<Vec3>& positions) {
+  const size_t count = plan.names.size();
+  std::vector<Quat> world(count, Quat::Identity());
+  for (size_t i = 0; i < count; ++i) {
+    const int child = plan.mainChild[i];
+    if (child < 0) {
+      world[i] = world[static_cast<size_t>(plan.parents[i])];
+      continue;
+    }
+    const Vec3 along = positions[static_cast<size_t>(child)] - positions[i];
+    const Vec3 reference = std::abs(along.normalized().z()) > 0.7f ? Vec3::UnitY() : Vec3::UnitZ();
+    world[i] = frameRotation(along, reference);
+  }
+  Skeleton skeleton;
+  skeleton.name = "SyntheticHumanoid";
+  for (size_t i = 0; i < count; ++i) {
+    const int parent = plan.parents[i];
+    Transform local;
+    if (parent == kNoParent) {
+      local.translation = positions[i];
+      local.rotation = world[i];
+    } else {
+      const Quat inverse = world[static_cast<size_t>(parent)].conjugate();
+      local.translation = inverse * (positions[i] - positions[static_cast<size_t>(parent)]);
+      local.rotation = (inverse * world[i]).normalized();
+    }
+    skeleton.addJoint(plan.names[i], parent, local);
+  }
+  return skeleton;
+}
+
 }  // namespace
+
+const char* toString(SyntheticFingers fingers) {
+  switch (fingers) {
+    case SyntheticFingers::kSpread:
+      return "spread";
+    case SyntheticFingers::kTogether:
+      return "together";
+    case SyntheticFingers::kFused:
+      return "fused";
+    case SyntheticFingers::kNone:
+      break;
+  }
+  return "none";
+}
+
+std::optional<SyntheticFingers> parseSyntheticFingers(std::string_view text) {
+  for (const SyntheticFingers fingers : {SyntheticFingers::kNone, SyntheticFingers::kSpread,
+                                         SyntheticFingers::kTogether, SyntheticFingers::kFused}) {
+    if (text == toString(fingers)) return fingers;
+  }
+  return std::nullopt;
+}
 
 SyntheticHumanoidParams tPose() {
   SyntheticHumanoidParams params;
@@ -343,8 +429,13 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   if (Status status = checkParams(params); !status) return status.error();
   Vec3 leftHandEnd, rightHandEnd;
   std::vector<Vec3> joints = placeJoints(params, leftHandEnd, rightHandEnd);
-  const std::vector<BodyPart> parts = bodyParts(params, joints, leftHandEnd, rightHandEnd);
+  std::vector<Vec3> fingerJoints;
+  std::vector<BodyPart> parts = bodyParts(params, joints, leftHandEnd, rightHandEnd, fingerJoints);
+  // The fingers join the body last, over their own short blend, so fingers apart stay apart.
+  std::stable_partition(parts.begin(), parts.end(), [](const BodyPart& part) { return !part.finger; });
+  const SkeletonPlan plan = skeletonPlan(!fingerJoints.empty());
   const float blend = 0.015f * params.height;
+  const float fingerBlend = fingerSurfaceBlend(params);
   const float margin = blend + 2.0f * params.voxelSize;
   Vec3 lo = Vec3::Constant(1e9f), hi = Vec3::Constant(-1e9f);
   for (const BodyPart& part : parts) {
@@ -387,7 +478,7 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
       for (int jj = j0; jj <= j1; ++jj) {
         for (int i = i0; i <= i1; ++i) {
           float& v = grid.at(i, jj, k);
-          v = smoothMin(v, part.distance(grid.position(i, jj, k)), blend);
+          v = smoothMin(v, part.distance(grid.position(i, jj, k)), part.finger ? fingerBlend : blend);
         }
       }
     }
@@ -395,7 +486,8 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   Result<IsoSurface> surface = marchingCubes(grid);
   if (!surface) return surface.error();
   SyntheticHumanoid humanoid;
-  humanoid.referenceSkin = designedSkin(surface->positions, parts, kReferenceSkinBlend * params.height);
+  humanoid.referenceSkin =
+      designedSkin(surface->positions, parts, kReferenceSkinBlend * params.height, plan.parents);
   humanoid.mesh.positions = std::move(surface->positions);
   humanoid.mesh.indices = std::move(surface->indices);
   float floor = 1e9f, top = -1e9f;
@@ -406,42 +498,14 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   const Vec3 drop(0, -floor, 0);
   for (Vec3& p : humanoid.mesh.positions) p += drop;
   for (Vec3& p : joints) p += drop;
+  for (Vec3& p : fingerJoints) p += drop;
   humanoid.height = top - floor;
   humanoid.mesh.normals = computeVertexNormals(humanoid.mesh.positions, humanoid.mesh.indices);
-
-  // Skeleton: world orientations with +Y towards the (main) child, then local TRS.
-  const std::array<J, kHumanoidJointCount> mainChild{
-      J::kSpine,        J::kSpine1,    J::kSpine2,      J::kNeck,         J::kHead,     J::kHeadTop,
-      J::kCount,        J::kLeftArm,   J::kLeftForeArm, J::kLeftHand,     J::kCount,    J::kRightArm,
-      J::kRightForeArm, J::kRightHand, J::kCount,       J::kLeftLeg,      J::kLeftFoot, J::kLeftToeBase,
-      J::kCount,        J::kRightLeg,  J::kRightFoot,   J::kRightToeBase, J::kCount};
-  std::vector<Quat> world(kHumanoidJointCount, Quat::Identity());
-  for (int i = 0; i < kHumanoidJointCount; ++i) {
-    const J child = mainChild[i];
-    if (child == J::kCount) {
-      world[i] = world[idx(humanoidJointParent(J(i)))];
-      continue;
-    }
-    const Vec3 along = joints[idx(child)] - joints[i];
-    const Vec3 reference = std::abs(along.normalized().z()) > 0.7f ? Vec3::UnitY() : Vec3::UnitZ();
-    world[i] = frameRotation(along, reference);
-  }
-  humanoid.skeleton.name = "SyntheticHumanoid";
-  for (int i = 0; i < kHumanoidJointCount; ++i) {
-    const J parent = humanoidJointParent(J(i));
-    Transform local;
-    if (parent == J::kCount) {
-      local.translation = joints[i];
-      local.rotation = world[i];
-    } else {
-      const Quat inverse = world[idx(parent)].conjugate();
-      local.translation = inverse * (joints[i] - joints[idx(parent)]);
-      local.rotation = (inverse * world[i]).normalized();
-    }
-    humanoid.skeleton.addJoint(std::string(humanoidJointName(J(i))),
-                               parent == J::kCount ? kNoParent : idx(parent), local);
-  }
+  std::vector<Vec3> positions = joints;
+  positions.insert(positions.end(), fingerJoints.begin(), fingerJoints.end());
+  humanoid.skeleton = buildSkeleton(plan, positions);
   humanoid.jointPositions = std::move(joints);
+  humanoid.fingerJoints = std::move(fingerJoints);
   return humanoid;
 }
 
@@ -460,7 +524,7 @@ Character toCharacter(const SyntheticHumanoid& humanoid) {
 
 Result<Character> toCharacterWithReferenceSkin(const SyntheticHumanoid& humanoid) {
   Character character = toCharacter(humanoid);
-  std::vector<int> joints(kHumanoidJointCount);
+  std::vector<int> joints(static_cast<size_t>(humanoid.skeleton.jointCount()));
   std::iota(joints.begin(), joints.end(), 0);
   Result<Skin> skin = makeRestPoseSkin(humanoid.skeleton, 0, joints, "reference");
   if (!skin) return skin.error();

@@ -715,13 +715,19 @@ void bindFitter(py::module_& module) {
           "(23, 3) float32 model-space joint positions, metres")
       .def_property_readonly(
           "joint_names", [](const HumanoidFit&) { return humanoidJointNames(); }, "list[str]")
+      .def_property_readonly(
+          "finger_joint_positions", [](const HumanoidFit& f) { return copyOfVectors(f.fingerJoints); },
+          "(40, 3) float32 model-space finger joint positions, metres, after the 23 joints in the skeleton's "
+          "order (left hand, then right; thumb to pinky; three joints and the tip's end); (0, 3) when a hand "
+          "has no five separate fingers (detected says why)")
       .def_readonly("height", &HumanoidFit::height, "float: floor to head top, metres")
       .def_readonly("detected", &HumanoidFit::detected, "list[str]")
       .def_readonly("assumptions", &HumanoidFit::assumptions, "list[str]")
       .def_readonly("warnings", &HumanoidFit::warnings, "list[str]")
       .def(
-          "skeleton", [](const HumanoidFit& f) { return unwrap(humanoidSkeleton(f.joints)); },
-          "Skeleton: the fit's joints with Mixamo names, each joint's +Y towards its main child.");
+          "skeleton", [](const HumanoidFit& f) { return unwrap(humanoidSkeleton(f.joints, f.fingerJoints)); },
+          "Skeleton: the fit's joints (and fingers) with Mixamo names, each joint's +Y towards its main "
+          "child.");
 
   module.def(
       "fit_humanoid",
@@ -734,7 +740,8 @@ void bindFitter(py::module_& module) {
         return unwrap(std::move(fit));
       },
       py::arg("positions"), py::arg("indices"), py::kw_only(), py::arg("options") = py::none(),
-      "Fits the 23-joint humanoid skeleton inside a mesh standing upright in RigForge's frame (metres, +Y "
+      "Fits the 23-joint humanoid skeleton (and the fingers of hands with five separate ones) inside a mesh "
+      "standing upright in RigForge's frame (metres, +Y "
       "up, "
       "facing +Z, left +X): positions (V, 3), indices (T, 3). Returns a HumanoidFit; errors say what could "
       "not "
@@ -767,6 +774,7 @@ struct PythonSyntheticHumanoid {
   SyntheticHumanoidParams params;
   Character character;
   std::vector<Vec3> jointPositions;
+  std::vector<Vec3> fingerJoints;
   float height = 0.0f;
 };
 
@@ -801,13 +809,23 @@ void bindSynthetic(py::module_& module) {
                      "float: heel to toe tip / height (0.165 a human foot, 0.08 a stub)")
       .def_readwrite("voxel_size", &SyntheticHumanoidParams::voxelSize,
                      "float: marching-cubes spacing, metres (0.01 gives about 20k vertices)")
+      .def_property(
+          "fingers", [](const SyntheticHumanoidParams& p) { return std::string(toString(p.fingers)); },
+          [](SyntheticHumanoidParams& p, const std::string& text) {
+            const std::optional<SyntheticFingers> fingers = parseSyntheticFingers(text);
+            if (!fingers) throwUsage("fingers: expected none, spread, together or fused, found " + text);
+            p.fingers = *fingers;
+          },
+          "str: the hands: 'none' (a paddle), 'spread', 'together' or 'fused' fingers (separate fingers need "
+          "voxel_size ≤ 0.005)")
       .def("__repr__", [](const SyntheticHumanoidParams& p) {
         std::ostringstream out;
         out << "SyntheticHumanoidParams(height=" << p.height << ", leg_ratio=" << p.legRatio
             << ", arm_ratio=" << p.armRatio << ", head_size=" << p.headSize
             << ", shoulder_width=" << p.shoulderWidth << ", girth=" << p.girth << ", arm_angle=" << p.armAngle
             << ", elbow_bend=" << p.elbowBend << ", leg_spread=" << p.legSpread
-            << ", knee_bend=" << p.kneeBend << ", voxel_size=" << p.voxelSize << ")";
+            << ", knee_bend=" << p.kneeBend << ", voxel_size=" << p.voxelSize << ", fingers='"
+            << toString(p.fingers) << "')";
         return out.str();
       });
 
@@ -831,6 +849,13 @@ void bindSynthetic(py::module_& module) {
       .def_property_readonly(
           "joint_names", [](const PythonSyntheticHumanoid&) { return humanoidJointNames(); },
           "list[str]: HUMANOID_JOINT_NAMES")
+      .def_property_readonly(
+          "finger_joint_positions",
+          [](const PythonSyntheticHumanoid& h) { return copyOfVectors(h.fingerJoints); },
+          "(40, 3) float32 ground-truth model-space finger joint positions, metres, in the skeleton's order "
+          "after the 23 joints (left hand, then right; thumb to pinky; three joints and the tip's end); (0, "
+          "3) "
+          "for paddle hands")
       .def_readonly("height", &PythonSyntheticHumanoid::height, "float: measured floor-to-top extent, metres")
       .def("__repr__", [](const PythonSyntheticHumanoid& h) {
         std::ostringstream out;
@@ -868,6 +893,7 @@ void bindSynthetic(py::module_& module) {
             out.character = toCharacter(*humanoid);
           }
           out.jointPositions = std::move(humanoid->jointPositions);
+          out.fingerJoints = std::move(humanoid->fingerJoints);
           out.height = humanoid->height;
           return out;
         });

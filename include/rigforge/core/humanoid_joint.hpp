@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace rigforge {
@@ -82,6 +83,9 @@ enum class CanonicalJoint {
 
 inline constexpr int kCanonicalJointCount = static_cast<int>(CanonicalJoint::kCount);
 
+// Whether a canonical joint is one of a finger's (thumb1.L … pinky3.R).
+bool isFingerJoint(CanonicalJoint joint);
+
 // Text form ("upperArm.L").
 const char* toString(CanonicalJoint joint);
 // Parses the text form, case-sensitively; nullopt for an unknown text.
@@ -128,5 +132,25 @@ HumanoidJoint humanoidJointParent(HumanoidJoint joint);
 
 // The canonical joint a fitted-skeleton joint is (kLeftForeArm → kLowerArmL, kHeadTop → kHeadTop).
 CanonicalJoint canonicalJointOf(HumanoidJoint joint);
+
+// The fingers of RigForge's fitted and synthetic hands: thumb, index, middle, ring and pinky (finger 0 … 4),
+// each three joints from the palm out and an end at the tip (joint 0 … 3), named like Mixamo without its
+// prefix ("LeftHandThumb1" … "LeftHandThumb4"). A skeleton with fingers holds them after its
+// kHumanoidJointCount joints: the left hand's, then the right's, thumb to pinky, joint 0 to the end, each
+// finger's first joint a child of its hand.
+inline constexpr int kFingersPerHand = 5;
+inline constexpr int kJointsPerFinger = 4;  // three joints and the end
+inline constexpr int kHandFingerJointCount = kFingersPerHand * kJointsPerFinger;
+
+// Index of a finger joint among a skeleton's finger joints (0 … 2 × kHandFingerJointCount − 1).
+inline constexpr int fingerJointIndex(bool left, int finger, int joint) {
+  return (left ? 0 : kHandFingerJointCount) + finger * kJointsPerFinger + joint;
+}
+
+// Name of a finger joint ("LeftHandIndex1" for left, finger 1, joint 0; "RightHandPinky4" for an end).
+std::string humanoidFingerJointName(bool left, int finger, int joint);
+
+// The canonical joint of a finger joint (kIndex1L …); nullopt for the end at the tip, which has none.
+std::optional<CanonicalJoint> canonicalFingerJoint(bool left, int finger, int joint);
 
 }  // namespace rigforge

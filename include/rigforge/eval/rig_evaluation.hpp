@@ -13,6 +13,7 @@
 #include "rigforge/eval/rig_metrics_symmetry.hpp"
 #include "rigforge/eval/rig_metrics_topology.hpp"
 #include "rigforge/rig/external_rigger.hpp"
+#include "rigforge/rig/synthetic_humanoid.hpp"
 #include "rigforge/rig/weights_options.hpp"
 
 namespace rigforge {
@@ -23,7 +24,8 @@ struct RigEvaluationOptions {
   int count = 100;          // synthetic humanoids, seeds seed … seed + count − 1
   std::uint32_t seed = 1;   // first seed of randomHumanoidParams
   float voxelSize = 0.01f;  // marching-cubes spacing of the humanoids, metres
-  bool real = false;        // also HUMAN.blend and BCN_Epileptic.X
+  SyntheticFingers fingers = SyntheticFingers::kNone;  // the humanoids' hands (separate ones need ≤ 5 mm)
+  bool real = false;                                   // also HUMAN.blend and BCN_Epileptic.X
   std::string modelsDir = "/usr/share/assimp/models";  // Debian's assimp-testmodels
   std::string motion;                            // clip for the skin checks; "" = modelsDir/BVH/01_01.bvh
   int skinFrames = 24;                           // frames of the clip the skins are compared on
@@ -48,8 +50,12 @@ struct RigCaseResult {
   HumanoidTopology topology;
   LimbLabelCheck labels;
   bool hasReferenceJoints = false;
-  JointPositionError joints;  // against the reference joints
-  double chamfer = 0.0;       // CD-J2J against the reference joints, metres
+  JointPositionError joints;    // against the reference joints (the fingers' apart)
+  bool hasFingerTruth = false;  // the reference has finger joints (a synthetic humanoid with fingers)
+  int fingerJointsFitted = 0;   // finger joints in the rig
+  JointPositionError
+      fingers;           // the fingers' three joints each, when both the rig and the reference have them
+  double chamfer = 0.0;  // CD-J2J against the reference joints, metres
   double chamferPercent = 0.0;
   JointsInside inside;
   SymmetryError symmetry;  // across x = 0
@@ -81,6 +87,10 @@ struct RigEvaluationSummary {
   int referenceTornVertices = 0;  // the same on the ground-truth rigs
   int tornBeyondReference = 0;    // torn on the fit but not on the ground truth
   int stuckVertices = 0;
+  int fingerCases = 0;             // valid cases whose reference has fingers
+  int fingerCasesFitted = 0;       // … whose rig has fingers too
+  double fingerMeanPercent = 0.0;  // over every paired finger joint of those
+  double fingerMaxPercent = 0.0;   // largest single finger joint error
   bool validTargetMet = false;
   bool meanTargetMet = false;
   bool maxTargetMet = false;

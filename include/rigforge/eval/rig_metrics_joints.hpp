@@ -61,6 +61,10 @@ JointPositionError jointPositionError(const Skeleton& evaluated, std::span<const
                                       float height,
                                       std::span<const NameProfile> profiles = builtinNameProfiles());
 
+// Moves the finger joints' entries (thumb1.L … pinky3.R) out of `all` into the result, and sums up both
+// again (mean, max, worst joint; `height` in metres scales the percentages).
+JointPositionError splitFingerJointErrors(JointPositionError& all, float height);
+
 // RigNet's CD-J2J: the symmetric Chamfer distance between two joint sets, no pairing: the mean over `a` of
 // the distance to the nearest joint of `b`, and the same from `b` to `a`, averaged. Metres; 0 when either
 // set is empty.

@@ -20,10 +20,14 @@ struct HumanoidFitOptions {
 };
 
 // A fitted humanoid: model-space joint positions in HumanoidJoint order (synthetic_humanoid.hpp, Mixamo
-// names), the height it measured, and what it found and assumed.
+// names), the fingers' when both hands have five separate fingers, the height it measured, and what it found
+// and assumed.
 struct HumanoidFit {
   std::vector<Vec3> joints;  // kHumanoidJointCount positions, model space, metres
-  float height = 0.0f;       // floor to head top, metres
+  // 2 × kHandFingerJointCount positions in fingerJointIndex order (humanoid_joint.hpp), model space, metres;
+  // empty when a hand has no five separate fingers (the report says why).
+  std::vector<Vec3> fingerJoints;
+  float height = 0.0f;  // floor to head top, metres
   std::vector<std::string> detected;
   std::vector<std::string> assumptions;
   std::vector<std::string> warnings;
@@ -37,12 +41,16 @@ struct HumanoidFit {
 // by the voxels), the arms are found again in a solid cut where surfaces far apart along the mesh surface
 // meet (surface_seams.hpp). Every joint is then moved inside the solid if it is not, left/right pairs are
 // made symmetric when the body is, and joints in voxels the surface passes through are checked against the
-// triangles (mesh_inside.hpp). Errors say what could not be found.
+// triangles (mesh_inside.hpp). Last, each hand's fingers are looked for on the mesh's surface beyond its
+// wrist (humanoid_fingers.hpp). Errors say what could not be found.
 Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
                                 const HumanoidFitOptions& options = {});
 
 // The skeleton of a fit: joints in HumanoidJoint order named like Mixamo without the prefix ("Hips",
-// "LeftForeArm", …), each joint's +Y towards its main child (Hips → Spine, Spine2 → Neck).
-Result<Skeleton> humanoidSkeleton(const std::vector<Vec3>& joints);
+// "LeftForeArm", …), then the finger joints when `fingerJoints` holds them (2 × kHandFingerJointCount,
+// "LeftHandThumb1" …), each joint's +Y towards its main child (Hips → Spine, Spine2 → Neck, a hand with
+// fingers → its middle finger).
+Result<Skeleton> humanoidSkeleton(const std::vector<Vec3>& joints,
+                                  const std::vector<Vec3>& fingerJoints = {});
 
 }  // namespace rigforge

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -12,6 +13,17 @@
 #include "rigforge/core/skeleton.hpp"
 
 namespace rigforge {
+
+// The hands of a synthetic humanoid: a paddle without fingers (the default, and the hands of every
+// evaluation before fingers), or five fingers with ground-truth joints that are spread apart (a T-pose game
+// character's, a scan with spread fingers), held together (parallel, with the narrowest gap the meshing
+// resolves: 1.5 voxels), or fused (touching and blended into one mitten, as a scan of a closed hand).
+enum class SyntheticFingers { kNone, kSpread, kTogether, kFused };
+
+// Text form: "none", "spread", "together", "fused".
+const char* toString(SyntheticFingers fingers);
+// Parses the text form; nullopt for an unknown text.
+std::optional<SyntheticFingers> parseSyntheticFingers(std::string_view text);
 
 // What a synthetic humanoid looks like: size, proportions, girth and pose, and how finely it is meshed.
 // Lengths are fractions of the height unless a unit is given; angles in degrees. The defaults give an
@@ -29,6 +41,7 @@ struct SyntheticHumanoidParams {
   float kneeBend = 0.0f;       // shin bent backward from the thigh's line (the body is lowered to the floor)
   float footLength = 0.165f;   // heel to toe tip / height (0.165 a human foot; 0.08 a stylized model's stub)
   float voxelSize = 0.01f;     // marching-cubes grid spacing, metres (0.004 gives about 250k triangles)
+  SyntheticFingers fingers = SyntheticFingers::kNone;  // separate fingers need a voxel size of 5 mm or less
 };
 
 // A T-pose (arms horizontal) and an A-pose (arms 45° down) with every other parameter at its default.
@@ -40,16 +53,22 @@ SyntheticHumanoidParams aPose();
 SyntheticHumanoidParams randomHumanoidParams(std::uint32_t seed, float voxelSize = 0.01f);
 
 // A generated humanoid with its ground truth, in RigForge's frame: metres, +Y up, facing +Z, left = +X,
-// feet on y = 0. The skeleton's joints follow HumanoidJoint order; every joint's +Y axis points at its
-// child (the main child for Hips and Spine2: Spine and Neck; leaves keep their parent's orientation).
+// feet on y = 0. The skeleton's joints follow HumanoidJoint order, then the finger joints when the hands
+// have fingers (humanoid_joint.hpp's order); every joint's +Y axis points at its child (the main child for
+// Hips, Spine2 and a hand with fingers: Spine, Neck and the middle finger; leaves keep their parent's
+// orientation).
 struct SyntheticHumanoid {
   Primitive mesh;                    // watertight, outward-wound triangles with area-weighted normals
   Skeleton skeleton;                 // rest pose = the generated pose
   std::vector<Vec3> jointPositions;  // kHumanoidJointCount model-space joint positions, metres
-  float height = 0.0f;               // measured floor-to-top extent of the mesh, metres
+  // 2 × kHandFingerJointCount model-space finger joint positions (fingerJointIndex order), metres; empty
+  // for paddle hands.
+  std::vector<Vec3> fingerJoints;
+  float height = 0.0f;  // measured floor-to-top extent of the mesh, metres
   // A reference skin designed with the body (#V × 4, skeleton joint indices): each vertex weighted by the
-  // part whose surface it lies on, blended over 3 % of the height with the parts of adjacent joints and
-  // across joints, as an artist weights a body by its parts. The "artist's skin" weights methods are measured against.
+  // part whose surface it lies on, blended over 3 % of the height (0.6 % on the fingers) with the parts of
+  // adjacent joints and across joints, as an artist weights a body by its parts. The "artist's skin" weights
+  // methods are measured against.
   VertexInfluences referenceSkin;
 };
 
