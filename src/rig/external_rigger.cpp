@@ -262,6 +262,8 @@ Result<RigResult> ExternalRigger::rig(const RigMesh& mesh, const AutoRigOptions&
                                    config_.name + "\"");
   result.report.assumptions.push_back(
       "joint orientations: +Y towards the first child, +Z towards the model's +Z");
+  result.report.jointSources.assign(static_cast<size_t>(result.skeleton.jointCount()),
+                                    "\"" + config_.name + "\"'s output");
   if (unweighted > 0) {
     result.report.warnings.push_back(
         std::to_string(unweighted) +

@@ -187,6 +187,11 @@ ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, const ArmM
   const Vec3 byEntry = arm.at(leave + (entered ? kEntryToJoint * height : 0.0f));
   const float w = std::clamp((slope - 0.3f) / 0.4f, 0.0f, 1.0f);
   fit.shoulder = w * byHeight + (1.0f - w) * byEntry;
+  fit.shoulderFrom =
+      w >= 1.0f   ? "the shoulders' height, inside the body's outline by the upper arm's half-width"
+      : w <= 0.0f ? "just past where the arm's path enters the torso (an arm held out)"
+                  : "between the shoulders' height inside the outline and where the arm's path "
+                    "enters the torso, by the upper arm's slope";
 
   // The chain: the path from the extremity to where it leaves the arm (or to its point nearest the joint,
   // when that comes first), then straight to the joint.
@@ -206,10 +211,16 @@ ArmFit fitHumanoidArm(const SolidField& field, const MedialPath& arm, const ArmM
   float wrist = wristArc(field, surface ? &*surface : nullptr, arm, height, armDepth, fit.flatHand);
   if (fit.flatHand) wrist = std::clamp(wrist, kHandShare[0] * fit.length, kHandShare[1] * fit.length);
   if (!fit.flatHand && knownHandLength > 0.0f) wrist = knownHandLength;
+  fit.wristFrom = fit.flatHand ? "where the flat hand gives way to the round wrist along the arm's path"
+                  : knownHandLength > 0.0f
+                      ? "the other hand's length from the arm's extremity (no flat hand found on this one)"
+                      : "near the arm's extremity (no flat hand: a stump or a fist)";
   wrist = std::min(wrist, 0.5f * fit.length);
   fit.handLength = wrist;
   fit.wrist = alongPolyline(chain, wrist);
   fit.elbow = alongPolyline(chain, fit.length - kUpperArmShare * (fit.length - wrist));
+  fit.elbowFrom = "the arm's path, " + std::to_string(std::lround(100.0f * kUpperArmShare)) +
+                  " % of the way from the shoulder joint to the wrist";
 
   std::ostringstream note;
   note.precision(3);

@@ -24,6 +24,9 @@ struct ArmFit {
   float length = 0.0f;            // metres along the chain from the arm's extremity to the shoulder joint
   float handLength = 0.0f;        // metres along the chain from the extremity to the wrist
   bool flatHand = false;          // a hand flatter than the forearm was found at the extremity
+  std::string shoulderFrom;       // what the shoulder joint was placed from, a phrase
+  std::string elbowFrom;          // what the elbow was placed from, a phrase
+  std::string wristFrom;          // what the wrist was placed from, a phrase
   std::string note;               // what was found, one sentence
 };
 

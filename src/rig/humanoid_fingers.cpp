@@ -353,6 +353,21 @@ HandFingersFit fitHandFingers(std::span<const Vec3> positions, std::span<const s
   constexpr size_t kMiddle = 1;
   fit.fingers.push_back(thumbChainOf(thumbLine, (chains[kMiddle][3] - chains[kMiddle][0]).norm()));
   fit.fingers.insert(fit.fingers.end(), chains.begin(), chains.end());
+  const auto share = [](float value) { return std::to_string(std::lround(100.0f * value)) + " %"; };
+  const std::string tip = "the finger's tip, less its radius, on the line through its cross-sections";
+  std::ostringstream thumbLength;
+  thumbLength << "the thumb's line, " << kThumbToMiddle << " × the middle finger's length back from its tip";
+  fit.foundFrom.push_back(
+      {thumbLength.str(),
+       "the thumb's line, " + share(kThumbJointShares[0]) + " of the way from its base to its tip",
+       "the thumb's line, " + share(kThumbJointShares[1]) + " of the way from its base to its tip", tip});
+  for (size_t f = 0; f < chains.size(); ++f) {
+    fit.foundFrom.push_back(
+        {"the finger's line, behind its web by " + share(kKnuckleBehindWeb[f]) + " of the web-to-tip length",
+         "the finger's line, " + share(kFingerJointShares[0]) + " of the way from its knuckle to its tip",
+         "the finger's line, " + share(kFingerJointShares[1]) + " of the way from its knuckle to its tip",
+         tip});
+  }
   float shortest = std::numeric_limits<float>::infinity(), longest = 0.0f;
   for (const FingerLine& line : lines) {
     shortest = std::min(shortest, line.endAlong - line.webAlong);

@@ -16,7 +16,8 @@ namespace rigforge {
 // none when the hand has no five separate fingers (a mitten, a fist, fingers the mesh fuses), and what was
 // found, one sentence.
 struct HandFingersFit {
-  std::vector<std::array<Vec3, kJointsPerFinger>> fingers;  // model space, metres; empty or five
+  std::vector<std::array<Vec3, kJointsPerFinger>> fingers;           // model space, metres; empty or five
+  std::vector<std::array<std::string, kJointsPerFinger>> foundFrom;  // per joint of `fingers`: from what
   std::string note;
 };
 

@@ -396,6 +396,40 @@ int moveInsideSurface(const SolidField& field, std::span<const Vec3> positions,
   return moved;
 }
 
+// What each of the 23 joints was placed from, before any joint is moved inside or mirrored.
+std::vector<std::string> placementSources(const std::array<ArmFit, 2>& arms) {
+  const TrunkFractions trunk;
+  const auto onTrunk = [](float fraction) {
+    return "the trunk's medial path, " + percent(fraction) + " of the way from the head's top to the pelvis";
+  };
+  std::vector<std::string> from(kHumanoidJointCount);
+  from[idx(J::kHips)] = onTrunk(trunk.hips);
+  from[idx(J::kSpine)] = onTrunk(trunk.spine);
+  from[idx(J::kSpine1)] = onTrunk(trunk.spine1);
+  from[idx(J::kSpine2)] = onTrunk(trunk.spine2);
+  from[idx(J::kNeck)] = onTrunk(trunk.neck);
+  from[idx(J::kHead)] = onTrunk(trunk.head);
+  from[idx(J::kHeadTop)] = "the mesh's top, above the head joint";
+  for (int side = 0; side < 2; ++side) {
+    const int arm = side == 0 ? 0 : idx(J::kRightShoulder) - idx(J::kLeftShoulder);
+    const int leg = side == 0 ? 0 : idx(J::kRightUpLeg) - idx(J::kLeftUpLeg);
+    from[idx(J::kLeftShoulder) + arm] = percent(kClavicleShare) +
+                                        " of the way from the neck to the upper-arm joint, " +
+                                        percent(kClavicleDrop) + " of the height lower";
+    from[idx(J::kLeftArm) + arm] = arms[side].shoulderFrom;
+    from[idx(J::kLeftForeArm) + arm] = arms[side].elbowFrom;
+    from[idx(J::kLeftHand) + arm] = arms[side].wristFrom;
+    from[idx(J::kLeftUpLeg) + leg] =
+        "the thigh's line (fitted to the leg's path over the thigh) at the hip's height";
+    from[idx(J::kLeftLeg) + leg] = "the leg's path, half way from the hip's height to the ankle";
+    from[idx(J::kLeftFoot) + leg] =
+        "the leg's path at " + percent(kAnkleHeight) + " of the height above the floor";
+    from[idx(J::kLeftToeBase) + leg] =
+        "the foot's path, " + percent(kToeFromTip) + " of the height back from the toe tip";
+  }
+  return from;
+}
+
 // Both hands' fingers, from each final wrist to its arm's extremity; kept when both hands have five.
 void fitFingers(std::span<const Vec3> positions, std::span<const std::uint32_t> indices,
                 const std::array<ArmFit, 2>& arms, HumanoidFit& fit) {
@@ -411,8 +445,10 @@ void fitFingers(std::span<const Vec3> positions, std::span<const std::uint32_t> 
     return;
   }
   for (const HandFingersFit& hand : hands) {
-    for (const auto& finger : hand.fingers)
-      fit.fingerJoints.insert(fit.fingerJoints.end(), finger.begin(), finger.end());
+    for (size_t f = 0; f < hand.fingers.size(); ++f) {
+      fit.fingerJoints.insert(fit.fingerJoints.end(), hand.fingers[f].begin(), hand.fingers[f].end());
+      fit.foundFrom.insert(fit.foundFrom.end(), hand.foundFrom[f].begin(), hand.foundFrom[f].end());
+    }
   }
 }
 
@@ -443,16 +479,34 @@ Result<HumanoidFit> fitHumanoid(std::span<const Vec3> positions, std::span<const
       fitArms(*solids, ArmMesh{positions, indices}, joints[idx(J::kNeck)], height);
   for (const ArmFit& each : arms) fit.detected.push_back(each.note);
   placeLimbs(solids->field, marks, arms, joints);
-  if (std::string stub = placeStubFeetBalls(positions, height, joints); !stub.empty())
+  fit.foundFrom = placementSources(arms);
+  // Each later step that moves a joint says so in its source.
+  std::vector<Vec3> before = joints;
+  const auto noteMoves = [&](const std::string& what) {
+    for (int j = 0; j < kHumanoidJointCount; ++j) {
+      if (joints[j] != before[j]) fit.foundFrom[j] += "; " + what;
+    }
+    before = joints;
+  };
+  if (std::string stub = placeStubFeetBalls(positions, height, joints); !stub.empty()) {
     fit.detected.push_back(std::move(stub));
+    for (const J ball : {J::kLeftToeBase, J::kRightToeBase}) {
+      if (joints[idx(ball)] != before[idx(ball)])
+        fit.foundFrom[idx(ball)] = "the foot's foremost vertex, a third up from the sole (a stub foot)";
+    }
+    before = joints;
+  }
   if (const int moved = moveIntoSolid(solids->field, joints); moved > 0)
     fit.warnings.push_back(std::to_string(moved) + " joints fell outside the volume and were moved inside");
+  noteMoves("moved inside the solid");
   if (options.symmetrize) fit.detected.push_back(symmetrize(joints, options, height));
+  noteMoves("averaged with its mirror image");
   if (const int moved = moveInsideSurface(solids->field, positions, indices, joints); moved > 0) {
     fit.warnings.push_back(
         std::to_string(moved) +
         " joints lay outside the surface in voxels it passes through and were moved inside");
   }
+  noteMoves("moved inside the surface");
   fitFingers(positions, indices, arms, fit);
   fit.assumptions.push_back("upright body: +Y up, facing +Z, left +X");
   fit.assumptions.push_back("trunk joints at fixed fractions of the head-to-pelvis medial path");

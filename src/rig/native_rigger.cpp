@@ -56,6 +56,7 @@ Result<RigResult> NativeHumanoidRigger::rig(const RigMesh& mesh, const AutoRigOp
   result.report.detected = std::move(fit->detected);
   result.report.detected.push_back("height " + std::to_string(fit->height) + " m");
   result.report.assumptions = std::move(fit->assumptions);
+  result.report.jointSources = std::move(fit->foundFrom);
   result.report.warnings = std::move(fit->warnings);
   if (refused) {
     result.report.warnings.insert(result.report.warnings.begin(),

@@ -27,6 +27,7 @@ nlohmann::json toJson(const CharacterRig& rig) {
           {"seconds", rig.report.seconds},
           {"joints", rig.character.skeletons.empty() ? std::vector<std::string>{}
                                                      : rig.character.skeletons.front().jointNames},
+          {"foundFrom", rig.report.jointSources},
           {"preparation", rig.preparation},
           {"detected", rig.report.detected},
           {"assumptions", rig.report.assumptions},

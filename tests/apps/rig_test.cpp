@@ -36,6 +36,9 @@ TEST(RigVerb, RigsHumanBlendIntoAValidSkinnedGlb) {
   const nlohmann::json json = nlohmann::json::parse(*text);
   EXPECT_EQ(json["rigger"], "native");
   EXPECT_EQ(json["joints"].size(), 23u);
+  ASSERT_EQ(json["foundFrom"].size(), 23u) << "what each joint was placed from, in the joints' order";
+  EXPECT_NE(json["foundFrom"][15].get<std::string>().find("thigh's line"), std::string::npos)
+      << json["joints"][15] << ": " << json["foundFrom"][15];
   EXPECT_FALSE(json["preparation"].empty());
   EXPECT_GE(json["humanoid"]["score"].get<float>(), json["humanoid"]["threshold"].get<float>());
   EXPECT_EQ(json["humanoid"]["legs"], 2);

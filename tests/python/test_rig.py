@@ -312,6 +312,36 @@ def test_synthetic_humanoids_are_deterministic():
         rigforge.generate_humanoid(params)
 
 
+def test_fingers_spread_are_generated_and_fitted_fused_ones_are_not():
+    params = rigforge.SyntheticHumanoidParams.t_pose()
+    params.voxel_size = 0.005
+    params.fingers = "spread"
+    assert "fingers='spread'" in repr(params)
+    spread = rigforge.generate_humanoid(params)
+    assert spread.finger_joint_positions.shape == (40, 3)
+    names = spread.character.skeletons[0].joint_names
+    assert len(names) == 63 and names[23] == "LeftHandThumb1" and names[62] == "RightHandPinky4"
+    primitive = spread.character.meshes[0].primitives[0]
+    fit = rigforge.fit_humanoid(primitive.positions, primitive.indices)
+    assert fit.finger_joint_positions.shape == (40, 3)
+    error = np.linalg.norm(fit.finger_joint_positions - spread.finger_joint_positions, axis=1)
+    assert error.mean() < 0.003 * spread.height and error.max() < 0.01 * spread.height
+    assert fit.skeleton().joint_names == names
+    params.fingers = "fused"
+    fused = rigforge.generate_humanoid(params)
+    primitive = fused.character.meshes[0].primitives[0]
+    fit = rigforge.fit_humanoid(primitive.positions, primitive.indices)
+    assert fit.finger_joint_positions.shape == (0, 3)
+    assert sum("no separate fingers" in line for line in fit.detected) == 2
+    assert rigforge.generate_humanoid().finger_joint_positions.shape == (0, 3)
+    with pytest.raises(rigforge.UsageError, match="expected none, spread, together or fused"):
+        params.fingers = "webbed"
+    params.fingers = "together"
+    params.voxel_size = 0.01
+    with pytest.raises(rigforge.UsageError, match="separate fingers"):
+        rigforge.generate_humanoid(params)
+
+
 def test_fit_assess_and_weights_of_a_bare_mesh():
     humanoid = rigforge.generate_humanoid(seed=2)
     primitive = humanoid.character.meshes[0].primitives[0]

@@ -60,6 +60,12 @@ TEST(HumanoidFingers, SpreadFingersAreFoundInOrderNearTheTruth) {
     ASSERT_TRUE(fit) << fit.error().toString();
     ASSERT_EQ(fit->fingerJoints.size(), static_cast<size_t>(2 * kHandFingerJointCount)) << armAngle << "°";
     EXPECT_TRUE(saysAboutHands(*fit, "five fingers"));
+    ASSERT_EQ(fit->foundFrom.size(), static_cast<size_t>(kHumanoidJointCount + 2 * kHandFingerJointCount));
+    EXPECT_NE(fit->foundFrom[kHumanoidJointCount + fingerJointIndex(true, 1, 0)].find("behind its web"),
+              std::string::npos);
+    EXPECT_NE(
+        fit->foundFrom[kHumanoidJointCount + fingerJointIndex(false, 0, 0)].find("middle finger's length"),
+        std::string::npos);
     const FingerErrors errors = fingerErrors(fit->fingerJoints, truth);
     EXPECT_EQ(errors.outOfOrder, 0) << armAngle << "°";
     EXPECT_LT(errors.mean, 0.003f) << armAngle << "°";

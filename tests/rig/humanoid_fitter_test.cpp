@@ -114,6 +114,28 @@ TEST(HumanoidFitter, RejectsWhatIsNotAnUprightHumanoid) {
   EXPECT_FALSE(fitHumanoid(none, noIndices));
 }
 
+// The report says for each joint what it was found from, and which later step moved it.
+TEST(HumanoidFitter, SaysWhatEachJointWasFoundFrom) {
+  for (const SyntheticHumanoidParams& params : {tPose(), aPose()}) {
+    const SyntheticHumanoid truth = humanoid(params);
+    Result<HumanoidFit> fit = fitHumanoid(truth.mesh.positions, truth.mesh.indices);
+    ASSERT_TRUE(fit) << fit.error().toString();
+    ASSERT_EQ(fit->foundFrom.size(), static_cast<size_t>(kHumanoidJointCount));
+    for (const std::string& from : fit->foundFrom) EXPECT_FALSE(from.empty());
+    const auto from = [&](HumanoidJoint joint) { return fit->foundFrom[static_cast<size_t>(joint)]; };
+    EXPECT_NE(from(HumanoidJoint::kLeftUpLeg).find("thigh's line"), std::string::npos);
+    EXPECT_NE(from(HumanoidJoint::kSpine1).find("trunk's medial path"), std::string::npos);
+    EXPECT_NE(from(HumanoidJoint::kLeftHand).find("flat hand"), std::string::npos)
+        << from(HumanoidJoint::kLeftHand);
+    // Arms held out: from where the arm's path enters the torso; in an A: from the shoulders' height too.
+    const bool heldOut = params.armAngle > 80.0f;
+    EXPECT_EQ(from(HumanoidJoint::kLeftArm).find("shoulders' height") == std::string::npos, heldOut)
+        << from(HumanoidJoint::kLeftArm);
+    EXPECT_NE(from(HumanoidJoint::kRightForeArm).find("averaged with its mirror image"), std::string::npos)
+        << "a symmetric body's pairs are mirrored: " << from(HumanoidJoint::kRightForeArm);
+  }
+}
+
 TEST(NativeRigger, RigsASyntheticHumanoidWithNormalizedWeights) {
   const SyntheticHumanoid truth = humanoid(aPose());
   NativeHumanoidRigger rigger;

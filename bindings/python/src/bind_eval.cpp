@@ -320,6 +320,13 @@ void bindRigEvaluation(py::module_& module) {
               "int: synthetic humanoids, seeds seed … seed + count − 1 (default 100)");
   rangedField(optionsClass, "voxel_size", &RigEvaluationOptions::voxelSize, 0.004f, 0.05f,
               "float: marching-cubes spacing of the humanoids, metres (default 0.01)");
+  optionsClass.def_property(
+      "fingers", [](const RigEvaluationOptions& o) { return std::string(toString(o.fingers)); },
+      [](RigEvaluationOptions& o, const std::string& text) {
+        o.fingers = parseName(text, parseSyntheticFingers, "fingers", "none, spread, together or fused");
+      },
+      "str: the synthetic humanoids' hands, 'none' (paddles, default), 'spread', 'together' or 'fused' "
+      "(separate fingers need voxel_size ≤ 0.005); the finger joints' error is measured apart");
   rangedField(optionsClass, "skin_frames", &RigEvaluationOptions::skinFrames, 1, 1000,
               "int: frames of the clip each skin check compares (default 24)");
 
@@ -338,7 +345,14 @@ void bindRigEvaluation(py::module_& module) {
       .def_readonly("labels", &RigCaseResult::labels, "LimbLabelCheck")
       .def_readonly("has_reference_joints", &RigCaseResult::hasReferenceJoints,
                     "bool: joints and chamfer apply")
-      .def_readonly("joints", &RigCaseResult::joints, "JointPositionError against the reference joints")
+      .def_readonly("joints", &RigCaseResult::joints,
+                    "JointPositionError against the reference joints (the fingers' apart)")
+      .def_readonly("has_finger_truth", &RigCaseResult::hasFingerTruth,
+                    "bool: the reference has finger joints (a synthetic humanoid with fingers)")
+      .def_readonly("finger_joints_fitted", &RigCaseResult::fingerJointsFitted,
+                    "int: finger joints in the rig")
+      .def_readonly("fingers", &RigCaseResult::fingers,
+                    "JointPositionError of the fingers' three joints each (paired 0 when the rig has none)")
       .def_readonly("chamfer", &RigCaseResult::chamfer, "float: CD-J2J against the reference joints, metres")
       .def_readonly("chamfer_percent", &RigCaseResult::chamferPercent, "float: % of the height")
       .def_readonly("inside", &RigCaseResult::inside, "JointsInside")
@@ -382,6 +396,13 @@ void bindRigEvaluation(py::module_& module) {
       .def_readonly("reference_torn_vertices", &RigEvaluationSummary::referenceTornVertices, "int")
       .def_readonly("torn_beyond_reference", &RigEvaluationSummary::tornBeyondReference, "int")
       .def_readonly("stuck_vertices", &RigEvaluationSummary::stuckVertices, "int")
+      .def_readonly("finger_cases", &RigEvaluationSummary::fingerCases,
+                    "int: valid cases whose reference has fingers")
+      .def_readonly("finger_cases_fitted", &RigEvaluationSummary::fingerCasesFitted,
+                    "int: of those, rigs with both hands' fingers")
+      .def_readonly("finger_mean_percent", &RigEvaluationSummary::fingerMeanPercent,
+                    "float: over every paired finger joint")
+      .def_readonly("finger_max_percent", &RigEvaluationSummary::fingerMaxPercent, "float")
       .def_readonly("valid_target_met", &RigEvaluationSummary::validTargetMet, "bool")
       .def_readonly("mean_target_met", &RigEvaluationSummary::meanTargetMet, "bool")
       .def_readonly("max_target_met", &RigEvaluationSummary::maxTargetMet, "bool")

@@ -357,6 +357,10 @@ void bindRigReports(py::module_& module) {
       .def_property_readonly(
           "detected", [](const CharacterRig& r) { return r.report.detected; }, "list[str]")
       .def_property_readonly(
+          "found_from", [](const CharacterRig& r) { return r.report.jointSources; },
+          "list[str]: per skeleton joint (joint_names' order), what the rigger placed it from ('the thigh's "
+          "line … at the hip's height; averaged with its mirror image'); [] when the rigger does not say")
+      .def_property_readonly(
           "assumptions", [](const CharacterRig& r) { return r.report.assumptions; }, "list[str]")
       .def_property_readonly(
           "warnings", [](const CharacterRig& r) { return r.report.warnings; },
@@ -721,6 +725,9 @@ void bindFitter(py::module_& module) {
           "order (left hand, then right; thumb to pinky; three joints and the tip's end); (0, 3) when a hand "
           "has no five separate fingers (detected says why)")
       .def_readonly("height", &HumanoidFit::height, "float: floor to head top, metres")
+      .def_readonly("found_from", &HumanoidFit::foundFrom,
+                    "list[str]: per joint (the 23, then the fingers'), what it was placed from and any later "
+                    "move")
       .def_readonly("detected", &HumanoidFit::detected, "list[str]")
       .def_readonly("assumptions", &HumanoidFit::assumptions, "list[str]")
       .def_readonly("warnings", &HumanoidFit::warnings, "list[str]")

@@ -39,6 +39,7 @@ struct RigReport {
   std::vector<std::string> detected;           // e.g. "arms at 42° from the body (A-pose)"
   std::vector<std::string> assumptions;        // e.g. "facing +Z (no feet found)"
   std::vector<std::string> warnings;           // e.g. "312 vertices had no skin weights: nearest joint used"
+  std::vector<std::string> jointSources;       // per skeleton joint: what it was placed from; empty if unsaid
   std::string toolStderr;                      // an external tool's stderr, empty for native riggers
   std::optional<HumanoidConfidence> humanoid;  // the humanoid check, when the rigger made it (native)
   double seconds = 0.0;                        // wall time of the rig call

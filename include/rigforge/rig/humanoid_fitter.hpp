@@ -27,6 +27,9 @@ struct HumanoidFit {
   // 2 × kHandFingerJointCount positions in fingerJointIndex order (humanoid_joint.hpp), model space, metres;
   // empty when a hand has no five separate fingers (the report says why).
   std::vector<Vec3> fingerJoints;
+  // Per joint of `joints`, then of `fingerJoints`: what it was placed from ("the thigh's line … at the hip's
+  // height"), and any later move ("; averaged with its mirror image").
+  std::vector<std::string> foundFrom;
   float height = 0.0f;  // floor to head top, metres
   std::vector<std::string> detected;
   std::vector<std::string> assumptions;

@@ -18,8 +18,8 @@ namespace rigforge {
 nlohmann::json toJson(const RigPlacement& placement);
 // {score, threshold, legs, arms, heads, cues: [{name, score, found}]}.
 nlohmann::json toJson(const HumanoidConfidence& humanoid);
-// {rigger, humanoid (null without the check), placement, seconds, joints, preparation, detected, assumptions,
-// warnings, toolStderr}.
+// {rigger, humanoid (null without the check), placement, seconds, joints, foundFrom (per joint, what it was
+// placed from; [] when the rigger does not say), preparation, detected, assumptions, warnings, toolStderr}.
 nlohmann::json toJson(const CharacterRig& rig);
 // {component, vertices, triangles, method, fellBack, note}.
 nlohmann::json toJson(const ComponentWeightsReport& component);
