@@ -29,6 +29,7 @@ struct EvalRigOptions {
   int frames = 24;
   float voxelSize = 0.0f;  // 0: 0.01 m, or 0.005 m for hands with separate fingers
   std::string fingers = "none";
+  bool separateParts = false;
   std::string models = "/usr/share/assimp/models";
   std::vector<std::string> skinReferences;
   int skinSynthetic = 0;
@@ -148,6 +149,7 @@ Status runEvalRig(const EvalRigOptions& options) {
     return makeError(ErrorCode::kUsage,
                      "--fingers: expected none, spread, together or fused, found '" + options.fingers + "'");
   evaluation.fingers = *fingers;
+  evaluation.separateParts = options.separateParts;
   const bool separate = *fingers == SyntheticFingers::kSpread || *fingers == SyntheticFingers::kTogether;
   evaluation.count = options.count;
   evaluation.seed = options.seed;
@@ -217,6 +219,9 @@ VerbAction addEvalRigVerb(CLI::App& app) {
       "--voxel-size", options->voxelSize,
       "Marching-cubes spacing of the humanoids, metres (default 0.01; 0.005 with spread or together "
       "fingers, which need at most that)");
+  app.add_flag("--separate-parts", options->separateParts,
+               "Build the synthetic humanoids of separate overlapping pieces (head, chest, pelvis, every limb "
+               "segment, each hand), as game characters often are");
   app.add_option(
       "--fingers", options->fingers,
       "The synthetic humanoids' hands: none (paddles, default), spread, together or fused; the report "

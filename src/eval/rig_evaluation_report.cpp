@@ -260,6 +260,7 @@ nlohmann::json toJson(const RigEvaluation& evaluation) {
         {"seed", evaluation.options.seed},
         {"voxelSize", evaluation.options.voxelSize},
         {"fingers", toString(evaluation.options.fingers)},
+        {"separateParts", evaluation.options.separateParts},
         {"real", evaluation.options.real},
         {"weights", toString(evaluation.options.weights)},
         {"skinFrames", evaluation.options.skinFrames}}},

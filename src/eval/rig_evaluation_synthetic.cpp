@@ -19,8 +19,10 @@ std::string describeHumanoid(const SyntheticHumanoidParams& p) {
   std::snprintf(text, sizeof(text),
                 "%.2f m, legs %.2f, arms %.2f at %.0f°, elbows %.0f°, knees %.0f°, spread %.0f°, girth %.2f",
                 p.height, p.legRatio, p.armRatio, p.armAngle, p.elbowBend, p.kneeBend, p.legSpread, p.girth);
-  if (p.fingers == SyntheticFingers::kNone) return text;
-  return std::string(text) + ", " + toString(p.fingers) + " fingers";
+  std::string described = text;
+  if (p.fingers != SyntheticFingers::kNone) described += std::string(", ") + toString(p.fingers) + " fingers";
+  if (p.separateParts) described += ", separate pieces";
+  return described;
 }
 
 // The ground-truth rig of a rigged humanoid: its true joints moved like the mesh, the fitter's skeleton
@@ -59,6 +61,7 @@ RigCaseResult evaluateSynthetic(std::uint32_t seed, const RigEvaluationOptions& 
   result.kind = "synthetic";
   SyntheticHumanoidParams params = randomHumanoidParams(seed, options.voxelSize);
   params.fingers = options.fingers;
+  params.separateParts = options.separateParts;
   result.setup = describeHumanoid(params);
   const auto finish = [&](std::string error) {
     if (!error.empty()) result.error = std::move(error);

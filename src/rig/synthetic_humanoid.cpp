@@ -373,6 +373,87 @@ Skeleton buildSkeleton(const SkeletonPlan& plan, const std::vector<Vec3>& positi
   return skeleton;
 }
 
+// Meshes the implicit surface of `parts` (smooth-min blended; fingers over their own short blend) by
+// marching cubes on one grid around them. Errors: a voxel size needing more than 400 million samples.
+Result<IsoSurface> meshParts(const SyntheticHumanoidParams& params, const std::vector<BodyPart>& parts) {
+  const float blend = 0.015f * params.height;
+  const float fingerBlend = fingerSurfaceBlend(params);
+  const float margin = blend + 2.0f * params.voxelSize;
+  Vec3 lo = Vec3::Constant(1e9f), hi = Vec3::Constant(-1e9f);
+  for (const BodyPart& part : parts) {
+    const auto [a, b] = part.bounds();
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(b);
+  }
+  lo -= Vec3::Constant(margin);
+  hi += Vec3::Constant(margin);
+  ScalarGrid grid;
+  grid.voxelSize = params.voxelSize;
+  grid.origin = lo;
+  const Vec3 extent = (hi - lo) / params.voxelSize;
+  const double samples = (double(extent.x()) + 2) * (double(extent.y()) + 2) * (double(extent.z()) + 2);
+  if (samples > 4e8) {
+    return makeError(ErrorCode::kUsage,
+                     "expected a voxel size needing at most 400 million samples, found " +
+                         std::to_string(samples) + " samples at " + std::to_string(params.voxelSize) + " m",
+                     {}, "SyntheticHumanoidParams.voxelSize");
+  }
+  grid.nx = static_cast<int>(std::ceil(extent.x())) + 2;
+  grid.ny = static_cast<int>(std::ceil(extent.y())) + 2;
+  grid.nz = static_cast<int>(std::ceil(extent.z())) + 2;
+  grid.values.assign(size_t(grid.nx) * grid.ny * grid.nz, 1e3f);
+  for (const BodyPart& part : parts) {
+    auto [a, b] = part.bounds();
+    a -= Vec3::Constant(margin);
+    b += Vec3::Constant(margin);
+    const auto cell = [&grid](float x, float o, int n) {
+      return std::clamp(static_cast<int>(std::floor((x - o) / grid.voxelSize)), 0, n - 1);
+    };
+    // Border samples stay outside so the surface closes.
+    const int i0 = std::max(cell(a.x(), lo.x(), grid.nx), 1),
+              i1 = std::min(cell(b.x(), lo.x(), grid.nx) + 1, grid.nx - 2);
+    const int j0 = std::max(cell(a.y(), lo.y(), grid.ny), 1),
+              j1 = std::min(cell(b.y(), lo.y(), grid.ny) + 1, grid.ny - 2);
+    const int k0 = std::max(cell(a.z(), lo.z(), grid.nz), 1),
+              k1 = std::min(cell(b.z(), lo.z(), grid.nz) + 1, grid.nz - 2);
+    for (int k = k0; k <= k1; ++k) {
+      for (int jj = j0; jj <= j1; ++jj) {
+        for (int i = i0; i <= i1; ++i) {
+          float& v = grid.at(i, jj, k);
+          v = smoothMin(v, part.distance(grid.position(i, jj, k)), part.finger ? fingerBlend : blend);
+        }
+      }
+    }
+  }
+  return marchingCubes(grid);
+}
+
+// The piece of a body built of separate pieces a part belongs to: its own joint's, a finger's hand's.
+int pieceOf(const BodyPart& part, const std::vector<int>& parents) {
+  int joint = part.joint;
+  while (joint >= kHumanoidJointCount) joint = parents[static_cast<size_t>(joint)];
+  return joint;
+}
+
+// Meshes each piece (the parts moved by one joint: head, chest, pelvis, every limb segment, each hand with
+// its fingers) as its own closed surface, overlapping its neighbours, and joins them into one mesh.
+Result<IsoSurface> meshPiecesApart(const SyntheticHumanoidParams& params,
+                                   const std::vector<BodyPart>& parts) {
+  const SkeletonPlan plan = skeletonPlan(true);
+  std::vector<std::vector<BodyPart>> pieces(kHumanoidJointCount);
+  for (const BodyPart& part : parts) pieces[static_cast<size_t>(pieceOf(part, plan.parents))].push_back(part);
+  IsoSurface joined;
+  for (const std::vector<BodyPart>& piece : pieces) {
+    if (piece.empty()) continue;
+    Result<IsoSurface> surface = meshParts(params, piece);
+    if (!surface) return surface.error();
+    const auto offset = static_cast<std::uint32_t>(joined.positions.size());
+    joined.positions.insert(joined.positions.end(), surface->positions.begin(), surface->positions.end());
+    for (const std::uint32_t index : surface->indices) joined.indices.push_back(offset + index);
+  }
+  return joined;
+}
+
 }  // namespace
 
 const char* toString(SyntheticFingers fingers) {
@@ -434,56 +515,8 @@ Result<SyntheticHumanoid> generateHumanoid(const SyntheticHumanoidParams& params
   // The fingers join the body last, over their own short blend, so fingers apart stay apart.
   std::stable_partition(parts.begin(), parts.end(), [](const BodyPart& part) { return !part.finger; });
   const SkeletonPlan plan = skeletonPlan(!fingerJoints.empty());
-  const float blend = 0.015f * params.height;
-  const float fingerBlend = fingerSurfaceBlend(params);
-  const float margin = blend + 2.0f * params.voxelSize;
-  Vec3 lo = Vec3::Constant(1e9f), hi = Vec3::Constant(-1e9f);
-  for (const BodyPart& part : parts) {
-    const auto [a, b] = part.bounds();
-    lo = lo.cwiseMin(a);
-    hi = hi.cwiseMax(b);
-  }
-  lo -= Vec3::Constant(margin);
-  hi += Vec3::Constant(margin);
-  ScalarGrid grid;
-  grid.voxelSize = params.voxelSize;
-  grid.origin = lo;
-  const Vec3 extent = (hi - lo) / params.voxelSize;
-  const double samples = (double(extent.x()) + 2) * (double(extent.y()) + 2) * (double(extent.z()) + 2);
-  if (samples > 4e8) {
-    return makeError(ErrorCode::kUsage,
-                     "expected a voxel size needing at most 400 million samples, found " +
-                         std::to_string(samples) + " samples at " + std::to_string(params.voxelSize) + " m",
-                     {}, "SyntheticHumanoidParams.voxelSize");
-  }
-  grid.nx = static_cast<int>(std::ceil(extent.x())) + 2;
-  grid.ny = static_cast<int>(std::ceil(extent.y())) + 2;
-  grid.nz = static_cast<int>(std::ceil(extent.z())) + 2;
-  grid.values.assign(size_t(grid.nx) * grid.ny * grid.nz, 1e3f);
-  for (const BodyPart& part : parts) {
-    auto [a, b] = part.bounds();
-    a -= Vec3::Constant(margin);
-    b += Vec3::Constant(margin);
-    const auto cell = [&grid](float x, float o, int n) {
-      return std::clamp(static_cast<int>(std::floor((x - o) / grid.voxelSize)), 0, n - 1);
-    };
-    // Border samples stay outside so the surface closes.
-    const int i0 = std::max(cell(a.x(), lo.x(), grid.nx), 1),
-              i1 = std::min(cell(b.x(), lo.x(), grid.nx) + 1, grid.nx - 2);
-    const int j0 = std::max(cell(a.y(), lo.y(), grid.ny), 1),
-              j1 = std::min(cell(b.y(), lo.y(), grid.ny) + 1, grid.ny - 2);
-    const int k0 = std::max(cell(a.z(), lo.z(), grid.nz), 1),
-              k1 = std::min(cell(b.z(), lo.z(), grid.nz) + 1, grid.nz - 2);
-    for (int k = k0; k <= k1; ++k) {
-      for (int jj = j0; jj <= j1; ++jj) {
-        for (int i = i0; i <= i1; ++i) {
-          float& v = grid.at(i, jj, k);
-          v = smoothMin(v, part.distance(grid.position(i, jj, k)), part.finger ? fingerBlend : blend);
-        }
-      }
-    }
-  }
-  Result<IsoSurface> surface = marchingCubes(grid);
+  Result<IsoSurface> surface =
+      params.separateParts ? meshPiecesApart(params, parts) : meshParts(params, parts);
   if (!surface) return surface.error();
   SyntheticHumanoid humanoid;
   humanoid.referenceSkin =

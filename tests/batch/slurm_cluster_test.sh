@@ -83,11 +83,16 @@ missing=$(grep -o '[0-9]* missing' <<<"$partial" | awk '{print $1}')
 [[ $done_before -ge 1 && $missing -ge 1 ]] || fail "expected some rigs done and some missing after scancel"
 resubmitted=$("$cli" batch "$out/scans.json" --slurm --array 6)
 echo "$resubmitted"
-grep -q "over 12 jobs ($missing not done)" <<<"$resubmitted" || fail "expected $missing jobs not done to be re-submitted"
+# Not done: the missing ones and any the cancel caught part way (stale or failed).
+not_done=$((12 - done_before))
+grep -q "over 12 jobs ($not_done not done)" <<<"$resubmitted" ||
+  fail "expected the $not_done jobs not done ($missing missing) to be re-submitted"
 wait_for_jobs "$(job_ids <<<"$resubmitted")" 240
 final=$("$cli" batch "$out/scans.json" --status)
 echo "$final"
 grep -q "12 done, 0 failed, 0 stale, 0 missing" <<<"$final" || fail "expected all 12 rigs done after resuming"
 reran=$(cat "$out"/scans.batch/logs/*.jsonl | grep -c '"state":"done"')
-[[ $reran -le 12 ]] || fail "expected no rig made twice (at most 12 done lines in the logs), found $reran"
-echo "PASS: two-stage arrays ran to completion; a cancelled batch resumed with only its missing jobs"
+stale=$(grep -o '[0-9]* stale' <<<"$partial" | head -1 | awk '{print $1}')
+[[ $reran -le $((12 + stale)) ]] ||
+  fail "expected no rig made twice but the $stale stale (at most $((12 + stale)) done lines in the logs), found $reran"
+echo "PASS: two-stage arrays ran to completion; a cancelled batch resumed with only the jobs not done"

@@ -327,6 +327,7 @@ def test_fingers_spread_are_generated_and_fitted_fused_ones_are_not():
     error = np.linalg.norm(fit.finger_joint_positions - spread.finger_joint_positions, axis=1)
     assert error.mean() < 0.003 * spread.height and error.max() < 0.01 * spread.height
     assert fit.skeleton().joint_names == names
+    assert len(fit.found_from) == 63 and "behind its web" in fit.found_from[27]
     params.fingers = "fused"
     fused = rigforge.generate_humanoid(params)
     primitive = fused.character.meshes[0].primitives[0]
@@ -340,6 +341,21 @@ def test_fingers_spread_are_generated_and_fitted_fused_ones_are_not():
     params.voxel_size = 0.01
     with pytest.raises(rigforge.UsageError, match="separate fingers"):
         rigforge.generate_humanoid(params)
+
+
+def test_a_body_of_separate_pieces_is_rigged_whole_and_each_joint_says_where_it_came_from():
+    params = rigforge.random_humanoid_params(71, 0.015)
+    params.separate_parts = True
+    humanoid = rigforge.generate_humanoid(params)
+    rig = rigforge.rig(humanoid.character)
+    assert any("facing" in line.lower() for line in rig.preparation)
+    skeleton = rig.character.skeletons[0]
+    assert len(rig.found_from) == skeleton.joint_count == 23
+    assert "thigh's line" in rig.found_from[skeleton.joint_names.index("LeftUpLeg")]
+    fitted = rigforge.joint_positions(skeleton, skeleton.rest_pose)
+    left_hand = fitted[skeleton.joint_names.index("LeftHand")]
+    truth = humanoid.joint_positions[rigforge.HUMANOID_JOINT_NAMES.index("LeftHand")]
+    assert np.linalg.norm(left_hand - truth) < 0.05 * humanoid.height, "faces +Z: the left hand is on the left"
 
 
 def test_fit_assess_and_weights_of_a_bare_mesh():

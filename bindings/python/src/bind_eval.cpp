@@ -327,6 +327,8 @@ void bindRigEvaluation(py::module_& module) {
       },
       "str: the synthetic humanoids' hands, 'none' (paddles, default), 'spread', 'together' or 'fused' "
       "(separate fingers need voxel_size ≤ 0.005); the finger joints' error is measured apart");
+  optionsClass.def_readwrite("separate_parts", &RigEvaluationOptions::separateParts,
+                             "bool: humanoids built of separate overlapping pieces");
   rangedField(optionsClass, "skin_frames", &RigEvaluationOptions::skinFrames, 1, 1000,
               "int: frames of the clip each skin check compares (default 24)");
 

@@ -825,6 +825,9 @@ void bindSynthetic(py::module_& module) {
           },
           "str: the hands: 'none' (a paddle), 'spread', 'together' or 'fused' fingers (separate fingers need "
           "voxel_size ≤ 0.005)")
+      .def_readwrite("separate_parts", &SyntheticHumanoidParams::separateParts,
+                     "bool: build the body of separate overlapping closed pieces (head, chest, pelvis, every "
+                     "limb segment, each hand), as game characters often are")
       .def("__repr__", [](const SyntheticHumanoidParams& p) {
         std::ostringstream out;
         out << "SyntheticHumanoidParams(height=" << p.height << ", leg_ratio=" << p.legRatio

@@ -25,6 +25,7 @@ struct RigEvaluationOptions {
   std::uint32_t seed = 1;   // first seed of randomHumanoidParams
   float voxelSize = 0.01f;  // marching-cubes spacing of the humanoids, metres
   SyntheticFingers fingers = SyntheticFingers::kNone;  // the humanoids' hands (separate ones need ≤ 5 mm)
+  bool separateParts = false;  // humanoids built of separate pieces (SyntheticHumanoidParams::separateParts)
   bool real = false;                                   // also HUMAN.blend and BCN_Epileptic.X
   std::string modelsDir = "/usr/share/assimp/models";  // Debian's assimp-testmodels
   std::string motion;                            // clip for the skin checks; "" = modelsDir/BVH/01_01.bvh

@@ -42,6 +42,10 @@ struct SyntheticHumanoidParams {
   float footLength = 0.165f;   // heel to toe tip / height (0.165 a human foot; 0.08 a stylized model's stub)
   float voxelSize = 0.01f;     // marching-cubes grid spacing, metres (0.004 gives about 250k triangles)
   SyntheticFingers fingers = SyntheticFingers::kNone;  // separate fingers need a voxel size of 5 mm or less
+  // A body built of separate pieces, as game characters often are: the parts each joint moves (head, chest,
+  // pelvis, every limb segment, each hand with its fingers) meshed apart as closed surfaces that overlap
+  // their neighbours, instead of one blended surface.
+  bool separateParts = false;
 };
 
 // A T-pose (arms horizontal) and an A-pose (arms 45° down) with every other parameter at its default.
