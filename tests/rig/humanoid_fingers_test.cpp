@@ -6,19 +6,12 @@
 #include "rigforge/rig/humanoid_fitter.hpp"
 #include "rigforge/rig/native_rigger.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
+#include "synthetic_hands.hpp"
 
 namespace rigforge {
 namespace {
 
-SyntheticHumanoid handsOf(SyntheticFingers fingers, float armAngle) {
-  SyntheticHumanoidParams params = tPose();
-  params.armAngle = armAngle;
-  params.voxelSize = 0.005f;
-  params.fingers = fingers;
-  Result<SyntheticHumanoid> made = generateHumanoid(params);
-  EXPECT_TRUE(made) << made.error().toString();
-  return std::move(*made);
-}
+using testing::humanoidWithHands;
 
 struct FingerErrors {
   float mean = 0.0f;  // fraction of the height
@@ -55,7 +48,7 @@ bool saysAboutHands(const HumanoidFit& fit, const std::string& words) {
 // Spread fingers in a T-pose and an A-pose: five per hand, in order, every joint near the truth.
 TEST(HumanoidFingers, SpreadFingersAreFoundInOrderNearTheTruth) {
   for (const float armAngle : {90.0f, 45.0f}) {
-    const SyntheticHumanoid truth = handsOf(SyntheticFingers::kSpread, armAngle);
+    const SyntheticHumanoid truth = humanoidWithHands(SyntheticFingers::kSpread, armAngle);
     Result<HumanoidFit> fit = fitHumanoid(truth.mesh.positions, truth.mesh.indices);
     ASSERT_TRUE(fit) << fit.error().toString();
     ASSERT_EQ(fit->fingerJoints.size(), static_cast<size_t>(2 * kHandFingerJointCount)) << armAngle << "°";
@@ -76,7 +69,7 @@ TEST(HumanoidFingers, SpreadFingersAreFoundInOrderNearTheTruth) {
 // Fingers held together, a voxel and a half apart: still five, in order (the thumb is told by its direction,
 // not by where it parts from the palm).
 TEST(HumanoidFingers, FingersHeldTogetherAreFoundInOrder) {
-  const SyntheticHumanoid truth = handsOf(SyntheticFingers::kTogether, 90.0f);
+  const SyntheticHumanoid truth = humanoidWithHands(SyntheticFingers::kTogether, 90.0f);
   Result<HumanoidFit> fit = fitHumanoid(truth.mesh.positions, truth.mesh.indices);
   ASSERT_TRUE(fit) << fit.error().toString();
   ASSERT_EQ(fit->fingerJoints.size(), static_cast<size_t>(2 * kHandFingerJointCount));
@@ -88,7 +81,7 @@ TEST(HumanoidFingers, FingersHeldTogetherAreFoundInOrder) {
 
 // Fused fingers and paddle hands: no finger joints, and the report says so for each hand.
 TEST(HumanoidFingers, FusedFingersAndPaddlesGetNoFingerJoints) {
-  const SyntheticHumanoid fused = handsOf(SyntheticFingers::kFused, 90.0f);
+  const SyntheticHumanoid fused = humanoidWithHands(SyntheticFingers::kFused, 90.0f);
   Result<HumanoidFit> fit = fitHumanoid(fused.mesh.positions, fused.mesh.indices);
   ASSERT_TRUE(fit) << fit.error().toString();
   EXPECT_TRUE(fit->fingerJoints.empty());
@@ -104,7 +97,7 @@ TEST(HumanoidFingers, FusedFingersAndPaddlesGetNoFingerJoints) {
 // The rig of a hand with fingers: Mixamo-named finger joints, and bone heat weighs each finger by its own
 // joints (the vertices nearest each phalanx's middle follow that phalanx's joint most).
 TEST(HumanoidFingers, RigWeighsEachFingerByItsOwnJoints) {
-  const SyntheticHumanoid truth = handsOf(SyntheticFingers::kSpread, 90.0f);
+  const SyntheticHumanoid truth = humanoidWithHands(SyntheticFingers::kSpread, 90.0f);
   NativeHumanoidRigger rigger;
   Result<RigResult> rig = rigger.rig(RigMesh{truth.mesh.positions, truth.mesh.indices}, AutoRigOptions{});
   ASSERT_TRUE(rig) << rig.error().toString();

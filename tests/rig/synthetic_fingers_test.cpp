@@ -3,25 +3,18 @@
 #include "mesh_test_util.hpp"
 #include "rigforge/kinematics/forward_kinematics.hpp"
 #include "rigforge/rig/synthetic_humanoid.hpp"
+#include "synthetic_hands.hpp"
 
 namespace rigforge {
 namespace {
 
-SyntheticHumanoid handsOf(SyntheticFingers fingers, float armAngle = 90.0f) {
-  SyntheticHumanoidParams params = tPose();
-  params.armAngle = armAngle;
-  params.voxelSize = 0.005f;
-  params.fingers = fingers;
-  Result<SyntheticHumanoid> made = generateHumanoid(params);
-  EXPECT_TRUE(made) << made.error().toString();
-  return std::move(*made);
-}
+using testing::humanoidWithHands;
 
 // The skeleton of a humanoid with fingers: the 23 joints, then five fingers of four joints per hand with
 // Mixamo's names, the rest pose at the ground truth, every finger joint inside the (watertight) mesh but the
 // ends, which lie just inside the tips.
 TEST(SyntheticFingers, SpreadFingersHaveMixamoNamedJointsInsideTheMesh) {
-  const SyntheticHumanoid humanoid = handsOf(SyntheticFingers::kSpread);
+  const SyntheticHumanoid humanoid = humanoidWithHands(SyntheticFingers::kSpread);
   const Skeleton& skeleton = humanoid.skeleton;
   ASSERT_TRUE(skeleton.validate().ok());
   ASSERT_EQ(skeleton.jointCount(), kHumanoidJointCount + 2 * kHandFingerJointCount);
@@ -55,7 +48,7 @@ TEST(SyntheticFingers, SpreadFingersHaveMixamoNamedJointsInsideTheMesh) {
 
 // The reference skin moves each finger's middle with its own joint alone.
 TEST(SyntheticFingers, ReferenceSkinWeighsEachPhalanxByItsJoint) {
-  const SyntheticHumanoid humanoid = handsOf(SyntheticFingers::kSpread);
+  const SyntheticHumanoid humanoid = humanoidWithHands(SyntheticFingers::kSpread);
   const VertexInfluences& skin = humanoid.referenceSkin;
   for (int finger = 0; finger < kFingersPerHand; ++finger) {
     for (int joint = 0; joint < 3; ++joint) {
@@ -79,7 +72,7 @@ TEST(SyntheticFingers, ReferenceSkinWeighsEachPhalanxByItsJoint) {
 // Fused fingers still carry their ground truth (a scan of a closed hand has finger bones too); a paddle hand
 // has none; separate fingers need voxels fine enough to mesh them apart.
 TEST(SyntheticFingers, FusedHandsKeepTheirJointsPaddlesHaveNoneCoarseVoxelsAreRefused) {
-  EXPECT_EQ(handsOf(SyntheticFingers::kFused).skeleton.jointCount(),
+  EXPECT_EQ(humanoidWithHands(SyntheticFingers::kFused).skeleton.jointCount(),
             kHumanoidJointCount + 2 * kHandFingerJointCount);
   Result<SyntheticHumanoid> paddle = generateHumanoid(tPose());
   ASSERT_TRUE(paddle);
