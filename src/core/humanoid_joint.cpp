@@ -65,6 +65,17 @@ HumanoidJoint humanoidJointParent(HumanoidJoint joint) { return kParents[idx(joi
 
 CanonicalJoint canonicalJointOf(HumanoidJoint joint) { return kCanonical[idx(joint)]; }
 
+int fingerJointParent(int fingerJoint) {
+  const bool left = fingerJoint < kHandFingerJointCount;
+  if (fingerJoint % kJointsPerFinger != 0) return kHumanoidJointCount + fingerJoint - 1;
+  return static_cast<int>(left ? J::kLeftHand : J::kRightHand);
+}
+
+int handMainFingerJoint(bool left) {
+  constexpr int kMiddleFinger = 2;
+  return kHumanoidJointCount + fingerJointIndex(left, kMiddleFinger, 0);
+}
+
 std::string humanoidFingerJointName(bool left, int finger, int joint) {
   static constexpr std::array<const char*, kFingersPerHand> kFingerNames{"Thumb", "Index", "Middle", "Ring",
                                                                          "Pinky"};

@@ -535,19 +535,15 @@ Result<Skeleton> humanoidSkeleton(const std::vector<Vec3>& joints, const std::ve
   primary[idx(J::kSpine2)] = idx(J::kNeck);
   std::vector<Vec3> positions = joints;
   if (!fingerJoints.empty()) {
-    constexpr int kMiddleFinger = 2;
     positions.insert(positions.end(), fingerJoints.begin(), fingerJoints.end());
-    for (const bool left : {true, false}) {
-      const int hand = idx(left ? J::kLeftHand : J::kRightHand);
-      primary[static_cast<size_t>(hand)] = kHumanoidJointCount + fingerJointIndex(left, kMiddleFinger, 0);
-      for (int finger = 0; finger < kFingersPerHand; ++finger) {
-        for (int joint = 0; joint < kJointsPerFinger; ++joint) {
-          const int self = kHumanoidJointCount + fingerJointIndex(left, finger, joint);
-          names.push_back(humanoidFingerJointName(left, finger, joint));
-          parents.push_back(joint == 0 ? hand : self - 1);
-          primary.push_back(-1);
-        }
-      }
+    primary[idx(J::kLeftHand)] = handMainFingerJoint(true);
+    primary[idx(J::kRightHand)] = handMainFingerJoint(false);
+    for (int f = 0; f < 2 * kHandFingerJointCount; ++f) {
+      const bool left = f < kHandFingerJointCount;
+      const int inHand = f % kHandFingerJointCount;
+      names.push_back(humanoidFingerJointName(left, inHand / kJointsPerFinger, inHand % kJointsPerFinger));
+      parents.push_back(fingerJointParent(f));
+      primary.push_back(-1);
     }
   }
   Result<SkeletonFromPositions> built = skeletonFromPositions(names, parents, positions, primary);

@@ -323,19 +323,15 @@ SkeletonPlan skeletonPlan(bool fingers) {
         mainChild[static_cast<size_t>(i)] == J::kCount ? -1 : idx(mainChild[static_cast<size_t>(i)]));
   }
   if (!fingers) return plan;
-  constexpr int kMiddleFinger = 2;
-  for (const bool left : {true, false}) {
-    const int hand = idx(left ? J::kLeftHand : J::kRightHand);
-    plan.mainChild[static_cast<size_t>(hand)] =
-        kHumanoidJointCount + fingerJointIndex(left, kMiddleFinger, 0);
-    for (int finger = 0; finger < kFingersPerHand; ++finger) {
-      for (int joint = 0; joint < kJointsPerFinger; ++joint) {
-        const int self = kHumanoidJointCount + fingerJointIndex(left, finger, joint);
-        plan.names.push_back(humanoidFingerJointName(left, finger, joint));
-        plan.parents.push_back(joint == 0 ? hand : self - 1);
-        plan.mainChild.push_back(joint + 1 < kJointsPerFinger ? self + 1 : -1);
-      }
-    }
+  plan.mainChild[static_cast<size_t>(idx(J::kLeftHand))] = handMainFingerJoint(true);
+  plan.mainChild[static_cast<size_t>(idx(J::kRightHand))] = handMainFingerJoint(false);
+  for (int f = 0; f < 2 * kHandFingerJointCount; ++f) {
+    const bool left = f < kHandFingerJointCount;
+    const int inHand = f % kHandFingerJointCount;
+    const int joint = inHand % kJointsPerFinger;
+    plan.names.push_back(humanoidFingerJointName(left, inHand / kJointsPerFinger, joint));
+    plan.parents.push_back(fingerJointParent(f));
+    plan.mainChild.push_back(joint + 1 < kJointsPerFinger ? kHumanoidJointCount + f + 1 : -1);
   }
   return plan;
 }

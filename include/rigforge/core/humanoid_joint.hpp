@@ -147,6 +147,12 @@ inline constexpr int fingerJointIndex(bool left, int finger, int joint) {
   return (left ? 0 : kHandFingerJointCount) + finger * kJointsPerFinger + joint;
 }
 
+// In a skeleton with fingers (the kHumanoidJointCount joints, then the fingers'): the skeleton index of the
+// parent of finger joint `fingerJoint` (0 … 2 × kHandFingerJointCount − 1: its hand for a finger's first
+// joint, else the joint before it), and the finger joint a hand's +Y points at (the middle finger's first).
+int fingerJointParent(int fingerJoint);
+int handMainFingerJoint(bool left);
+
 // Name of a finger joint ("LeftHandIndex1" for left, finger 1, joint 0; "RightHandPinky4" for an end).
 std::string humanoidFingerJointName(bool left, int finger, int joint);
 
